@@ -7,8 +7,8 @@
 
 from __future__ import annotations
 
+from .api import render
 from .errors import A4Error
-from .render import render
 from .scene.model import Scene
 from .scene.parser import load_scene
 

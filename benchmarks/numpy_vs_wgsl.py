@@ -20,10 +20,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from a4wgpu.api import render  # noqa: E402
 from a4wgpu.backends.gpu import renderer  # noqa: E402
 from a4wgpu.backends.numpy import render_float, render_numpy  # noqa: E402
 from a4wgpu.commands import bundled_scenes, parse_size  # noqa: E402
-from a4wgpu.render import render  # noqa: E402
 from a4wgpu.scene.parser import load_scene  # noqa: E402
 
 

@@ -24,7 +24,7 @@ from PIL import Image, ImageDraw
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from a4wgpu.render import render  # noqa: E402
+from a4wgpu.api import render  # noqa: E402
 from a4wgpu.scene.parser import load_scene  # noqa: E402
 
 SIZE = (400, 300)

@@ -480,7 +480,7 @@ def test_user_glsl_shader_renders_from_scene_folder(gpu, tmp_path):
     scene_text = scene_text.replace("<type>Phong</type>", "<type>Flat</type>")
     (tmp_path / "scene.xml").write_text(scene_text)
     scene = load_scene(tmp_path / "scene.xml")
-    from a4wgpu.render import render
+    from a4wgpu.api import render
 
     image = render(scene, (80, 60), backend="glsl")
     assert (image[..., 1] == 255).sum() > 50 and (image[..., 0] == 255).sum() > 0
@@ -517,11 +517,8 @@ def test_coverage_and_metrics_on_synthetic_renders():
 
 
 def test_compare_command_exit_code_and_diff_images(gpu, tmp_path, monkeypatch, capsys):
-    import sys
-
+    import a4wgpu.api as render_module
     from a4wgpu.cli import main
-
-    render_module = sys.modules["a4wgpu.render"]  # the package re-exports a function by that name
 
     scene = str(ROOT / "scenes" / "TestScenePhong.xml")
     assert main(["compare", scene, "--size", "64x48", "--diff", str(tmp_path)]) == 0

@@ -33,6 +33,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from a4wgpu.api import render
 from a4wgpu.backends.numpy import (
     prepare,
     raster,
@@ -42,7 +43,6 @@ from a4wgpu.backends.numpy import (
     to_target,
 )
 from a4wgpu.backends.wgsl import WGSL
-from a4wgpu.render import render
 from a4wgpu.scene.parser import load_scene
 from a4wgpu.scene.transforms import perspective
 from a4wgpu.shaders.variants import derive_variant

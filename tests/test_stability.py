@@ -10,8 +10,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from a4wgpu.api import render
 from a4wgpu.errors import A4Error
-from a4wgpu.render import render
 from a4wgpu.scene.parser import load_scene
 
 STRESS = Path(__file__).resolve().parents[1] / "scenes" / "stress"

@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from a4wgpu.api import render
 from a4wgpu.errors import A4Error
 from a4wgpu.outputs.camera_control import (
     DRAG_DEGREES_PER_PIXEL,
@@ -30,7 +31,6 @@ from a4wgpu.outputs.camera_control import (
     ZOOM_STEP,
     CameraController,
 )
-from a4wgpu.render import render
 from a4wgpu.scene.parser import load_scene
 
 ROOT = Path(__file__).resolve().parents[1]

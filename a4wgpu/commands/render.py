@@ -7,10 +7,10 @@ import sys
 import time
 from pathlib import Path
 
+from ..api import render
 from ..backends import BACKENDS
 from ..errors import A4Error, DeviceError
 from ..outputs.files import write_npy, write_png
-from ..render import render
 from . import add_scene_options, load, parse_size, scene_paths
 
 

@@ -18,10 +18,10 @@ from pathlib import Path
 
 import numpy as np
 
+from ..api import render
 from ..backends import BACKENDS
 from ..errors import A4Error
 from ..outputs.files import write_npy, write_png, write_text
-from ..render import render
 from ..shaders.sources import source_dir
 from . import add_scene_options, load, parse_size
 

@@ -4,7 +4,7 @@ Every backend renders the scene three times: rgba8unorm (what a user sees), rgba
 shader's values before clamping) and rgba32float again with another background colour.  A pixel
 is *covered* by a backend where the two float renders agree — a pixel that shows the background
 changes with it, a shaded one does not — so coverage needs no cooperation from the backend and
-works through ``a4wgpu.render.render`` for any backend name.  The scene is never mutated: the
+works through ``a4wgpu.api.render`` for any backend name.  The scene is never mutated: the
 second background goes into a copy made with ``dataclasses.replace``.
 
 Metrics are taken on the pixels covered in both renders, over the RGB channels (alpha is 1
@@ -73,7 +73,7 @@ def render_backend(
     import time
 
     if render_fn is None:
-        from ..render import render as render_fn
+        from ..api import render as render_fn
     start = time.perf_counter()
     rgba8 = render_fn(scene, size, backend=backend, target_format="rgba8unorm")
     rgba32 = render_fn(scene, size, backend=backend, target_format="rgba32float")

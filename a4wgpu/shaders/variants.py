@@ -8,15 +8,17 @@ variants stay few and pipelines are cached by the key.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import A4Error
 from ..scene.model import MaterialDecl, Scene
-from .providers import called_providers
+from .providers import called_providers, strip_comments
 
 BASE_ATTRIBUTES = ("vPosition", "vNormal", "vUV")
+_TANGENT = re.compile(r"\bvTangent\b")
 
 
 @dataclass(frozen=True)
@@ -85,7 +87,8 @@ def derive_variant(
     backend's shader text, whose provider calls decide which providers exist."""
     flags = material_flags(material)
     source = scan_source(material.shader, material.shader_file, flags)
-    if "vTangent" in source:
+    if _TANGENT.search(strip_comments(source)):
+        # A (user) shader that reads the tangent attribute gets it; a comment naming it does not.
         flags = flags | {"TANGENTS"}
     providers = []
     for slot in called_providers(source):

@@ -28,7 +28,8 @@ def wgsl_providers(variant: Variant) -> str:
     folder = source_dir("wgsl") / "providers"
     parts = []
     if variant.texture_slots:
-        parts.append(read_source(folder / "sampler.wgsl"))
+        sampler = Template(read_source(folder / "sampler.wgsl"))
+        parts.append(sampler.substitute(binding=SAMPLER_BINDING))
     for slot, kind in variant.providers:
         template = {"texture": "texture", "constant": "constant", "cube": "environment"}[kind]
         text = Template(read_source(folder / f"{template}.wgsl"))
@@ -37,7 +38,6 @@ def wgsl_providers(variant: Variant) -> str:
                 Slot=slot.capitalize(),
                 slot=slot,
                 binding=TEXTURE_BINDINGS[slot],
-                sampler=SAMPLER_BINDING,
             )
         )
     return "\n".join(parts)

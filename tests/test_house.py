@@ -1,0 +1,51 @@
+"""The package's own wiring: names that say what they are, one place for each number."""
+
+from __future__ import annotations
+
+import re
+import sys
+from pathlib import Path
+
+import a4wgpu
+from a4wgpu.scene.parser import load_scene
+from a4wgpu.shaders.providers import SAMPLER_BINDING
+from a4wgpu.shaders.sources import source_dir
+from a4wgpu.shaders.variants import Variant, derive_variant
+from a4wgpu.shaders.wgsl import assemble_wgsl
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_render_is_the_function_and_the_module_has_another_name():
+    from a4wgpu import api
+
+    assert a4wgpu.render is api.render and callable(a4wgpu.render)
+    assert "a4wgpu.render" not in sys.modules  # nothing to shadow: no module by that name
+    assert not (ROOT / "a4wgpu" / "render.py").exists()
+
+
+def _phong():
+    scene = load_scene(ROOT / "scenes" / "TestScenePhong.xml")
+    material = next(m for m in scene.materials.values() if m.shader == "Phong")
+    return scene, material
+
+
+def test_tangents_flag_follows_code_not_comments():
+    scene, material = _phong()
+
+    def flags_of(source: str) -> frozenset[str]:
+        return derive_variant(scene, material, "wgsl", lambda *_: source).flags
+
+    body = "fn f(uv: vec2<f32>) -> vec4<f32> { return getDiffuseColor(uv); }\n"
+    assert "TANGENTS" not in flags_of("// vTangent is not read here\n" + body)
+    assert "TANGENTS" not in flags_of("/* a block comment:\n vTangent */\n" + body)
+    assert "TANGENTS" not in flags_of(body.replace("uv)", "uv + vTangentish)"))
+    assert "TANGENTS" in flags_of(body.replace("uv)", "uv + in.vTangent.xy)"))
+
+
+def test_sampler_binding_is_written_in_one_place():
+    text = (source_dir("wgsl") / "providers" / "sampler.wgsl").read_text()
+    assert re.search(r"@binding\(\d", text) is None  # the number comes from Python
+    variant = Variant("Phong", "wgsl", (("diffuse", "texture"), ("specular", "constant")))
+    assembled = assemble_wgsl(variant)
+    assert f"@group(2) @binding({SAMPLER_BINDING}) var sLinear: sampler;" in assembled
