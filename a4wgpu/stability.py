@@ -226,12 +226,8 @@ def render_with_lighting(scene: Any, size: tuple[int, int], lighting: str) -> np
             module = device.create_shader_module(label=f"{variant.shader} (variant)", code=code)
             return module, "vs_main", module, "fs_main"
 
-    original, replacement = gpu.shader_backend, _Backend()
-    gpu.shader_backend = lambda name: replacement if name == "wgsl" else original(name)
-    try:
-        frame = gpu.GpuRenderer().prepare(scene, *size, target_format="rgba32float")
-    finally:
-        gpu.shader_backend = original
+    renderer = gpu.GpuRenderer(shader_backends={"wgsl": _Backend()})
+    frame = renderer.prepare(scene, *size, target_format="rgba32float")
     return frame.render()
 
 

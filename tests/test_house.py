@@ -49,3 +49,25 @@ def test_sampler_binding_is_written_in_one_place():
     variant = Variant("Phong", "wgsl", (("diffuse", "texture"), ("specular", "constant")))
     assembled = assemble_wgsl(variant)
     assert f"@group(2) @binding({SAMPLER_BINDING}) var sLinear: sampler;" in assembled
+
+
+def test_a_renderer_of_its_own_takes_other_chunks_and_leaves_the_shared_one_alone(gpu):
+    import numpy as np
+
+    from a4wgpu.backends import gpu as gpu_module
+    from a4wgpu.backends import shader_backend
+    from a4wgpu.stability import render_with_lighting
+
+    scene = load_scene(ROOT / "scenes" / "TestSceneCookTorrance.xml")
+    chunks = source_dir("wgsl") / "chunks"
+    lighting = (chunks / "lighting.wgsl").read_text()
+    lighting = lighting.replace("#include <math>", (chunks / "math.wgsl").read_text())
+    same = render_with_lighting(scene, (48, 36), lighting)
+    assert gpu_module.shader_backend is shader_backend  # no module global was swapped
+    assert gpu.shader_backend("wgsl") is shader_backend("wgsl")
+    reference = a4wgpu.render(scene, (48, 36), target_format="rgba32float")
+    assert np.array_equal(same, reference)
+    dark = render_with_lighting(
+        scene, (48, 36), lighting.replace("return sum +", "return 0.0 * sum +")
+    )
+    assert not np.array_equal(dark, reference)  # the replacement chunk is what was drawn

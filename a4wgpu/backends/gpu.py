@@ -7,7 +7,7 @@ key; meshes and textures are uploaded once per process and only when a drawn obj
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
@@ -23,7 +23,7 @@ from ..scene.model import MaterialDecl, Scene, SceneObject
 from ..shaders import interface
 from ..shaders.providers import MATERIAL_UNIFORM_BINDING, SAMPLER_BINDING, TEXTURE_BINDINGS
 from ..shaders.variants import Variant, derive_variant
-from . import shader_backend
+from . import ShaderBackend, shader_backend
 from .device import get_device
 
 DEPTH_FORMAT = "depth32float"
@@ -61,10 +61,18 @@ class _Draw:
 class GpuRenderer:
     """Renders scenes on the process's wgpu device; one instance is shared (``renderer()``)."""
 
-    def __init__(self, device: Any | None = None, resources: ResourceCache | None = None):
+    def __init__(
+        self,
+        device: Any | None = None,
+        resources: ResourceCache | None = None,
+        shader_backends: Mapping[str, ShaderBackend] | None = None,
+    ):
+        """``shader_backends`` replaces the shader backend of a name (``"wgsl"``: another set of
+        chunks, for a measurement) on this renderer only; the others stay the built-in ones."""
         import wgpu
 
         self.wgpu = wgpu
+        self.shader_backends = dict(shader_backends or {})
         self.device = device or get_device()
         self.resources = resources or ResourceCache()
         self.pipelines: dict[Variant, _Pipeline] = {}
@@ -83,6 +91,10 @@ class GpuRenderer:
             address_mode_w="clamp-to-edge",
         )
 
+    def shader_backend(self, name: str) -> ShaderBackend:
+        """The shader backend this renderer uses for ``name``."""
+        return self.shader_backends.get(name) or shader_backend(name)
+
     # -- what a scene needs
 
     def variant(
@@ -97,7 +109,7 @@ class GpuRenderer:
             scene,
             material,
             backend,
-            shader_backend(backend).scan_source,
+            self.shader_backend(backend).scan_source,
             target_format=target_format,
             sample_count=sample_count,
         )
@@ -150,7 +162,7 @@ class GpuRenderer:
         if variant in self.pipelines:
             return self.pipelines[variant]
         wgpu = self.wgpu
-        vs, vs_entry, fs, fs_entry = shader_backend(variant.backend).create_modules(
+        vs, vs_entry, fs, fs_entry = self.shader_backend(variant.backend).create_modules(
             self.device, variant
         )
         material_layout = self.device.create_bind_group_layout(
