@@ -650,52 +650,21 @@ class Block:
     members: tuple[Member, ...]
 
 
-_WGSL_TYPES = {
-    "f32": "float", "i32": "int", "u32": "uint", "vec2<f32>": "vec2", "vec3<f32>": "vec3",
-    "vec4<f32>": "vec4", "mat3x3<f32>": "mat3", "mat4x4<f32>": "mat4", "vec4<i32>": "ivec4",
-}  # fmt: skip
-
-
 @cache
 def interface_blocks() -> tuple[Block, ...]:
-    """The uniform blocks of the WGSL interface chunk, as GLSL std140 blocks (one source of
-    truth for both backends' layouts)."""
-    path = source_dir("wgsl") / "chunks" / "interface.wgsl"
-    text = re.sub(r"//[^\n]*", "", read_source(path))
-    structs = {
-        m.group(1): m.group(2) for m in re.finditer(r"struct\s+(\w+)\s*\{(.*?)\}", text, re.S)
-    }
-    blocks = []
-    for m in re.finditer(
-        r"@group\((\d+)\)\s*@binding\((\d+)\)\s*var<uniform>\s*\w+\s*:\s*(\w+)\s*;", text
-    ):
-        group, binding, struct = int(m.group(1)), int(m.group(2)), m.group(3)
-        members = []
-        for field_text in _split_fields(structs[struct]):
-            name, _, wtype = field_text.partition(":")
-            name, wtype = name.strip(), re.sub(r"\s+", "", wtype)
-            arr = re.fullmatch(r"array<(.+),(\d+)>", wtype)
-            gtype = _WGSL_TYPES.get(arr.group(1) if arr else wtype)
-            if gtype is None:
-                raise ShaderError(f"interface field {name}: no GLSL type for {wtype}", file=path)
-            members.append(Member(name, gtype, int(arr.group(2)) if arr else None))
-        blocks.append(Block(f"A4{struct}", group, binding, tuple(members)))
-    if not blocks:
-        raise ShaderError("no uniform blocks found", file=path)
-    return tuple(blocks)
+    """The uniform blocks of the interface description (``interface.UNIFORM_BLOCKS``) as GLSL
+    std140 blocks: the layout the WGSL backend's structs and the packed buffers also follow."""
+    from .interface import UNIFORM_BLOCKS
 
-
-def _split_fields(body: str) -> list[str]:
-    """``a: f32, b: array<vec3<f32>, 16>,`` → the fields (commas inside <...> kept)."""
-    fields, depth, cur = [], 0, ""
-    for ch in body:
-        depth += (ch == "<") - (ch == ">")
-        if ch == "," and depth == 0:
-            fields.append(cur)
-            cur = ""
-        else:
-            cur += ch
-    return [f.strip() for f in [*fields, cur] if f.strip()]
+    return tuple(
+        Block(
+            b.glsl_name,
+            b.group,
+            b.binding,
+            tuple(Member(f.name, f.type, f.count) for f in b.fields),
+        )
+        for b in UNIFORM_BLOCKS
+    )
 
 
 def _interface_uniforms() -> dict[str, tuple[Block, Member]]:

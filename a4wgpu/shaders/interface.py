@@ -1,21 +1,234 @@
-"""The uniform blocks of the shader interface (SPEC §3), packed as WGSL/std140 bytes.
+"""The uniform interface (docs/design.md §3): one description, three renderings.
 
-The numbers are computed in float64 by ``frame_values`` & co. — the numpy backend uses those —
-and packed to float32 here for the GPU backends, which share these buffers.
+``UNIFORM_BLOCKS`` below is the only place the uniform blocks are written.  From it come
+
+- the WGSL structs and their ``var<uniform>`` bindings (``wgsl_uniforms``), pasted by the WGSL
+  preprocessor wherever a shader says ``#include <uniforms>`` (``wgsl/chunks/interface.wgsl``);
+- the std140 GLSL blocks the GLSL translator declares (``glsl_block``; the translator reads
+  ``UNIFORM_BLOCKS`` through its ``interface_blocks``);
+- the byte layout the packers fill (``block_layout``, ``pack_block``), shared by both GPU
+  backends, which bind the same buffers.
+
+WGSL's uniform address space and std140 agree for the types used here (a vec3 aligned to 16, a
+scalar after a vec3 packed into its last 4 bytes, arrays and matrix columns 16 bytes apart), so
+one offset table serves both.  Adding a uniform is one ``Field`` here plus the value its packer
+writes; ``tests/test_interface.py`` checks on the GPU that WGSL, GLSL and the bytes agree.
+
+The values themselves are computed in float64 by ``frame_values`` & co. — the numpy backend
+uses those directly — and packed to float32 here for the GPU backends.
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
+from functools import cache
 
 import numpy as np
 
 from ..scene.model import MAX_POINT_LIGHTS, MaterialDecl, Scene, SceneObject
 from ..scene.transforms import normal_matrix
+from .providers import MATERIAL_UNIFORM_BINDING
 
-FRAME_SIZE = 3 * 64 + 2 * 16 + 2 * MAX_POINT_LIGHTS * 16  # 736 bytes
-OBJECT_SIZE = 64 + 48
-MATERIAL_SIZE = 64
+
+@dataclass(frozen=True)
+class UniformType:
+    """A type a uniform may have, with its WGSL and GLSL names and its std140 shape."""
+
+    wgsl: str
+    glsl: str
+    size: int  # bytes
+    align: int  # bytes
+    columns: int  # matrix columns, each 16 bytes apart; 1 for scalars and vectors
+    rows: int  # components per column
+    integer: bool = False
+
+
+TYPES = {
+    t.glsl: t
+    for t in (
+        UniformType("f32", "float", 4, 4, 1, 1),
+        UniformType("i32", "int", 4, 4, 1, 1, integer=True),
+        UniformType("vec2<f32>", "vec2", 8, 8, 1, 2),
+        UniformType("vec3<f32>", "vec3", 12, 16, 1, 3),
+        UniformType("vec4<f32>", "vec4", 16, 16, 1, 4),
+        UniformType("mat3x3<f32>", "mat3", 48, 16, 3, 3),
+        UniformType("mat4x4<f32>", "mat4", 64, 16, 4, 4),
+    )
+}
+
+
+@dataclass(frozen=True)
+class Field:
+    """One uniform: its name in every language, its type (a key of ``TYPES``), an array
+    length (None: not an array) and a comment for the generated WGSL."""
+
+    name: str
+    type: str
+    count: int | None = None
+    comment: str = ""
+
+
+@dataclass(frozen=True)
+class UniformBlock:
+    """A uniform buffer: WGSL ``struct`` + ``var<uniform>``, GLSL ``uniform A4<struct>``."""
+
+    struct: str  # WGSL struct name; the GLSL block is "A4" + struct
+    var: str  # WGSL variable name
+    group: int
+    binding: int
+    fields: tuple[Field, ...]
+    comment: str = ""
+
+    @property
+    def glsl_name(self) -> str:
+        return "A4" + self.struct
+
+
+FRAME = UniformBlock(
+    "Frame", "frame", 0, 0,
+    (
+        Field("mView", "mat4"),
+        Field("mProj", "mat4"),
+        Field("mViewProjection", "mat4"),
+        Field("worldCam", "vec3"),
+        Field("exposure", "float"),
+        Field("ambientLightIntensity", "vec3"),
+        Field("numLights", "int"),
+        Field("lightPosition", "vec3", MAX_POINT_LIGHTS, "16-byte stride, as std140"),
+        Field("lightIntensity", "vec3", MAX_POINT_LIGHTS),
+    ),
+    "Per frame: the camera, the exposure and the lights.",
+)  # fmt: skip
+OBJECT = UniformBlock(
+    "Object", "obj", 1, 0,
+    (
+        Field("mWorld", "mat4"),
+        Field("mWorldIT", "mat3", comment="inverse transpose of mWorld's upper 3x3"),
+    ),
+    "Per object: its world matrix and the normals' matrix.",
+)  # fmt: skip
+MATERIAL = UniformBlock(
+    "Material", "material", 2, MATERIAL_UNIFORM_BINDING,
+    (
+        Field("diffuseColor", "vec4"),
+        Field("specularColor", "vec4"),
+        Field("normalColor", "vec4"),
+        Field("shininess", "float"),
+        Field("roughness", "float"),
+        Field("dispMagnitude", "float"),
+    ),
+    "Per material: constant-colour providers read their colour here; textured ones ignore it.",
+)  # fmt: skip
+UNIFORM_BLOCKS = (FRAME, OBJECT, MATERIAL)
+
+
+# --- layout --------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Slot:
+    """Where a field lives in its buffer."""
+
+    field: Field
+    type: UniformType
+    offset: int  # bytes from the start of the buffer
+    stride: int  # bytes between array elements (0: not an array)
+
+
+def _round_up(n: int, to: int) -> int:
+    return -(-n // to) * to
+
+
+@cache
+def block_layout(block: UniformBlock) -> tuple[tuple[Slot, ...], int]:
+    """(each field's slot, the buffer size in bytes), by the std140 = WGSL uniform rules."""
+    slots, offset = [], 0
+    for f in block.fields:
+        t = TYPES[f.type]
+        if f.count is None:
+            offset = _round_up(offset, t.align)
+            slots.append(Slot(f, t, offset, 0))
+            offset += t.size
+            continue
+        stride = _round_up(t.size, 16)
+        if _round_up(t.size, t.align) % 16:
+            # WGSL needs a 16-byte element stride in uniform buffers; std140 would pad: the two
+            # would disagree, so such an array (e.g. of floats) is refused here.
+            raise ValueError(f"uniform {f.name}: an array of {f.type} differs in WGSL and std140")
+        offset = _round_up(offset, 16)
+        slots.append(Slot(f, t, offset, stride))
+        offset += stride * f.count
+    return tuple(slots), _round_up(offset, 16)
+
+
+def pack_block(block: UniformBlock, values: Mapping[str, object]) -> bytes:
+    """The buffer of ``block`` holding ``values`` (float64 in, float32 out): one value per
+    field — a matrix as a (rows, columns) array, as numpy writes it; an array of vectors as
+    (n, components) with n up to the length, the rest zero."""
+    slots, size = block_layout(block)
+    names = {f.name for f in block.fields}
+    if names != set(values):  # a uniform added to the description but not filled, or a typo
+        wrong = sorted(names ^ set(values))
+        raise KeyError(f"{block.struct}: missing or unknown uniform(s) {', '.join(wrong)}")
+    buf = np.zeros(size // 4, dtype=np.float32)
+    ints = buf.view(np.int32)
+    for s in slots:
+        value = np.asarray(values[s.field.name], dtype=np.float64)
+        start = s.offset // 4
+        if s.stride:  # arrays: one element every stride bytes
+            elements = value.reshape(-1, s.type.rows)
+            assert s.field.count is not None and len(elements) <= s.field.count, s.field.name
+            for k, element in enumerate(elements):
+                buf[start + k * s.stride // 4 : start + k * s.stride // 4 + s.type.rows] = element
+        elif s.type.columns > 1:  # matrices: column-major, each column 16 bytes
+            for c in range(s.type.columns):
+                buf[start + 4 * c : start + 4 * c + s.type.rows] = value[:, c]
+        elif s.type.integer:
+            ints[start] = int(value)
+        else:
+            buf[start : start + s.type.rows] = value.reshape(-1)
+    return buf.tobytes()
+
+
+# --- the texts -----------------------------------------------------------------------------------
+
+
+def _array_type(f: Field, t: UniformType) -> str:
+    return t.wgsl if f.count is None else f"array<{t.wgsl}, {f.count}>"
+
+
+@cache
+def wgsl_uniforms() -> str:
+    """The WGSL structs and ``var<uniform>`` declarations of every block."""
+    lines = ["// Generated from UNIFORM_BLOCKS in a4wgpu/shaders/interface.py: edit them there."]
+    for block in UNIFORM_BLOCKS:
+        lines += ["", f"// {block.comment}"] if block.comment else [""]
+        lines.append(f"struct {block.struct} {{")
+        for f in block.fields:
+            code = f"    {f.name}: {_array_type(f, TYPES[f.type])},"
+            lines.append(
+                f"{code.ljust(max(43, len(code) + 2))}// {f.comment}" if f.comment else code
+            )
+        lines.append("};")
+        lines.append(
+            f"@group({block.group}) @binding({block.binding}) "
+            f"var<uniform> {block.var}: {block.struct};"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def glsl_block(block: UniformBlock) -> str:
+    """The Vulkan GLSL 450 std140 block of ``block`` (the translator writes the same)."""
+    lines = [
+        f"layout(set={block.group}, binding={block.binding}, std140) uniform {block.glsl_name} {{"
+    ]
+    for f in block.fields:
+        lines.append(f"    {f.type} {f.name}{'' if f.count is None else f'[{f.count}]'};")
+    return "\n".join(lines) + "\n};\n"
+
+
+# --- the values ----------------------------------------------------------------------------------
 
 
 @dataclass(frozen=True, eq=False)
@@ -58,29 +271,24 @@ def object_normal_matrix(obj: SceneObject) -> np.ndarray:
 
 
 def pack_frame(values: FrameValues) -> bytes:
-    buf = np.zeros(FRAME_SIZE // 4, dtype=np.float32)
-    # WGSL/std140 matrices are column-major: the transpose of numpy's row-major layout.
-    buf[0:16] = values.view.T.ravel()
-    buf[16:32] = values.proj.T.ravel()
-    buf[32:48] = values.view_projection.T.ravel()
-    buf[48:51] = values.camera_position
-    buf[51] = values.exposure
-    buf[52:55] = values.ambient
-    buf[55:56] = np.array([len(values.light_positions)], dtype=np.int32).view(np.float32)
-    lights = np.zeros((2, MAX_POINT_LIGHTS, 4), dtype=np.float32)
-    lights[0, : len(values.light_positions), :3] = values.light_positions
-    lights[1, : len(values.light_intensities), :3] = values.light_intensities
-    buf[56:] = lights.ravel()
-    return buf.tobytes()
+    return pack_block(
+        FRAME,
+        {
+            "mView": values.view,
+            "mProj": values.proj,
+            "mViewProjection": values.view_projection,
+            "worldCam": values.camera_position,
+            "exposure": values.exposure,
+            "ambientLightIntensity": values.ambient,
+            "numLights": len(values.light_positions),
+            "lightPosition": values.light_positions,
+            "lightIntensity": values.light_intensities,
+        },
+    )
 
 
 def pack_object(obj: SceneObject) -> bytes:
-    buf = np.zeros(OBJECT_SIZE // 4, dtype=np.float32)
-    buf[0:16] = obj.world.T.ravel()
-    it = np.zeros((3, 4))
-    it[:, :3] = object_normal_matrix(obj).T  # three columns, each padded to 16 bytes
-    buf[16:28] = it.ravel()
-    return buf.tobytes()
+    return pack_block(OBJECT, {"mWorld": obj.world, "mWorldIT": object_normal_matrix(obj)})
 
 
 def material_colors(material: MaterialDecl) -> dict[str, np.ndarray]:
@@ -93,8 +301,13 @@ def material_colors(material: MaterialDecl) -> dict[str, np.ndarray]:
 
 
 def pack_material(material: MaterialDecl) -> bytes:
-    buf = np.zeros(MATERIAL_SIZE // 4, dtype=np.float32)
     colors = material_colors(material)
-    buf[0:4], buf[4:8], buf[8:12] = colors["diffuse"], colors["specular"], colors["normal"]
-    buf[12:15] = (material.shininess, material.roughness, material.disp_magnitude)
-    return buf.tobytes()
+    return pack_block(
+        MATERIAL,
+        {
+            **{f"{slot}Color": rgba for slot, rgba in colors.items()},
+            "shininess": material.shininess,
+            "roughness": material.roughness,
+            "dispMagnitude": material.disp_magnitude,
+        },
+    )

@@ -2,7 +2,8 @@
 
 ``#include <name>`` pastes ``chunks/name.wgsl`` once (later includes of the same chunk are
 skipped); ``#if FLAG`` / ``#if !FLAG`` / ``#else`` / ``#endif`` keep or drop lines by the
-variant's flags.  A caller may supply text for an include name (``<providers>`` is generated).
+variant's flags.  A caller may supply text for an include name (``<providers>`` is generated);
+``<uniforms>`` is always generated, from the interface description (``interface.py``).
 Every output line remembers where it came from (file and line), so a compiler error in the
 assembled module can be reported at the line a person wrote.
 """
@@ -14,6 +15,7 @@ from collections.abc import Mapping
 from pathlib import Path
 
 from ..errors import ShaderError
+from .interface import wgsl_uniforms
 from .sources import read_source
 
 _DIRECTIVE = re.compile(r"^\s*#(include|if|else|endif)\b\s*(.*?)\s*$")
@@ -40,7 +42,9 @@ def preprocess_mapped(
 ) -> tuple[str, list[Origin]]:
     """Like ``preprocess``, also returning the origin of each output line."""
     seen: set[str] = set()
-    lines = _expand(path, read_source(path), chunk_dir, flags, dict(generated or {}), seen)
+    # ``<uniforms>`` is the interface's generated WGSL (a4wgpu/shaders/interface.py).
+    generated = {"uniforms": wgsl_uniforms(), **(generated or {})}
+    lines = _expand(path, read_source(path), chunk_dir, flags, generated, seen)
     return "\n".join(text for text, _ in lines) + "\n", [origin for _, origin in lines]
 
 

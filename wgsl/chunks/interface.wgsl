@@ -1,36 +1,7 @@
-// The shader interface of SPEC §3, shared by every shader and by the GLSL backend (whose
-// translated uniform blocks have this exact std140 layout, so both use the same buffers).
-
-struct Frame {
-    mView: mat4x4<f32>,
-    mProj: mat4x4<f32>,
-    mViewProjection: mat4x4<f32>,
-    worldCam: vec3<f32>,
-    exposure: f32,
-    ambientLightIntensity: vec3<f32>,
-    numLights: i32,
-    lightPosition: array<vec3<f32>, 16>,   // 16-byte stride, as std140
-    lightIntensity: array<vec3<f32>, 16>,
-};
-@group(0) @binding(0) var<uniform> frame: Frame;
-
-struct Object {
-    mWorld: mat4x4<f32>,
-    mWorldIT: mat3x3<f32>,                 // inverse transpose of mWorld's upper 3x3
-};
-@group(1) @binding(0) var<uniform> obj: Object;
-
-// Constant-colour providers read their colour here; textured ones ignore it.
-struct Material {
-    diffuseColor: vec4<f32>,
-    specularColor: vec4<f32>,
-    normalColor: vec4<f32>,
-    shininess: f32,
-    roughness: f32,
-    dispMagnitude: f32,
-};
-@group(2) @binding(0) var<uniform> material: Material;
-
+// The shader interface (docs/design.md §3), shared by every shader: the uniform blocks, generated
+// from a4wgpu/shaders/interface.py, and the vertex attributes.
+#include <uniforms>
+// Vertex attributes, located in the order of Variant.attributes (a4wgpu/shaders/variants.py).
 struct VertexInput {
     @location(0) vPosition: vec4<f32>,     // fed by float32x3: w reads as 1
     @location(1) vNormal: vec3<f32>,

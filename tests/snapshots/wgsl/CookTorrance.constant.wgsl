@@ -1,7 +1,9 @@
 // Cook-Torrance: Lambert diffuse plus a Schlick / Beckmann / Cook-Torrance-G specular lobe.
-// The shader interface of SPEC §3, shared by every shader and by the GLSL backend (whose
-// translated uniform blocks have this exact std140 layout, so both use the same buffers).
+// The shader interface (docs/design.md §3), shared by every shader: the uniform blocks, generated
+// from a4wgpu/shaders/interface.py, and the vertex attributes.
+// Generated from UNIFORM_BLOCKS in a4wgpu/shaders/interface.py: edit them there.
 
+// Per frame: the camera, the exposure and the lights.
 struct Frame {
     mView: mat4x4<f32>,
     mProj: mat4x4<f32>,
@@ -15,13 +17,14 @@ struct Frame {
 };
 @group(0) @binding(0) var<uniform> frame: Frame;
 
+// Per object: its world matrix and the normals' matrix.
 struct Object {
     mWorld: mat4x4<f32>,
     mWorldIT: mat3x3<f32>,                 // inverse transpose of mWorld's upper 3x3
 };
 @group(1) @binding(0) var<uniform> obj: Object;
 
-// Constant-colour providers read their colour here; textured ones ignore it.
+// Per material: constant-colour providers read their colour here; textured ones ignore it.
 struct Material {
     diffuseColor: vec4<f32>,
     specularColor: vec4<f32>,
@@ -32,6 +35,7 @@ struct Material {
 };
 @group(2) @binding(0) var<uniform> material: Material;
 
+// Vertex attributes, located in the order of Variant.attributes (a4wgpu/shaders/variants.py).
 struct VertexInput {
     @location(0) vPosition: vec4<f32>,     // fed by float32x3: w reads as 1
     @location(1) vNormal: vec3<f32>,

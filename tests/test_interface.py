@@ -1,0 +1,159 @@
+"""The uniform interface is described once (a4wgpu/shaders/interface.py) and rendered three
+times — WGSL structs, std140 GLSL blocks, packed bytes.  Here all three meet on the GPU: a
+compute shader in each language reads every component of every uniform from a buffer packed by
+Python and must return exactly the values that were packed."""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+
+from a4wgpu.shaders.interface import (
+    TYPES,
+    UNIFORM_BLOCKS,
+    block_layout,
+    glsl_block,
+    pack_block,
+    wgsl_uniforms,
+)
+from a4wgpu.shaders.variants import Variant
+
+OUT_BINDING = 15
+
+
+def distinct_values(block):
+    """A value per field whose every component differs (exact in float32), and the list of
+    (component expression, expected value) in the order the probes write them."""
+    values, reads = {}, []
+    for i, f in enumerate(block.fields):
+        t = TYPES[f.type]
+        base = 1000.0 * (i + 1)
+        if t.integer:
+            values[f.name] = 7 + i
+            reads.append((f"float({f.name})", f"f32({block.var}.{f.name})", 7.0 + i))
+        elif f.count is not None:
+            n = f.count - 3  # a short array: the rest must read as zeros
+            arr = base + np.arange(n * t.rows).reshape(n, t.rows)
+            values[f.name] = arr
+            for k in range(f.count):
+                for c in range(t.rows):
+                    expect = arr[k, c] if k < n else 0.0
+                    reads.append((f"{f.name}[{k}][{c}]", f"{block.var}.{f.name}[{k}][{c}]", expect))
+        elif t.columns > 1:
+            mat = base + 10 * np.arange(t.rows)[:, None] + np.arange(t.columns)[None, :]
+            values[f.name] = mat
+            for c in range(t.columns):
+                for r in range(t.rows):  # [c][r]: column c, row r in both languages
+                    reads.append(
+                        (f"{f.name}[{c}][{r}]", f"{block.var}.{f.name}[{c}][{r}]", mat[r, c])
+                    )
+        elif t.rows == 1:
+            values[f.name] = base + 0.5
+            reads.append((f.name, f"{block.var}.{f.name}", base + 0.5))
+        else:
+            vec = base + np.arange(t.rows)
+            values[f.name] = vec
+            reads += [
+                (f"{f.name}[{c}]", f"{block.var}.{f.name}[{c}]", vec[c]) for c in range(t.rows)
+            ]
+    return values, reads
+
+
+def wgsl_probe(block, reads) -> str:
+    body = "\n".join(f"    out_values[{k}] = {w};" for k, (_, w, _) in enumerate(reads))
+    return (
+        f"{wgsl_uniforms()}\n@group({block.group}) @binding({OUT_BINDING}) "
+        "var<storage, read_write> out_values: array<f32>;\n"
+        f"@compute @workgroup_size(1)\nfn main() {{\n{body}\n}}\n"
+    )
+
+
+def glsl_probe(block, reads) -> str:
+    body = "\n".join(f"    out_values[{k}] = {g};" for k, (g, _, _) in enumerate(reads))
+    return (
+        f"#version 450\nlayout(local_size_x = 1) in;\n{glsl_block(block)}"
+        f"layout(set={block.group}, binding={OUT_BINDING}, std430) buffer A4Out "
+        "{ float out_values[]; };\n"
+        f"void main() {{\n{body}\n}}\n"
+    )
+
+
+def run_probe(device, code: str, label: str, block, data: bytes, n: int) -> np.ndarray:
+    import wgpu
+
+    module = device.create_shader_module(label=label, code=code)
+    pipeline = device.create_compute_pipeline(
+        layout="auto", compute={"module": module, "entry_point": "main"}
+    )
+    ubuf = device.create_buffer_with_data(data=data, usage=wgpu.BufferUsage.UNIFORM)
+    out = device.create_buffer(
+        size=4 * n, usage=wgpu.BufferUsage.STORAGE | wgpu.BufferUsage.COPY_SRC
+    )
+    group = device.create_bind_group(
+        layout=pipeline.get_bind_group_layout(block.group),
+        entries=[
+            {"binding": block.binding, "resource": {"buffer": ubuf}},
+            {"binding": OUT_BINDING, "resource": {"buffer": out}},
+        ],
+    )
+    encoder = device.create_command_encoder()
+    cpass = encoder.begin_compute_pass()
+    cpass.set_pipeline(pipeline)
+    cpass.set_bind_group(block.group, group)
+    cpass.dispatch_workgroups(1)
+    cpass.end()
+    device.queue.submit([encoder.finish()])
+    return np.frombuffer(device.queue.read_buffer(out), dtype=np.float32)
+
+
+@pytest.mark.parametrize("block", UNIFORM_BLOCKS, ids=lambda b: b.struct)
+def test_wgsl_glsl_and_packing_agree_on_the_gpu(gpu, block):
+    values, reads = distinct_values(block)
+    data = pack_block(block, values)
+    assert len(data) == block_layout(block)[1]
+    expected = np.array([e for _, _, e in reads], dtype=np.float32)
+    from_wgsl = run_probe(gpu.device, wgsl_probe(block, reads), "wgsl", block, data, len(reads))
+    from_glsl = run_probe(
+        gpu.device, glsl_probe(block, reads), "probe.comp", block, data, len(reads)
+    )
+    np.testing.assert_array_equal(from_wgsl, expected)
+    np.testing.assert_array_equal(from_glsl, expected)
+
+
+def test_the_translator_declares_the_described_blocks():
+    from a4wgpu.backends.glsl import GLSL
+
+    variant = Variant("Phong", "glsl", (("diffuse", "constant"), ("specular", "constant")))
+    text = GLSL.source_text(variant)
+    for block in UNIFORM_BLOCKS:
+        head = glsl_block(block).splitlines()[0]  # layout(set=…, binding=…, std140) uniform …
+        assert head in text, block.struct
+        emitted = text[text.index(head) : text.index("};\n", text.index(head)) + 3]
+        # members the shader does not use are emitted renamed (a4_...), at the same place
+        assert re.sub(r" a4_(\w+);", r" \1;", emitted) == glsl_block(block)
+
+
+def test_the_wgsl_modules_paste_the_generated_structs():
+    from a4wgpu.shaders.wgsl import assemble_wgsl
+
+    text = assemble_wgsl(
+        Variant("Phong", "wgsl", (("diffuse", "constant"), ("specular", "constant")))
+    )
+    assert wgsl_uniforms() in text
+
+
+def test_packing_refuses_a_uniform_left_unfilled_or_misspelt():
+    block = UNIFORM_BLOCKS[1]
+    with pytest.raises(KeyError, match="mWorldIT"):
+        pack_block(block, {"mWorld": np.eye(4)})
+    with pytest.raises(KeyError, match="mWorldITT"):
+        pack_block(block, {"mWorld": np.eye(4), "mWorldIT": np.eye(3), "mWorldITT": np.eye(3)})
+
+
+def test_layout_offsets_follow_std140():
+    slots, size = block_layout(UNIFORM_BLOCKS[0])
+    offsets = {s.field.name: s.offset for s in slots}
+    assert (offsets["worldCam"], offsets["exposure"], offsets["numLights"]) == (192, 204, 220)
+    assert (offsets["lightPosition"], offsets["lightIntensity"], size) == (224, 480, 736)
