@@ -1,7 +1,7 @@
 """The cost of the numerical guards (issue 6): steady frame time of each scene with the real
-``wgsl/chunks/lighting.wgsl`` + ``math.wgsl`` against unguarded versions (a hand-unguarded copy
-``benchmarks/unguarded/lighting.wgsl``: same equations, no floors, clamps or selects; math.wgsl
-with safe_normalize's select removed), same run, same device.
+``wgsl/chunks/lighting.wgsl`` + ``math.wgsl`` against the same chunks assembled with the
+``UNGUARDED`` flag (same equations, no floors, clamps or selects; safe_normalize is plain
+normalize), same run, same device.
 
     .venv/bin/python benchmarks/guards.py [--size 800x600] [--frames 60] [SCENE ...]
 
@@ -19,6 +19,7 @@ texture or readback costs.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import statistics
 import sys
 import tempfile
@@ -34,11 +35,10 @@ from a4wgpu.backends.gpu import GpuRenderer  # noqa: E402
 from a4wgpu.backends.wgsl import WgslBackend  # noqa: E402
 from a4wgpu.commands import bundled_scenes, parse_size  # noqa: E402
 from a4wgpu.scene.parser import load_scene  # noqa: E402
-from a4wgpu.shaders import wgsl as wgsl_assembly  # noqa: E402
 from a4wgpu.shaders.preprocess import preprocess  # noqa: E402
 from a4wgpu.shaders.sources import source_dir  # noqa: E402
 
-UNGUARDED = ROOT / "benchmarks" / "unguarded"
+UNGUARDED = frozenset({"UNGUARDED"})  # the chunks' flag that compiles their guards out
 EMPTY_SCENE = """<scene><object><name>Camera</name><data type="SceneCamera">
 <translation>0 0 10</translation></data></object></scene>"""
 
@@ -62,35 +62,23 @@ def sixteen_lights(shader: str) -> str:
 
 
 class UnguardedWgsl(WgslBackend):
-    """The WGSL backend with the lighting and math chunks replaced by the unguarded copies."""
-
-    def __init__(self) -> None:
-        # math.wgsl as is, but safe_normalize's guard (select on |v|² > MIN_LEN2) removed.
-        math = (source_dir("wgsl") / "chunks" / "math.wgsl").read_text()
-        guarded = "return select(vec3<f32>(0.0), v * inverseSqrt(len2), len2 > MIN_LEN2);"
-        assert guarded in math, "math.wgsl changed: update benchmarks/guards.py"
-        math = math.replace(guarded, "return normalize(v);")
-        lighting = (UNGUARDED / "lighting.wgsl").read_text().replace("#include <math>", math)
-        self.chunks = {"lighting": lighting, "math": math}
+    """The WGSL backend with the chunks' guards compiled out (the ``UNGUARDED`` flag)."""
 
     def create_modules(self, device, variant):
-        path = wgsl_assembly.wgsl_shader_path(variant.shader, variant.shader_file)
-        generated = {"providers": wgsl_assembly.wgsl_providers(variant), **self.chunks}
-        code = preprocess(path, source_dir("wgsl") / "chunks", variant.flags, generated)
-        module = device.create_shader_module(label=f"{variant.shader} (unguarded)", code=code)
-        return module, "vs_main", module, "fs_main"
+        return super().create_modules(device, without_guards(variant))
+
+    def source_text(self, variant):
+        return super().source_text(without_guards(variant))
+
+
+def without_guards(variant):
+    return dataclasses.replace(variant, flags=variant.flags | UNGUARDED)
 
 
 def prepare(scene, size, unguarded: bool):
     """A prepared frame on a fresh renderer, its pipelines built from the chosen chunks."""
-    original = gpu_module.shader_backend
-    replacement = UnguardedWgsl()
-    if unguarded:
-        gpu_module.shader_backend = lambda name: replacement if name == "wgsl" else original(name)
-    try:
-        frame = GpuRenderer().prepare(scene, *size, backend="wgsl")
-    finally:
-        gpu_module.shader_backend = original
+    backends = {"wgsl": UnguardedWgsl()} if unguarded else {}
+    frame = GpuRenderer(shader_backends=backends).prepare(scene, *size, backend="wgsl")
     frame.render()  # warm-up
     return frame
 
@@ -143,9 +131,8 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
 """
 
 
-def kernel_time(lighting: dict[str, str] | None, invocations: int, iterations: int):
-    """Per-dispatch times of the shading kernel with the real chunks (``lighting`` None) or the
-    given replacements."""
+def kernel_time(flags: frozenset[str], invocations: int, iterations: int):
+    """Per-dispatch times of the shading kernel, the chunks assembled with ``flags``."""
     import numpy as np
     import wgpu
 
@@ -156,7 +143,7 @@ def kernel_time(lighting: dict[str, str] | None, invocations: int, iterations: i
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "kernel.wgsl"
         path.write_text(KERNEL.replace("ITERATIONS", str(iterations)))
-        code = preprocess(path, source_dir("wgsl") / "chunks", frozenset(), lighting or {})
+        code = preprocess(path, source_dir("wgsl") / "chunks", flags)
     pipeline = device.create_compute_pipeline(
         layout="auto", compute={"module": device.create_shader_module(code=code),
                                 "entry_point": "main"},
@@ -223,8 +210,7 @@ def main() -> None:
 
     if args.kernel_iterations:
         n, it = 4096, args.kernel_iterations
-        unguarded = UnguardedWgsl().chunks
-        g_run, u_run = kernel_time(None, n, it), kernel_time(unguarded, n, it)
+        g_run, u_run = kernel_time(frozenset(), n, it), kernel_time(UNGUARDED, n, it)
         g, u = [], []
         for k in range(args.frames):
             for run, times in ((g_run, g), (u_run, u)) if k % 2 == 0 else ((u_run, u), (g_run, g)):

@@ -71,3 +71,47 @@ def test_a_renderer_of_its_own_takes_other_chunks_and_leaves_the_shared_one_alon
         scene, (48, 36), lighting.replace("return sum +", "return 0.0 * sum +")
     )
     assert not np.array_equal(dark, reference)  # the replacement chunk is what was drawn
+
+
+GUARD = re.compile(r"\bMIN_\w+|\bclamp\(|\bselect\(")
+TARGET = re.compile(r"\s*(let \w+|return)")
+
+
+def _chunk_lines(name: str, flags: frozenset[str]) -> list[str]:
+    from a4wgpu.shaders.preprocess import preprocess
+
+    chunks = source_dir("wgsl") / "chunks"
+    text = preprocess(chunks / f"{name}.wgsl", chunks, flags)
+    return [line for line in text.splitlines() if not line.lstrip().startswith("//")]
+
+
+def test_unguarded_chunks_differ_from_the_real_ones_only_in_the_guards():
+    import difflib
+
+    for name in ("lighting", "math"):
+        guarded = _chunk_lines(name, frozenset())
+        bare = _chunk_lines(name, frozenset({"UNGUARDED"}))
+        ops = difflib.SequenceMatcher(a=guarded, b=bare, autojunk=False).get_opcodes()
+        changed = [op for op in ops if op[0] != "equal"]
+        assert changed, name
+        for tag, a0, a1, b0, b1 in changed:
+            assert tag == "replace" and a1 - a0 == b1 - b0, (name, guarded[a0:a1], bare[b0:b1])
+            for g, u in zip(guarded[a0:a1], bare[b0:b1]):
+                assert GUARD.search(g) and not GUARD.search(u), (g, u)
+                assert TARGET.match(g)[0] == TARGET.match(u)[0], (g, u)  # the same value
+        # nothing guarded is left: the floors are declared but no longer used
+        code = [line for line in bare if not line.startswith("const ")]
+        assert not any(GUARD.search(line) for line in code), name
+
+
+def test_unguarded_variants_compile(gpu):
+    from a4wgpu.scene.model import SHADERS
+    from a4wgpu.shaders.providers import called_providers
+    from a4wgpu.shaders.wgsl import scan_wgsl
+
+    flags = frozenset({"UNGUARDED"})
+    for shader in SHADERS:
+        slots = called_providers(scan_wgsl(shader, None, flags))
+        kinds = tuple((s, "cube" if s == "environment" else "constant") for s in slots)
+        code = assemble_wgsl(Variant(shader, "wgsl", kinds, flags))
+        gpu.device.create_shader_module(label=f"{shader} unguarded", code=code)  # naga validates

@@ -85,11 +85,13 @@ def _expand(
                 continue
             seen.add(name)
             # Each pasted piece ends with a blank line, so the assembled text reads in sections.
+            # Generated text is preprocessed like a chunk (its #if and #include resolved too).
             if name in generated:
                 if generated[name].strip():
-                    text = generated[name].rstrip("\n") + "\n\n"
-                    where = f"<generated {name}>"
-                    out += [(t, (where, i)) for i, t in enumerate(text.splitlines(), 1)]
+                    where = Path(f"<generated {name}>")
+                    text = generated[name].rstrip("\n")
+                    out += _expand(where, text, chunk_dir, flags, generated, seen)
+                    out.append(("", (str(where), text.count("\n") + 2)))
                 continue
             chunk = chunk_dir / f"{name}.wgsl"
             if not chunk.is_file():

@@ -1,5 +1,7 @@
-// Lighting terms of SPEC §4, one function per term, with the guards of the numerical policy.
-// The same constants and guards are in glsl_ref/ and a4wgpu/backends/numpy (keep them equal).
+// Lighting terms of docs/design.md §4, one function per term, with the guards of the numerical
+// policy.  The same constants and guards are in glsl_ref/ and a4wgpu/backends/numpy (keep them
+// equal).  The UNGUARDED flag compiles the guards out, leaving the bare equations: only
+// benchmarks/guards.py sets it, to measure what the guards cost.
 #include <math>
 
 const PI: f32 = 3.141592653589793;
@@ -18,13 +20,21 @@ struct LightSample {
 
 fn light_sample(i: i32, worldPos: vec3<f32>) -> LightSample {
     let d = frame.lightPosition[i] - worldPos;
+#if UNGUARDED
+    let r2 = dot(d, d);
+#else
     let r2 = max(dot(d, d), MIN_R2);
+#endif
     return LightSample(d * inverseSqrt(r2), frame.lightIntensity[i] / r2);
 }
 
 // max(cos, 0)^exponent without pow(0, 0) = NaN; cos above 1 (rounding) counts as 1.
 fn specular_power(cos_angle: f32, exponent: f32) -> f32 {
+#if UNGUARDED
+    return pow(max(cos_angle, 0.0), exponent);
+#else
     return pow(clamp(cos_angle, MIN_POW_BASE, 1.0), exponent);
+#endif
 }
 
 // Blinn-Phong: Σ (I/r²)(kd·max(N·L,0) + ks·max(N·H,0)^s) + Ia·kd, before exposure.
@@ -43,7 +53,11 @@ fn blinn_phong(N: vec3<f32>, V: vec3<f32>, worldPos: vec3<f32>, kd: vec3<f32>, k
 
 // Schlick: F0 + (1 − F0)(1 − V·H)^5, the base clamped to [0, 1].
 fn fresnel_schlick(v_dot_h: f32) -> f32 {
+#if UNGUARDED
+    let x = 1.0 - v_dot_h;
+#else
     let x = clamp(1.0 - v_dot_h, 0.0, 1.0);
+#endif
     let x2 = x * x;
     return F0 + (1.0 - F0) * x2 * x2 * x;
 }
@@ -52,24 +66,41 @@ fn fresnel_schlick(v_dot_h: f32) -> f32 {
 // sin2_h = |N×H|², from the vectors: tan²θh = |N×H|²/(N·H)² keeps its relative precision as
 // θh → 0, where (1 − c²)/c² cancels to rounding noise (issue 6; docs/stability.md).
 fn beckmann_d(n_dot_h: f32, sin2_h: f32, m: f32) -> f32 {
+#if UNGUARDED
+    let c = n_dot_h;
+#else
     let c = clamp(n_dot_h, MIN_N_DOT_H, 1.0);
+#endif
     let c2 = c * c;
     let m2 = m * m;
     let tan2 = sin2_h / c2;
+#if UNGUARDED
+    return exp(-tan2 / m2) / (m2 * c2 * c2);
+#else
     return select(0.0, exp(-tan2 / m2) / (m2 * c2 * c2), n_dot_h > 0.0);
+#endif
 }
 
 // Cook-Torrance geometric attenuation: min(1, 2(N·H)(N·V)/(V·H), 2(N·H)(N·L)/(V·H)).
 fn geometric_attenuation(n_dot_h: f32, n_dot_v: f32, n_dot_l: f32, v_dot_h: f32) -> f32 {
+#if UNGUARDED
+    let vh = v_dot_h;
+#else
     let vh = max(v_dot_h, MIN_V_DOT_H);
+#endif
     return min(1.0, min(2.0 * n_dot_h * n_dot_v / vh, 2.0 * n_dot_h * n_dot_l / vh));
 }
 
 // Σ (I/r²)·max(N·L,0)·(kd + ks·F·D·G / (π (N·V)(N·L))) + Ia·kd, before exposure.
 fn cook_torrance(N: vec3<f32>, V: vec3<f32>, worldPos: vec3<f32>, kd: vec3<f32>,
                  ks: vec3<f32>, roughness: f32) -> vec3<f32> {
+#if UNGUARDED
+    let m = roughness;
+    let n_dot_v = dot(N, V);
+#else
     let m = max(roughness, MIN_ROUGHNESS);
     let n_dot_v = max(dot(N, V), MIN_N_DOT_V);
+#endif
     var sum = vec3<f32>(0.0);
     for (var i = 0; i < frame.numLights; i++) {
         let light = light_sample(i, worldPos);
@@ -78,8 +109,13 @@ fn cook_torrance(N: vec3<f32>, V: vec3<f32>, worldPos: vec3<f32>, kd: vec3<f32>,
             continue;
         }
         let H = safe_normalize(light.L + V);
+#if UNGUARDED
+        let n_dot_h = dot(N, H);
+        let v_dot_h = dot(V, H);
+#else
         let n_dot_h = clamp(dot(N, H), 0.0, 1.0);
         let v_dot_h = clamp(dot(V, H), 0.0, 1.0);
+#endif
         let F = fresnel_schlick(v_dot_h);
         let NxH = cross(N, H);
         let D = beckmann_d(n_dot_h, dot(NxH, NxH), m);

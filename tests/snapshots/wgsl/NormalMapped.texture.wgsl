@@ -86,13 +86,15 @@ fn surface_varyings(objectPos: vec3<f32>, objectNormal: vec3<f32>, uv: vec2<f32>
     return out;
 }
 
-// Lighting terms of SPEC §4, one function per term, with the guards of the numerical policy.
-// The same constants and guards are in glsl_ref/ and a4wgpu/backends/numpy (keep them equal).
+// Lighting terms of docs/design.md §4, one function per term, with the guards of the numerical
+// policy.  The same constants and guards are in glsl_ref/ and a4wgpu/backends/numpy (keep them
+// equal).  The UNGUARDED flag compiles the guards out, leaving the bare equations: only
+// benchmarks/guards.py sets it, to measure what the guards cost.
 // Vector helpers shared by all shaders.
 
 const MIN_LEN2: f32 = 1e-12;        // shorter vectors have no direction (e.g. H when L = -V)
 
-// normalize(v), or the zero vector when v has no usable direction.
+// normalize(v), or the zero vector when v has no usable direction (UNGUARDED: normalize(v)).
 fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
     let len2 = dot(v, v);
     return select(vec3<f32>(0.0), v * inverseSqrt(len2), len2 > MIN_LEN2);
