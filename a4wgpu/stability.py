@@ -200,14 +200,13 @@ def geometry_table(p: Probes | None = None, samples: int = SAMPLES) -> list[dict
 
 
 def legacy_lighting_chunk() -> str:
-    """lighting.wgsl with D's tan² back in the pre-issue-6 form (1 − c²)/c² (math pasted in)."""
+    """lighting.wgsl with D's tan² back in the pre-issue-6 form (1 − c²)/c²."""
     chunks = source_dir("wgsl") / "chunks"
     text = (chunks / "lighting.wgsl").read_text(encoding="utf-8")
     current = "    let tan2 = sin2_h / c2;"
     if current not in text:
         raise RuntimeError("lighting.wgsl changed: update a4wgpu.stability.legacy_lighting_chunk")
-    text = text.replace(current, "    let tan2 = (1.0 - c2) / c2;")
-    return text.replace("#include <math>", (chunks / "math.wgsl").read_text(encoding="utf-8"))
+    return text.replace(current, "    let tan2 = (1.0 - c2) / c2;")
 
 
 def render_with_lighting(scene: Any, size: tuple[int, int], lighting: str) -> np.ndarray:

@@ -61,7 +61,6 @@ def test_a_renderer_of_its_own_takes_other_chunks_and_leaves_the_shared_one_alon
     scene = load_scene(ROOT / "scenes" / "TestSceneCookTorrance.xml")
     chunks = source_dir("wgsl") / "chunks"
     lighting = (chunks / "lighting.wgsl").read_text()
-    lighting = lighting.replace("#include <math>", (chunks / "math.wgsl").read_text())
     same = render_with_lighting(scene, (48, 36), lighting)
     assert gpu_module.shader_backend is shader_backend  # no module global was swapped
     assert gpu.shader_backend("wgsl") is shader_backend("wgsl")

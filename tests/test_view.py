@@ -409,7 +409,7 @@ def test_shader_edit_reloads_and_a_broken_one_keeps_the_last_frame(open_viewer, 
     assert_close(first, render(load_scene(PHONG), SIZE))  # the copy draws as the original
 
     original = shader.read_text()
-    edit(shader, original.replace("frame.exposure * color", "0.5 * frame.exposure * color"))
+    edit(shader, original.replace("return phong_fragment(", "return 0.5 * phong_fragment("))
     darker = viewer.step(0.0, capture=True)
     assert "MyPhong.wgsl changed" in viewer.out.getvalue()
     assert darker[..., :3].astype(int).sum() < 0.8 * first[..., :3].astype(int).sum()

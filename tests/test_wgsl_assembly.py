@@ -49,7 +49,7 @@ def test_assembled_wgsl_snapshot(shader, inputs, flags):
 
 
 def test_wgsl_error_reported_at_the_users_line(gpu, tmp_path, scenes_dir):
-    source = (scenes_dir.parent / "wgsl" / "Phong.wgsl").read_text()
+    source = (scenes_dir.parent / "wgsl" / "CookTorrance.wgsl").read_text()
     lines = source.splitlines()
     row = next(i for i, line in enumerate(lines) if "let kd = getDiffuseColor" in line)
     lines[row] = lines[row].replace(".rgb;", ".rgbx;")

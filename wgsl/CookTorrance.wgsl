@@ -1,7 +1,7 @@
 // Cook-Torrance: Lambert diffuse plus a Schlick / Beckmann / Cook-Torrance-G specular lobe.
 #include <interface>
 #include <providers>
-#include <surface>
+#include <fragment>
 #include <lighting>
 
 @vertex
@@ -11,10 +11,9 @@ fn vs_main(in: VertexInput) -> Varyings {
 
 @fragment
 fn fs_main(v: Varyings) -> @location(0) vec4<f32> {
-    let N = safe_normalize(v.worldNormal);
-    let V = safe_normalize(frame.worldCam - v.worldPos);
+    let N = surface_normal(v);
+    let V = view_direction(v);
     let kd = getDiffuseColor(v.uv).rgb;
     let ks = getSpecularColor(v.uv).rgb;
-    let color = cook_torrance(N, V, v.worldPos, kd, ks, material.roughness);
-    return vec4<f32>(frame.exposure * color, 1.0);
+    return exposed(cook_torrance(N, V, v.worldPos, kd, ks, material.roughness));
 }

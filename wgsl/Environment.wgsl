@@ -1,8 +1,7 @@
 // The sky box: look the environment up along the viewing ray.
 #include <interface>
 #include <providers>
-#include <surface>
-#include <math>
+#include <fragment>
 
 @vertex
 fn vs_main(in: VertexInput) -> Varyings {
@@ -12,5 +11,5 @@ fn vs_main(in: VertexInput) -> Varyings {
 @fragment
 fn fs_main(v: Varyings) -> @location(0) vec4<f32> {
     let dir = safe_normalize(v.worldPos - frame.worldCam);
-    return vec4<f32>(frame.exposure * getEnvironmentColor(dir).rgb, 1.0);
+    return exposed(getEnvironmentColor(dir).rgb);
 }

@@ -3,7 +3,7 @@
 #include <interface>
 #include <providers>
 #include <surface>
-#include <lighting>
+#include <phong_fragment>
 
 @vertex
 fn vs_main(in: VertexInput) -> Varyings {
@@ -20,16 +20,12 @@ fn fs_main(v: Varyings) -> @location(0) vec4<f32> {
     let n = 2.0 * getNormalColor(v.uv).rgb - 1.0;
 #if TANGENTS
     // Tangent space: +X along +u, +Y along +v, +Z the interpolated normal.
-    let Nv = safe_normalize(v.worldNormal);
+    let Nv = surface_normal(v);
     let T = safe_normalize(v.worldTangent.xyz - dot(v.worldTangent.xyz, Nv) * Nv);
     let B = cross(Nv, T) * v.worldTangent.w;
     let N = safe_normalize(T * n.x + B * n.y + Nv * n.z);
 #else
     let N = safe_normalize(obj.mWorldIT * n);
 #endif
-    let V = safe_normalize(frame.worldCam - v.worldPos);
-    let kd = getDiffuseColor(v.uv).rgb;
-    let ks = getSpecularColor(v.uv).rgb;
-    let color = blinn_phong(N, V, v.worldPos, kd, ks, material.shininess);
-    return vec4<f32>(frame.exposure * color, 1.0);
+    return phong_fragment(v, N);
 }

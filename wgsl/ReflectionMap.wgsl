@@ -1,8 +1,7 @@
 // Mirror reflection of the environment: R = 2(N·V)N − V.
 #include <interface>
 #include <providers>
-#include <surface>
-#include <math>
+#include <fragment>
 
 @vertex
 fn vs_main(in: VertexInput) -> Varyings {
@@ -11,8 +10,8 @@ fn vs_main(in: VertexInput) -> Varyings {
 
 @fragment
 fn fs_main(v: Varyings) -> @location(0) vec4<f32> {
-    let N = safe_normalize(v.worldNormal);
-    let V = safe_normalize(frame.worldCam - v.worldPos);
+    let N = surface_normal(v);
+    let V = view_direction(v);
     let R = reflection_dir(N, V);
-    return vec4<f32>(frame.exposure * getEnvironmentColor(R).rgb, 1.0);
+    return exposed(getEnvironmentColor(R).rgb);
 }

@@ -59,6 +59,7 @@ fn getSpecularColor(uv: vec2<f32>) -> vec4<f32> {
     return textureSampleLevel(tSpecular, sLinear, uv, 0.0);
 }
 
+// The fragment set-up the shaders share, in the notation of docs/design.md §4.
 // The standard vertex stage: world position, world normal and uv for the fragment stage.
 
 struct Varyings {
@@ -78,10 +79,6 @@ fn surface_varyings(objectPos: vec3<f32>, objectNormal: vec3<f32>, uv: vec2<f32>
     return out;
 }
 
-// Lighting terms of docs/design.md §4, one function per term, with the guards of the numerical
-// policy.  The same constants and guards are in glsl_ref/ and a4wgpu/backends/numpy (keep them
-// equal).  The UNGUARDED flag compiles the guards out, leaving the bare equations: only
-// benchmarks/guards.py sets it, to measure what the guards cost.
 // Vector helpers shared by all shaders.
 
 const MIN_LEN2: f32 = 1e-12;        // shorter vectors have no direction (e.g. H when L = -V)
@@ -97,6 +94,26 @@ fn reflection_dir(N: vec3<f32>, V: vec3<f32>) -> vec3<f32> {
     return 2.0 * dot(N, V) * N - V;
 }
 
+
+// N: the interpolated world normal, unit again.
+fn surface_normal(v: Varyings) -> vec3<f32> {
+    return safe_normalize(v.worldNormal);
+}
+
+// V: the unit direction from the surface point to the eye.
+fn view_direction(v: Varyings) -> vec3<f32> {
+    return safe_normalize(frame.worldCam - v.worldPos);
+}
+
+// Every shader but Ambient multiplies its colour by the camera's exposure (the seed's rule).
+fn exposed(color: vec3<f32>) -> vec4<f32> {
+    return vec4<f32>(frame.exposure * color, 1.0);
+}
+
+// Lighting terms of docs/design.md §4, one function per term, with the guards of the numerical
+// policy.  The same constants and guards are in glsl_ref/ and a4wgpu/backends/numpy (keep them
+// equal).  The UNGUARDED flag compiles the guards out, leaving the bare equations: only
+// benchmarks/guards.py sets it, to measure what the guards cost.
 
 const PI: f32 = 3.141592653589793;
 const F0: f32 = 0.04;               // Schlick's normal-incidence reflectance
@@ -194,10 +211,9 @@ fn vs_main(in: VertexInput) -> Varyings {
 
 @fragment
 fn fs_main(v: Varyings) -> @location(0) vec4<f32> {
-    let N = safe_normalize(v.worldNormal);
-    let V = safe_normalize(frame.worldCam - v.worldPos);
+    let N = surface_normal(v);
+    let V = view_direction(v);
     let kd = getDiffuseColor(v.uv).rgb;
     let ks = getSpecularColor(v.uv).rgb;
-    let color = cook_torrance(N, V, v.worldPos, kd, ks, material.roughness);
-    return vec4<f32>(frame.exposure * color, 1.0);
+    return exposed(cook_torrance(N, V, v.worldPos, kd, ks, material.roughness));
 }

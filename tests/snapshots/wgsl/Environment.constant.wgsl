@@ -51,6 +51,7 @@ fn getEnvironmentColor(dir: vec3<f32>) -> vec4<f32> {
     return textureSampleLevel(tEnvironment, sLinear, dir, 0.0);
 }
 
+// The fragment set-up the shaders share, in the notation of docs/design.md §4.
 // The standard vertex stage: world position, world normal and uv for the fragment stage.
 
 struct Varyings {
@@ -86,6 +87,22 @@ fn reflection_dir(N: vec3<f32>, V: vec3<f32>) -> vec3<f32> {
 }
 
 
+// N: the interpolated world normal, unit again.
+fn surface_normal(v: Varyings) -> vec3<f32> {
+    return safe_normalize(v.worldNormal);
+}
+
+// V: the unit direction from the surface point to the eye.
+fn view_direction(v: Varyings) -> vec3<f32> {
+    return safe_normalize(frame.worldCam - v.worldPos);
+}
+
+// Every shader but Ambient multiplies its colour by the camera's exposure (the seed's rule).
+fn exposed(color: vec3<f32>) -> vec4<f32> {
+    return vec4<f32>(frame.exposure * color, 1.0);
+}
+
+
 @vertex
 fn vs_main(in: VertexInput) -> Varyings {
     return surface_varyings(in.vPosition.xyz, in.vNormal, in.vUV);
@@ -94,5 +111,5 @@ fn vs_main(in: VertexInput) -> Varyings {
 @fragment
 fn fs_main(v: Varyings) -> @location(0) vec4<f32> {
     let dir = safe_normalize(v.worldPos - frame.worldCam);
-    return vec4<f32>(frame.exposure * getEnvironmentColor(dir).rgb, 1.0);
+    return exposed(getEnvironmentColor(dir).rgb);
 }
