@@ -217,11 +217,13 @@ def render_with_lighting(scene: Any, size: tuple[int, int], lighting: str) -> np
     from .shaders import wgsl as assembly
 
     class _Backend(WgslBackend):
-        def create_modules(self, device: Any, variant: Any) -> tuple[Any, str, Any, str]:
+        def source_text(self, variant: Any) -> str:
             path = assembly.wgsl_shader_path(variant.shader, variant.shader_file)
             generated = {"providers": assembly.wgsl_providers(variant), "lighting": lighting}
-            chunks = source_dir("wgsl") / "chunks"
-            code = preprocess(path, chunks, variant.flags, generated)
+            return preprocess(path, source_dir("wgsl") / "chunks", variant.flags, generated)
+
+        def create_modules(self, device: Any, variant: Any) -> tuple[Any, str, Any, str]:
+            code = self.source_text(variant)
             module = device.create_shader_module(label=f"{variant.shader} (variant)", code=code)
             return module, "vs_main", module, "fs_main"
 

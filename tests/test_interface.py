@@ -24,8 +24,8 @@ OUT_BINDING = 15
 
 
 def distinct_values(block):
-    """A value per field whose every component differs (exact in float32), and the list of
-    (component expression, expected value) in the order the probes write them."""
+    """A value per field whose every component differs (exact in float32), and per component
+    (GLSL expression, WGSL expression, expected value), in the order the probes write them."""
     values, reads = {}, []
     for i, f in enumerate(block.fields):
         t = TYPES[f.type]
