@@ -13,9 +13,12 @@ import pytest
 from a4wgpu.shaders.interface import (
     TYPES,
     UNIFORM_BLOCKS,
+    Field,
+    UniformBlock,
     block_layout,
     glsl_block,
     pack_block,
+    wgsl_block,
     wgsl_uniforms,
 )
 from a4wgpu.shaders.variants import Variant
@@ -64,7 +67,7 @@ def distinct_values(block):
 def wgsl_probe(block, reads) -> str:
     body = "\n".join(f"    out_values[{k}] = {w};" for k, (_, w, _) in enumerate(reads))
     return (
-        f"{wgsl_uniforms()}\n@group({block.group}) @binding({OUT_BINDING}) "
+        f"{wgsl_block(block)}\n@group({block.group}) @binding({OUT_BINDING}) "
         "var<storage, read_write> out_values: array<f32>;\n"
         f"@compute @workgroup_size(1)\nfn main() {{\n{body}\n}}\n"
     )
@@ -108,7 +111,18 @@ def run_probe(device, code: str, label: str, block, data: bytes, n: int) -> np.n
     return np.frombuffer(device.queue.read_buffer(out), dtype=np.float32)
 
 
-@pytest.mark.parametrize("block", UNIFORM_BLOCKS, ids=lambda b: b.struct)
+# Every type a uniform may have, in an order that needs padding, as a future uniform would be.
+EVERY_TYPE = UniformBlock(
+    "Everything", "everything", 3, 0,
+    (
+        *(Field(f"u_{name}", name) for name in TYPES),
+        Field("u_float2", "float"), Field("u_vec2b", "vec2"), Field("u_vec3b", "vec3"),
+        Field("u_vec3s", "vec3", 5), Field("u_vec4s", "vec4", 4),
+    ),
+)  # fmt: skip
+
+
+@pytest.mark.parametrize("block", [*UNIFORM_BLOCKS, EVERY_TYPE], ids=lambda b: b.struct)
 def test_wgsl_glsl_and_packing_agree_on_the_gpu(gpu, block):
     values, reads = distinct_values(block)
     data = pack_block(block, values)

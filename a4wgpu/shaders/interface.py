@@ -152,6 +152,8 @@ def block_layout(block: UniformBlock) -> tuple[tuple[Slot, ...], int]:
             offset += t.size
             continue
         stride = _round_up(t.size, 16)
+        if t.columns > 1:
+            raise ValueError(f"uniform {f.name}: arrays of matrices are not supported")
         if _round_up(t.size, t.align) % 16:
             # WGSL needs a 16-byte element stride in uniform buffers; std140 would pad: the two
             # would disagree, so such an array (e.g. of floats) is refused here.
@@ -198,24 +200,25 @@ def _array_type(f: Field, t: UniformType) -> str:
     return t.wgsl if f.count is None else f"array<{t.wgsl}, {f.count}>"
 
 
+def wgsl_block(block: UniformBlock) -> str:
+    """The WGSL struct of ``block`` and its ``var<uniform>`` declaration."""
+    lines = [f"// {block.comment}"] if block.comment else []
+    lines.append(f"struct {block.struct} {{")
+    for f in block.fields:
+        code = f"    {f.name}: {_array_type(f, TYPES[f.type])},"
+        lines.append(f"{code.ljust(max(43, len(code) + 2))}// {f.comment}" if f.comment else code)
+    lines.append("};")
+    lines.append(
+        f"@group({block.group}) @binding({block.binding}) var<uniform> {block.var}: {block.struct};"
+    )
+    return "\n".join(lines) + "\n"
+
+
 @cache
 def wgsl_uniforms() -> str:
     """The WGSL structs and ``var<uniform>`` declarations of every block."""
-    lines = ["// Generated from UNIFORM_BLOCKS in a4wgpu/shaders/interface.py: edit them there."]
-    for block in UNIFORM_BLOCKS:
-        lines += ["", f"// {block.comment}"] if block.comment else [""]
-        lines.append(f"struct {block.struct} {{")
-        for f in block.fields:
-            code = f"    {f.name}: {_array_type(f, TYPES[f.type])},"
-            lines.append(
-                f"{code.ljust(max(43, len(code) + 2))}// {f.comment}" if f.comment else code
-            )
-        lines.append("};")
-        lines.append(
-            f"@group({block.group}) @binding({block.binding}) "
-            f"var<uniform> {block.var}: {block.struct};"
-        )
-    return "\n".join(lines) + "\n"
+    header = "// Generated from UNIFORM_BLOCKS in a4wgpu/shaders/interface.py: edit them there.\n"
+    return "\n".join([header, *(wgsl_block(b) for b in UNIFORM_BLOCKS)])
 
 
 def glsl_block(block: UniformBlock) -> str:
