@@ -200,14 +200,13 @@ def geometry_table(p: Probes | None = None, samples: int = SAMPLES) -> list[dict
 
 
 def legacy_lighting_chunk() -> str:
-    """lighting.wgsl with D's tan² back in the pre-issue-6 form (1 − c²)/c² (math pasted in)."""
+    """lighting.wgsl with D's tan² back in the pre-issue-6 form (1 − c²)/c²."""
     chunks = source_dir("wgsl") / "chunks"
     text = (chunks / "lighting.wgsl").read_text(encoding="utf-8")
     current = "    let tan2 = sin2_h / c2;"
     if current not in text:
         raise RuntimeError("lighting.wgsl changed: update a4wgpu.stability.legacy_lighting_chunk")
-    text = text.replace(current, "    let tan2 = (1.0 - c2) / c2;")
-    return text.replace("#include <math>", (chunks / "math.wgsl").read_text(encoding="utf-8"))
+    return text.replace(current, "    let tan2 = (1.0 - c2) / c2;")
 
 
 def render_with_lighting(scene: Any, size: tuple[int, int], lighting: str) -> np.ndarray:
@@ -218,20 +217,18 @@ def render_with_lighting(scene: Any, size: tuple[int, int], lighting: str) -> np
     from .shaders import wgsl as assembly
 
     class _Backend(WgslBackend):
-        def create_modules(self, device: Any, variant: Any) -> tuple[Any, str, Any, str]:
+        def source_text(self, variant: Any) -> str:
             path = assembly.wgsl_shader_path(variant.shader, variant.shader_file)
             generated = {"providers": assembly.wgsl_providers(variant), "lighting": lighting}
-            chunks = source_dir("wgsl") / "chunks"
-            code = preprocess(path, chunks, variant.flags, generated)
+            return preprocess(path, source_dir("wgsl") / "chunks", variant.flags, generated)
+
+        def create_modules(self, device: Any, variant: Any) -> tuple[Any, str, Any, str]:
+            code = self.source_text(variant)
             module = device.create_shader_module(label=f"{variant.shader} (variant)", code=code)
             return module, "vs_main", module, "fs_main"
 
-    original, replacement = gpu.shader_backend, _Backend()
-    gpu.shader_backend = lambda name: replacement if name == "wgsl" else original(name)
-    try:
-        frame = gpu.GpuRenderer().prepare(scene, *size, target_format="rgba32float")
-    finally:
-        gpu.shader_backend = original
+    renderer = gpu.GpuRenderer(shader_backends={"wgsl": _Backend()})
+    frame = renderer.prepare(scene, *size, target_format="rgba32float")
     return frame.render()
 
 

@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from a4wgpu.api import render
 from a4wgpu.errors import A4Error
 from a4wgpu.outputs.camera_control import (
     DRAG_DEGREES_PER_PIXEL,
@@ -30,7 +31,6 @@ from a4wgpu.outputs.camera_control import (
     ZOOM_STEP,
     CameraController,
 )
-from a4wgpu.render import render
 from a4wgpu.scene.parser import load_scene
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -409,7 +409,7 @@ def test_shader_edit_reloads_and_a_broken_one_keeps_the_last_frame(open_viewer, 
     assert_close(first, render(load_scene(PHONG), SIZE))  # the copy draws as the original
 
     original = shader.read_text()
-    edit(shader, original.replace("frame.exposure * color", "0.5 * frame.exposure * color"))
+    edit(shader, original.replace("return phong_fragment(", "return 0.5 * phong_fragment("))
     darker = viewer.step(0.0, capture=True)
     assert "MyPhong.wgsl changed" in viewer.out.getvalue()
     assert darker[..., :3].astype(int).sum() < 0.8 * first[..., :3].astype(int).sum()

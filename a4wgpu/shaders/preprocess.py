@@ -2,7 +2,8 @@
 
 ``#include <name>`` pastes ``chunks/name.wgsl`` once (later includes of the same chunk are
 skipped); ``#if FLAG`` / ``#if !FLAG`` / ``#else`` / ``#endif`` keep or drop lines by the
-variant's flags.  A caller may supply text for an include name (``<providers>`` is generated).
+variant's flags.  A caller may supply text for an include name (``<providers>`` is generated);
+``<uniforms>`` is always generated, from the interface description (``interface.py``).
 Every output line remembers where it came from (file and line), so a compiler error in the
 assembled module can be reported at the line a person wrote.
 """
@@ -14,6 +15,7 @@ from collections.abc import Mapping
 from pathlib import Path
 
 from ..errors import ShaderError
+from .interface import wgsl_uniforms
 from .sources import read_source
 
 _DIRECTIVE = re.compile(r"^\s*#(include|if|else|endif)\b\s*(.*?)\s*$")
@@ -40,7 +42,9 @@ def preprocess_mapped(
 ) -> tuple[str, list[Origin]]:
     """Like ``preprocess``, also returning the origin of each output line."""
     seen: set[str] = set()
-    lines = _expand(path, read_source(path), chunk_dir, flags, dict(generated or {}), seen)
+    # ``<uniforms>`` is the interface's generated WGSL (a4wgpu/shaders/interface.py).
+    generated = {"uniforms": wgsl_uniforms(), **(generated or {})}
+    lines = _expand(path, read_source(path), chunk_dir, flags, generated, seen)
     return "\n".join(text for text, _ in lines) + "\n", [origin for _, origin in lines]
 
 
@@ -81,11 +85,13 @@ def _expand(
                 continue
             seen.add(name)
             # Each pasted piece ends with a blank line, so the assembled text reads in sections.
+            # Generated text is preprocessed like a chunk (its #if and #include resolved too).
             if name in generated:
                 if generated[name].strip():
-                    text = generated[name].rstrip("\n") + "\n\n"
-                    where = f"<generated {name}>"
-                    out += [(t, (where, i)) for i, t in enumerate(text.splitlines(), 1)]
+                    where = Path(f"<generated {name}>")
+                    text = generated[name].rstrip("\n")
+                    out += _expand(where, text, chunk_dir, flags, generated, seen)
+                    out.append(("", (str(where), text.count("\n") + 2)))
                 continue
             chunk = chunk_dir / f"{name}.wgsl"
             if not chunk.is_file():

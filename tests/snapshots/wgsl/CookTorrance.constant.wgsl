@@ -1,7 +1,9 @@
 // Cook-Torrance: Lambert diffuse plus a Schlick / Beckmann / Cook-Torrance-G specular lobe.
-// The shader interface of SPEC §3, shared by every shader and by the GLSL backend (whose
-// translated uniform blocks have this exact std140 layout, so both use the same buffers).
+// The shader interface (docs/design.md §3), shared by every shader: the uniform blocks, generated
+// from a4wgpu/shaders/interface.py, and the vertex attributes.
+// Generated from UNIFORM_BLOCKS in a4wgpu/shaders/interface.py: edit them there.
 
+// Per frame: the camera, the exposure and the lights.
 struct Frame {
     mView: mat4x4<f32>,
     mProj: mat4x4<f32>,
@@ -15,13 +17,14 @@ struct Frame {
 };
 @group(0) @binding(0) var<uniform> frame: Frame;
 
+// Per object: its world matrix and the normals' matrix.
 struct Object {
     mWorld: mat4x4<f32>,
     mWorldIT: mat3x3<f32>,                 // inverse transpose of mWorld's upper 3x3
 };
 @group(1) @binding(0) var<uniform> obj: Object;
 
-// Constant-colour providers read their colour here; textured ones ignore it.
+// Per material: constant-colour providers read their colour here; textured ones ignore it.
 struct Material {
     diffuseColor: vec4<f32>,
     specularColor: vec4<f32>,
@@ -32,6 +35,7 @@ struct Material {
 };
 @group(2) @binding(0) var<uniform> material: Material;
 
+// Vertex attributes, located in the order of Variant.attributes (a4wgpu/shaders/variants.py).
 struct VertexInput {
     @location(0) vPosition: vec4<f32>,     // fed by float32x3: w reads as 1
     @location(1) vNormal: vec3<f32>,
@@ -46,6 +50,7 @@ fn getSpecularColor(uv: vec2<f32>) -> vec4<f32> {
     return material.specularColor;
 }
 
+// The fragment set-up the shaders share, in the notation of docs/design.md §4.
 // The standard vertex stage: world position, world normal and uv for the fragment stage.
 
 struct Varyings {
@@ -65,13 +70,11 @@ fn surface_varyings(objectPos: vec3<f32>, objectNormal: vec3<f32>, uv: vec2<f32>
     return out;
 }
 
-// Lighting terms of SPEC §4, one function per term, with the guards of the numerical policy.
-// The same constants and guards are in glsl_ref/ and a4wgpu/backends/numpy (keep them equal).
 // Vector helpers shared by all shaders.
 
 const MIN_LEN2: f32 = 1e-12;        // shorter vectors have no direction (e.g. H when L = -V)
 
-// normalize(v), or the zero vector when v has no usable direction.
+// normalize(v), or the zero vector when v has no usable direction (UNGUARDED: normalize(v)).
 fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
     let len2 = dot(v, v);
     return select(vec3<f32>(0.0), v * inverseSqrt(len2), len2 > MIN_LEN2);
@@ -82,6 +85,26 @@ fn reflection_dir(N: vec3<f32>, V: vec3<f32>) -> vec3<f32> {
     return 2.0 * dot(N, V) * N - V;
 }
 
+
+// N: the interpolated world normal, unit again.
+fn surface_normal(v: Varyings) -> vec3<f32> {
+    return safe_normalize(v.worldNormal);
+}
+
+// V: the unit direction from the surface point to the eye.
+fn view_direction(v: Varyings) -> vec3<f32> {
+    return safe_normalize(frame.worldCam - v.worldPos);
+}
+
+// Every shader but Ambient multiplies its colour by the camera's exposure (the seed's rule).
+fn exposed(color: vec3<f32>) -> vec4<f32> {
+    return vec4<f32>(frame.exposure * color, 1.0);
+}
+
+// Lighting terms of docs/design.md §4, one function per term, with the guards of the numerical
+// policy.  The same constants and guards are in glsl_ref/ and a4wgpu/backends/numpy (keep them
+// equal).  The UNGUARDED flag compiles the guards out, leaving the bare equations: only
+// benchmarks/guards.py sets it, to measure what the guards cost.
 
 const PI: f32 = 3.141592653589793;
 const F0: f32 = 0.04;               // Schlick's normal-incidence reflectance
@@ -179,10 +202,9 @@ fn vs_main(in: VertexInput) -> Varyings {
 
 @fragment
 fn fs_main(v: Varyings) -> @location(0) vec4<f32> {
-    let N = safe_normalize(v.worldNormal);
-    let V = safe_normalize(frame.worldCam - v.worldPos);
+    let N = surface_normal(v);
+    let V = view_direction(v);
     let kd = getDiffuseColor(v.uv).rgb;
     let ks = getSpecularColor(v.uv).rgb;
-    let color = cook_torrance(N, V, v.worldPos, kd, ks, material.roughness);
-    return vec4<f32>(frame.exposure * color, 1.0);
+    return exposed(cook_torrance(N, V, v.worldPos, kd, ks, material.roughness));
 }
