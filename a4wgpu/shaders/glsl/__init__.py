@@ -1,0 +1,106 @@
+"""GLSL 1.20 (the assignment's dialect) → Vulkan GLSL 450 for naga (SPEC §7).
+
+The translation works on tokens, never on raw text, so a comment or a macro body that holds
+``uniform`` or ``varying`` is left alone.  Per stage it
+
+1. tokenizes the file (comments, line continuations, numbers, identifiers, strings);
+2. resolves ``#if``/``#ifdef``/``#ifndef``/``#elif``/``#else``/``#endif`` with the variant's
+   flags (``TANGENTS``, ``DISPLACED_NORMALS``) and the file's own ``#define``s — it must, since
+   it moves functions and a conditional may not straddle a move; ``#define`` is passed through
+   and the flags are also emitted as ``#define FLAG 1``;
+3. splits the file into top-level items (directives, declarations, prototypes, functions);
+4. replaces the loose ``uniform``s of the framework interface (SPEC §3) by std140 blocks whose
+   layout is read from ``wgsl/chunks/interface.wgsl`` — the same buffers the WGSL backend binds.
+   A uniform outside the interface is an error: nothing would ever set it;
+5. turns ``attribute`` into ``layout(location=N) in`` in the variant's attribute order and
+   ``varying`` into ``out``/``in`` with locations taken from the vertex stage's order, matched by
+   name in the fragment stage; ``gl_FragColor`` becomes ``layout(location=0) out vec4``;
+6. adds the providers the stage calls, written as the course framework wrote them (GLSL 1.20
+   with ``texture2D``/``textureCube``) and translated like user code: ``texture2D(t, uv)``
+   becomes ``texture(sampler2D(t, sLinear), uv)`` in the fragment stage and
+   ``textureLod(..., 0.0)`` in the vertex stage (naga requires an explicit level there);
+7. emits the functions callee-first (naga requires a function to be defined before a call to
+   it; prototypes are dropped), keeping the file's order wherever it is already valid.
+
+Every piece of output remembers the token it came from (``SourceMap``), so naga's byte-offset
+spans map back to the original 1.20 file, line and column.  Anything the translator cannot turn
+into 450 is refused with a ``ShaderError`` naming the construct and ``file:line:col``.
+
+Choices worth knowing:
+
+- Block members a stage pair never declares are named ``a4_NAME`` (an undeclared uniform is
+  not visible, as in GLSL); both stages use the same member names, so the pair also links as
+  one program (glslangValidator checks that).  Identifiers that are keywords in 450 but legal
+  in 1.20 (``sample``, ``buffer``, ``texture``...) are renamed ``a4_NAME``.
+- Samplers of a shader's own are refused: the framework binds textures only for its providers
+  (``tDiffuse``, ``tSpecular``, ``tNormal``, ``tEnvironment``, sampler ``sLinear``), which user
+  code may also pass to ``texture2D`` & co.  ``texelFetch`` and ``textureSize`` (GLSL 1.30) are
+  accepted on those textures as an extension of the dialect.
+- Varyings must be floats or vectors (WebGPU passes nothing else between stages).
+- ``#undef`` and redefining a macro are refused, because functions move: a macro has to mean
+  one thing in the whole file.  Macros are passed through to naga's preprocessor untouched.
+- ``gl_FragCoord`` keeps Vulkan's top-left origin (GL's is bottom-left); nothing in the
+  framework's interface gives the viewport height that flipping it would need.
+- The reference shaders in ``glsl_ref/`` are self-contained, like a student's (1.20 has no
+  ``#include`` and naga refuses it); ``tests/test_glsl.py`` checks that the copies of a shared
+  function are the same text and that the guard constants equal the WGSL ones.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from pathlib import Path
+
+from ...errors import ShaderError
+from ..sources import read_source, source_dir
+from .interface import Block, Member, interface_blocks, provider_source
+from .lexer import Source, Token, tokenize
+from .preprocessor import preprocess
+from .translate import Translation, translate_program, translate_stage
+
+__all__ = [
+    "Block", "Member", "Source", "Token", "Translation", "glsl_shader_paths", "interface_blocks",
+    "load_sources", "preprocess", "provider_source", "scan_glsl", "tokenize", "translate_program",
+    "translate_stage",
+]  # fmt: skip
+
+
+# --- files ----------------------------------------------------------------------------------------
+
+
+def glsl_shader_paths(shader: str, shader_file: Path | None = None) -> tuple[Path, Path]:
+    """The ``.vert`` and ``.frag`` files of a built-in shader, or of the user's ``NAME.vert``."""
+    if shader_file is not None:
+        if shader_file.suffix != ".vert":
+            raise ShaderError(
+                f"user shader {shader!r} is WGSL ({shader_file.name}), which the glsl backend "
+                "cannot run; render it with --backend wgsl (or write NAME.vert + NAME.frag)",
+                file=shader_file,
+            )
+        return shader_file, shader_file.with_suffix(".frag")
+    folder = source_dir("glsl_ref")
+    return folder / f"{shader}.vert", folder / f"{shader}.frag"
+
+
+def load_sources(shader: str, shader_file: Path | None = None) -> tuple[Source, Source]:
+    """The two GLSL 1.20 sources of a shader, named by their paths for error messages."""
+    vert, frag = glsl_shader_paths(shader, shader_file)
+    return (
+        Source(str(vert), read_source(vert), vert),
+        Source(str(frag), read_source(frag), frag),
+    )
+
+
+def scan_glsl(shader: str, shader_file: Path | None, flags: frozenset[str]) -> str:
+    """Both stages' active text (conditionals resolved by ``flags``), for the provider scan."""
+    vert, frag = load_sources(shader, shader_file)
+    return _scan(vert.name, vert.text, frag.name, frag.text, flags)
+
+
+@lru_cache(maxsize=64)
+def _scan(
+    vert_name: str, vert_text: str, frag_name: str, frag_text: str, flags: frozenset[str]
+) -> str:
+    # keyed by the files' text: every material of every prepared frame scans its shader
+    vert, frag = Source(vert_name, vert_text), Source(frag_name, frag_text)
+    return preprocess(vert, flags).text() + "\n" + preprocess(frag, flags).text()

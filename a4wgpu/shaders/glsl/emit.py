@@ -1,0 +1,348 @@
+"""The emitter: Vulkan GLSL 450 text, callee-first, with every piece located."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+from ..providers import SAMPLER_BINDING, TEXTURE_BINDINGS
+from .interface import interface_blocks
+from .lexer import Token, significant, tok_error
+from .names import (
+    ALLOWED_BUILTINS,
+    FRAG_OUT,
+    PRECISIONS,
+    PREFIX,
+    QUALIFIERS,
+    RENAMED,
+    SAMPLER,
+    TEXTURE_CALLS,
+    TEXTURE_UNIFORMS,
+    UNSUPPORTED_CALLS,
+)  # fmt: skip
+from .preprocessor import Directive, Item
+from .sourcemap import Piece, SourceMap, Translation
+from .stage import Stage
+from .toplevel import TopItem
+
+
+def emit(
+    st: Stage,
+    attributes: Sequence[str],
+    locations: dict[str, int],
+    flags: frozenset[str],
+    declared: set[str],
+) -> Translation:
+    pieces: list[Piece] = []
+
+    def gen(text: str, origin: Token | None = None) -> None:
+        pieces.append(Piece(text, origin, False))
+
+    name = Path(st.source.name).name
+    gen(f"#version 450\n// {name}: {st.stage} stage, translated from GLSL 1.20 by a4wgpu "
+        "(do not edit)\n")  # fmt: skip
+    for flag in sorted(flags):
+        gen(f"#define {flag} 1\n")
+    # uniform blocks: a member neither stage declared gets a name it cannot clash with (the
+    # same names in both stages, so the pair also links as one program, e.g. in glslang)
+    for block in interface_blocks():
+        used = [m for m in block.members if m.name in st.uniforms]
+        if not used:
+            continue
+        gen(f"layout(set={block.group}, binding={block.binding}, std140) uniform {block.name} {{\n")
+        for m in block.members:
+            var = st.uniforms.get(m.name)
+            name = m.name if m.name in declared else PREFIX + m.name
+            gen(f"    {m.type} ")
+            gen(name, var.tok if var else None)
+            gen(f"{'' if m.array is None else f'[{m.array}]'};\n")
+        gen("};\n")
+    textures = [v for v in st.uniforms.values() if v.name in TEXTURE_UNIFORMS]
+    if textures:
+        gen(f"layout(set=2, binding={SAMPLER_BINDING}) uniform sampler {SAMPLER};\n")
+        for var in textures:
+            slot, type_ = TEXTURE_UNIFORMS[var.name]
+            gen(f"layout(set=2, binding={TEXTURE_BINDINGS[slot]}) uniform "
+                f"{'textureCube' if type_ == 'samplerCube' else 'texture2D'} ")  # fmt: skip
+            gen(var.name, var.tok)
+            gen(";\n")
+    if st.stage == "fragment":
+        gen(f"layout(location=0) out vec4 {FRAG_OUT};\n")
+    ctx = _Rewriter(st)
+    # globals in file order (providers' first), then functions callee-first
+    functions: dict[str, list[TopItem]] = {}
+    order: list[str] = []
+    for it in st.provider_items + st.items:
+        if it.kind == "function":
+            if it.name not in functions:
+                order.append(it.name)
+            functions.setdefault(it.name, []).append(it)
+            continue
+        if it.kind == "prototype":
+            continue  # definitions are emitted callee-first instead
+        if it.kind == "decl":
+            replaced = _rewrite_decl(st, it, attributes, locations)
+            if replaced is not None:
+                pieces += ctx.trivia(it.lead) + replaced
+                continue
+        pieces += ctx.rewrite(it.lead + it.body)
+    provider_names = {it.name for it in st.provider_items if it.kind == "function"}
+    for name in _callee_first(functions, order, st):
+        if name in provider_names and provider_names:
+            gen("\n// the providers this stage calls, generated for the material's inputs\n")
+            provider_names = set()
+        for it in functions[name]:
+            pieces += ctx.rewrite(it.lead + it.body)
+    text = "".join(p.text for p in pieces)
+    fn_tokens = {
+        name: next(t for t in its[0].tokens if t.text == name) for name, its in functions.items()
+    }
+    return Translation(st.stage, st.source, text, SourceMap(pieces), fn_tokens)
+
+
+def _rewrite_decl(
+    st: Stage, it: TopItem, attributes: Sequence[str], locations: dict[str, int]
+) -> list[Piece] | None:
+    """Pieces replacing a uniform/attribute/varying declaration ([] drops it), or None."""
+    sig = significant(it.tokens)
+    storage = next((t for t in sig if t.text in ("uniform", "attribute", "varying")), None)
+    if storage is None or storage.text not in [t.text for t in sig[:4]]:
+        return None
+    if storage.text == "uniform":
+        return []  # the blocks above hold it
+    type_i = next(k for k, t in enumerate(sig) if t.kind == "id" and t.text not in
+                  QUALIFIERS | PRECISIONS)  # fmt: skip
+    type_tok = sig[type_i]
+    pieces: list[Piece] = []
+    names = [t for t in sig[type_i + 1 :] if t.kind == "id" and t.text in
+             (st.attributes if storage.text == "attribute" else st.varyings)]  # fmt: skip
+    centroid = any(t.text == "centroid" for t in sig[:type_i])
+    for name_tok in names:
+        var = (st.attributes if storage.text == "attribute" else st.varyings)[name_tok.text]
+        if var.tok is not name_tok:
+            continue
+        if storage.text == "attribute":
+            loc, direction = attributes.index(var.name), "in"
+        else:
+            loc, direction = locations.get(var.name), "out" if st.stage == "vertex" else "in"
+            if loc is None:
+                continue  # unreachable: unmatched fragment varyings were refused
+        text = f"layout(location={loc}) {'centroid ' if centroid else ''}{direction} "
+        pieces.append(Piece(text, storage, False))
+        pieces.append(Piece(type_tok.text, type_tok, True))
+        pieces.append(Piece(" ", None, False))
+        pieces.append(Piece(var.name, name_tok, True))
+        if var.array is not None:
+            pieces.append(Piece(f"[{var.array}]", name_tok, False))
+        pieces.append(Piece(";", name_tok, False))
+        pieces.append(Piece("\n", None, False))
+    trailing = it.body[len(it.body) - 1]
+    if isinstance(trailing, Token) and trailing.kind == "nl" and pieces:
+        pieces.pop()
+        tail = [t for t in it.body[::-1] if isinstance(t, Token)]
+        comments = []
+        for t in tail[1:]:
+            if t.kind == "comment":
+                comments.append(t)
+            elif t.kind != "ws":
+                break
+        for c in reversed(comments):
+            pieces += [Piece(" ", None, False), Piece(c.text, c, True)]
+        pieces.append(Piece("\n", trailing, True))
+    return pieces
+
+
+def _callee_first(functions: dict[str, list[TopItem]], order: list[str], st: Stage) -> list[str]:
+    """Function names ordered so each comes after everything it calls, else in file order."""
+    macro_refs = {
+        name: [t.text for t in m.body if t.kind == "id"] for name, m in st.pre.macros.items()
+    }
+
+    def callees(name: str) -> list[str]:
+        # calls, and (transitively) every identifier in the body of a macro the function uses
+        out: list[str] = []
+        stack = [c for it in functions[name] for c in it.calls]
+        seen = set()
+        while stack:
+            c = stack.pop(0)
+            if c in seen:
+                continue
+            seen.add(c)
+            bare = c.lstrip("?")
+            if bare in st.pre.macros:
+                stack.extend(macro_refs[bare])
+            elif c in functions and c not in out:
+                out.append(c)
+        return out
+
+    result: list[str] = []
+    state: dict[str, int] = {}  # 1 visiting, 2 done
+    path: list[str] = []
+
+    def visit(name: str) -> None:
+        if state.get(name) == 2:
+            return
+        if state.get(name) == 1:
+            cycle = [*path[path.index(name) :], name]
+            tok = functions[name][0].first
+            raise tok_error(
+                tok, f"recursion ({' → '.join(cycle)}) is not allowed in GLSL",
+                "rewrite it as a loop",
+            )  # fmt: skip
+        state[name] = 1
+        path.append(name)
+        for callee in callees(name):
+            visit(callee)
+        path.pop()
+        state[name] = 2
+        result.append(name)
+
+    for name in order:
+        visit(name)
+    return result
+
+
+class _Rewriter:
+    """Token-level rewriting of code: built-ins, texture calls, renamed identifiers."""
+
+    def __init__(self, st: Stage):
+        self.st = st
+
+    def trivia(self, items: list[Item]) -> list[Piece]:
+        return self.rewrite(items)
+
+    def rewrite(self, items: Sequence[Item]) -> list[Piece]:
+        out: list[Piece] = []
+        toks: list[Token] = []
+        for item in items:
+            if isinstance(item, Directive):
+                out += self._tokens(toks)
+                toks = []
+                out += self._directive(item)
+            else:
+                toks.append(item)
+        out += self._tokens(toks)
+        return out
+
+    def _directive(self, d: Directive) -> list[Piece]:
+        if d.name == "define":  # rewrite the body like code (it may hold gl_FragColor)
+            sig_idx = [i for i, t in enumerate(d.tokens) if not t.trivia]
+            head = d.tokens[: sig_idx[2] + 1]
+            return [Piece(t.text, t, True) for t in head] + self._tokens(d.tokens[sig_idx[2] + 1 :])
+        return [Piece(t.text, t, True) for t in d.tokens]
+
+    def _tokens(self, toks: list[Token]) -> list[Piece]:
+        out: list[Piece] = []
+        i = 0
+        stage = self.st.stage
+        while i < len(toks):
+            t = toks[i]
+            if t.kind != "id":
+                out.append(Piece(t.text, t, True))
+                i += 1
+                continue
+            name = t.text
+            nxt = _next_sig(toks, i + 1)
+            is_call = nxt is not None and toks[nxt].text == "("
+            if name == "gl_FragColor":
+                if stage != "fragment":
+                    raise tok_error(t, "gl_FragColor is only available in the fragment shader")
+                out.append(Piece(FRAG_OUT, t, False))
+            elif name == "gl_FragData":
+                raise tok_error(t, "gl_FragData is not supported", "write gl_FragColor")
+            elif name.startswith("gl_") and name not in ALLOWED_BUILTINS[stage]:
+                raise tok_error(
+                    t,
+                    f"built-in {name} is not available to {stage} shaders of this framework",
+                    "use the framework's uniforms (mWorld, mView, mProj, mViewProjection, ...) "
+                    "and attributes (vPosition, vNormal, vUV)",
+                )
+            elif name in TEXTURE_CALLS and is_call:
+                assert nxt is not None
+                pieces, i = self._texture_call(toks, i, nxt)
+                out += pieces
+                continue
+            elif name in UNSUPPORTED_CALLS or (name in TEXTURE_CALLS and not is_call):
+                raise tok_error(
+                    t,
+                    f"{name} is not supported by the translator",
+                    "read textures through the providers (getDiffuseColor(uv), ...)",
+                )
+            elif name in RENAMED or name.startswith(PREFIX):
+                out.append(Piece(PREFIX + name, t, False))  # a 450 keyword: rename
+            else:
+                out.append(Piece(name, t, True))
+            i += 1
+        return out
+
+    def _texture_call(self, toks: list[Token], i: int, open_i: int) -> tuple[list[Piece], int]:
+        fn = toks[i]
+        sampler_type, kind, want = TEXTURE_CALLS[fn.text]
+        args, close_i = _split_args(toks, open_i)
+        bias = kind == "sample" and len(args) == 3
+        if len(args) != want and not bias:
+            raise tok_error(fn, f"{fn.text} takes {want} arguments, got {len(args)}")
+        first = significant(args[0])
+        var = self.st.uniforms.get(first[0].text) if len(first) == 1 else None
+        if var is not None and kind == "size" and var.type == "samplerCube":
+            sampler_type = "samplerCube"
+        if var is None and len(first) == 1 and first[0].text in TEXTURE_UNIFORMS:
+            slot = TEXTURE_UNIFORMS[first[0].text][0]
+            raise tok_error(
+                first[0],
+                f"{fn.text}({first[0].text}, ...): {first[0].text} is bound only where the "
+                f"material's {slot} input is a texture and this stage calls "
+                f"get{slot.capitalize()}Color",
+                f"call get{slot.capitalize()}Color(...) instead",
+            )
+        if var is None or var.type != sampler_type:
+            raise tok_error(
+                first[0] if first else fn,
+                f"{fn.text}: the first argument must be a framework {sampler_type}",
+                "read textures through the providers (getDiffuseColor(uv), ...)",
+            )
+        if bias and self.st.stage == "vertex":
+            raise tok_error(fn, f"{fn.text} with a bias is not allowed in the vertex stage")
+        # naga rejects implicit-LOD sampling in the vertex stage: level 0 (no mipmaps anyway)
+        implicit_in_vertex = kind == "sample" and self.st.stage == "vertex"
+        name = {"sample": "texture", "lod": "textureLod", "fetch": "texelFetch",
+                "size": "textureSize"}[kind]  # fmt: skip
+        out = [Piece("textureLod" if implicit_in_vertex else name, fn, False)]
+        out.append(Piece("(", toks[open_i], True))
+        out.append(Piece(f"{sampler_type}(", fn, False))
+        out.append(Piece(first[0].text, first[0], True))
+        out.append(Piece(f", {SAMPLER})", fn, False))
+        for arg in args[1:]:
+            out.append(Piece(",", fn, False))
+            out += self._tokens(arg)
+        if implicit_in_vertex:
+            out.append(Piece(", 0.0", fn, False))
+        out.append(Piece(")", toks[close_i], True))
+        return out, close_i + 1
+
+
+def _next_sig(toks: list[Token], i: int) -> int | None:
+    while i < len(toks) and toks[i].trivia:
+        i += 1
+    return i if i < len(toks) else None
+
+
+def _split_args(toks: list[Token], open_i: int) -> tuple[list[list[Token]], int]:
+    """Arguments of the call whose '(' is at ``open_i``; returns them and the ')' index."""
+    args: list[list[Token]] = [[]]
+    depth = 0
+    for j in range(open_i, len(toks)):
+        t = toks[j]
+        if t.text in "([{":
+            depth += 1
+            if depth == 1:
+                continue
+        elif t.text in ")]}":
+            depth -= 1
+            if depth == 0:
+                return ([] if args == [[]] else args), j
+        elif t.text == "," and depth == 1:
+            args.append([])
+            continue
+        args[-1].append(t)
+    raise tok_error(toks[open_i], "missing ')'")

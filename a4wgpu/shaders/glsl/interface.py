@@ -1,0 +1,118 @@
+"""The framework interface as GLSL: uniform blocks, the prelude's providers."""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cache
+
+from ...errors import ShaderError
+from ..providers import PROVIDERS
+from ..sources import read_source, source_dir
+
+# --- the interface (SPEC §3), read from wgsl/chunks/interface.wgsl --------------------------------
+
+
+@dataclass(frozen=True)
+class Member:
+    name: str
+    type: str  # GLSL type
+    array: int | None  # array length, or None
+
+
+@dataclass(frozen=True)
+class Block:
+    name: str  # GLSL block name
+    group: int
+    binding: int
+    members: tuple[Member, ...]
+
+
+_WGSL_TYPES = {
+    "f32": "float", "i32": "int", "u32": "uint", "vec2<f32>": "vec2", "vec3<f32>": "vec3",
+    "vec4<f32>": "vec4", "mat3x3<f32>": "mat3", "mat4x4<f32>": "mat4", "vec4<i32>": "ivec4",
+}  # fmt: skip
+
+
+@cache
+def interface_blocks() -> tuple[Block, ...]:
+    """The uniform blocks of the WGSL interface chunk, as GLSL std140 blocks (one source of
+    truth for both backends' layouts)."""
+    path = source_dir("wgsl") / "chunks" / "interface.wgsl"
+    text = re.sub(r"//[^\n]*", "", read_source(path))
+    structs = {
+        m.group(1): m.group(2) for m in re.finditer(r"struct\s+(\w+)\s*\{(.*?)\}", text, re.S)
+    }
+    blocks = []
+    for m in re.finditer(
+        r"@group\((\d+)\)\s*@binding\((\d+)\)\s*var<uniform>\s*\w+\s*:\s*(\w+)\s*;", text
+    ):
+        group, binding, struct = int(m.group(1)), int(m.group(2)), m.group(3)
+        members = []
+        for field_text in _split_fields(structs[struct]):
+            name, _, wtype = field_text.partition(":")
+            name, wtype = name.strip(), re.sub(r"\s+", "", wtype)
+            arr = re.fullmatch(r"array<(.+),(\d+)>", wtype)
+            gtype = _WGSL_TYPES.get(arr.group(1) if arr else wtype)
+            if gtype is None:
+                raise ShaderError(f"interface field {name}: no GLSL type for {wtype}", file=path)
+            members.append(Member(name, gtype, int(arr.group(2)) if arr else None))
+        blocks.append(Block(f"A4{struct}", group, binding, tuple(members)))
+    if not blocks:
+        raise ShaderError("no uniform blocks found", file=path)
+    return tuple(blocks)
+
+
+def _split_fields(body: str) -> list[str]:
+    """``a: f32, b: array<vec3<f32>, 16>,`` → the fields (commas inside <...> kept)."""
+    fields, depth, cur = [], 0, ""
+    for ch in body:
+        depth += (ch == "<") - (ch == ">")
+        if ch == "," and depth == 0:
+            fields.append(cur)
+            cur = ""
+        else:
+            cur += ch
+    return [f.strip() for f in [*fields, cur] if f.strip()]
+
+
+def interface_uniforms() -> dict[str, tuple[Block, Member]]:
+    return {m.name: (b, m) for b in interface_blocks() for m in b.members}
+
+
+def type_text(type_: str, array: int | None) -> str:
+    return f"{type_}[{array}]" if array is not None else type_
+
+
+# --- providers, written as the course framework wrote them ---------------------------------------
+
+
+def provider_source(stage_providers: Sequence[tuple[str, str]]) -> str:
+    """GLSL 1.20 text of the providers a stage calls: ``(slot, texture|constant|cube)``."""
+    lines = []
+    for slot, kind in stage_providers:
+        fn = next(name for name, s in PROVIDERS.items() if s == slot)
+        if kind == "constant":
+            lines += [
+                f"uniform vec4 {slot}Color;",
+                f"vec4 {fn}(vec2 uv) {{",
+                f"    return {slot}Color;",
+                "}",
+            ]
+        elif kind == "cube":
+            lines += [
+                f"uniform samplerCube t{slot.capitalize()};",
+                "// The raw world-space direction, Vulkan cube convention (+X -X +Y -Y +Z -Z).",
+                f"vec4 {fn}(vec3 dir) {{",
+                f"    return textureCube(t{slot.capitalize()}, dir);",
+                "}",
+            ]
+        else:
+            lines += [
+                f"uniform sampler2D t{slot.capitalize()};",
+                f"vec4 {fn}(vec2 uv) {{",
+                f"    return texture2D(t{slot.capitalize()}, uv);",
+                "}",
+            ]
+    return "\n".join(lines) + ("\n" if lines else "")

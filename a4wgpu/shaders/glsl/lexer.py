@@ -1,0 +1,99 @@
+"""Sources and tokens: the lexer every later stage works on, and located errors."""
+
+from __future__ import annotations
+
+import bisect
+import re
+from collections.abc import Iterable
+from pathlib import Path
+
+from ...errors import ShaderError
+
+# --- sources and tokens -------------------------------------------------------------------------
+
+
+class Source:
+    """One input text: a shader file, or generated text (``name`` in angle brackets)."""
+
+    def __init__(self, name: str, text: str, path: Path | None = None):
+        self.name = name
+        self.text = text
+        self.path = path
+        self._line_starts = [0] + [m.end() for m in re.finditer("\n", text)]
+
+    def line_col(self, pos: int) -> tuple[int, int]:
+        """1-based line and column (in characters) of character offset ``pos``."""
+        line = bisect.bisect_right(self._line_starts, pos) - 1
+        return line + 1, pos - self._line_starts[line] + 1
+
+    def line_text(self, line: int) -> str:
+        start = self._line_starts[line - 1]
+        end = self.text.find("\n", start)
+        return self.text[start : end if end >= 0 else len(self.text)]
+
+    def where(self, pos: int) -> str:
+        line, col = self.line_col(pos)
+        return f"{self.name}:{line}:{col}"
+
+
+class Token:
+    """One token: ``kind`` is id, num, punct, str, ws, nl or comment; ``pos`` its character
+    offset in ``src``.  A plain slotted class: files have thousands of tokens."""
+
+    __slots__ = ("kind", "pos", "src", "text", "trivia")
+
+    def __init__(self, kind: str, text: str, src: Source, pos: int):
+        self.kind, self.text, self.src, self.pos = kind, text, src, pos
+        self.trivia = kind in ("ws", "nl", "comment")
+
+    def __repr__(self) -> str:
+        return f"Token({self.kind}, {self.text!r}, {self.src.where(self.pos)})"
+
+
+_TOKEN = re.compile(
+    r"""
+    (?P<comment>//[^\n]*|/\*.*?\*/)
+  | (?P<open>/\*)
+  | (?P<nl>\n)
+  | (?P<ws>(?:[ \t\r\f\v]|\\\r?\n)+)
+  | (?P<num>0[xX][0-9a-fA-F]+[uU]?|(?:\d+\.\d*|\.\d+|\d+)(?:[eE][+-]?\d+)?(?:[fF]|[lL][fF]|[uU])?)
+  | (?P<id>[A-Za-z_]\w*)
+  | (?P<str>"(?:[^"\\\n]|\\.)*")
+  | (?P<punct><<=|>>=|\+\+|--|<<|>>|<=|>=|==|!=|&&|\|\||\^\^|[-+*/%&|^]=|\#\#
+              |[-+*/%<>=!~&|^?:;,.(){}\[\]\#])
+    """,
+    re.S | re.X,
+)
+
+
+def tokenize(src: Source) -> list[Token]:
+    """All tokens of ``src``, trivia (whitespace, newlines, comments) included."""
+    tokens: list[Token] = []
+    pos, text = 0, src.text
+    while pos < len(text):
+        m = _TOKEN.match(text, pos)
+        if m is None:
+            raise error(src, pos, f"unexpected character {text[pos]!r}")
+        kind = m.lastgroup or "punct"
+        if kind == "open":
+            raise error(src, pos, "unterminated /* comment")
+        tokens.append(Token(kind, m.group(), src, pos))
+        pos = m.end()
+    return tokens
+
+
+def error(src: Source, pos: int, message: str, fix: str = "") -> ShaderError:
+    line, col = src.line_col(pos)
+    # file:line:col in front, as compilers print it (A4Error alone knows no columns)
+    err = ShaderError(f"{src.name}:{line}:{col}: {message}" + (f"; {fix}" if fix else ""))
+    err.file, err.line = str(src.path or src.name), line
+    err.column = col  # type: ignore[attr-defined]
+    return err
+
+
+def tok_error(tok: Token, message: str, fix: str = "") -> ShaderError:
+    return error(tok.src, tok.pos, message, fix)
+
+
+def significant(tokens: Iterable[Token]) -> list[Token]:
+    return [t for t in tokens if not t.trivia]

@@ -1,0 +1,49 @@
+"""Names and tables of the two dialects: built-ins, renamed words, texture calls."""
+
+from __future__ import annotations
+
+from ..providers import TEXTURE_BINDINGS
+
+STAGES = ("vertex", "fragment")
+PREFIX = "a4_"  # names the translator invents or renames start with this
+FRAG_OUT = PREFIX + "FragColor"
+SAMPLER = "sLinear"
+# The framework's texture uniforms, one per material slot (as the course's providers had).
+TEXTURE_UNIFORMS = {
+    f"t{slot.capitalize()}": (slot, "samplerCube" if slot == "environment" else "sampler2D")
+    for slot in TEXTURE_BINDINGS
+}
+
+# Built-in variables that exist in Vulkan GLSL 450 with the same meaning, per stage.
+ALLOWED_BUILTINS = {
+    "vertex": {"gl_Position", "gl_PointSize"},
+    "fragment": {"gl_FragCoord", "gl_FrontFacing", "gl_PointCoord", "gl_FragDepth"},
+}
+# Legal identifiers in GLSL 1.20 that are keywords or types in Vulkan GLSL 450: renamed.
+_RENAMED_WORDS = (
+    "sample buffer shared texture smooth layout patch subroutine common partition active "
+    "resource precise coherent restrict readonly writeonly noperspective uint uvec2 uvec3 "
+    "uvec4 sampler samplerShadow texture1D texture3D textureCube texture2DArray "
+    "subpassInput atomic_uint image1D image2D image3D imageCube"
+)
+RENAMED = frozenset(_RENAMED_WORDS.split())
+# Texture functions on the framework's textures: name → (sampler type, kind, arguments).
+# texelFetch and textureSize are GLSL 1.30, accepted as an extension of the dialect because the
+# displaced-normal variant reads exact texels, as its WGSL twin does with textureLoad.
+TEXTURE_CALLS = {
+    "texture2D": ("sampler2D", "sample", 2),
+    "texture2DLod": ("sampler2D", "lod", 3),
+    "textureCube": ("samplerCube", "sample", 2),
+    "textureCubeLod": ("samplerCube", "lod", 3),
+    "texelFetch": ("sampler2D", "fetch", 3),
+    "textureSize": ("sampler2D", "size", 2),
+}
+UNSUPPORTED_CALLS = {
+    "texture1D", "texture1DLod", "texture1DProj", "texture2DProj", "texture2DProjLod",
+    "texture3D", "texture3DLod", "texture3DProj", "shadow1D", "shadow2D", "shadow1DProj",
+    "shadow2DProj", "shadow1DLod", "shadow2DLod", "ftransform",
+}  # fmt: skip
+QUALIFIERS = frozenset(
+    ("const", "uniform", "attribute", "varying", "centroid", "invariant", "in", "out", "inout")
+)
+PRECISIONS = frozenset(("highp", "mediump", "lowp"))

@@ -1,0 +1,302 @@
+"""Analysis and the entry points: declarations checked against the framework."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from ...errors import ShaderError
+from ..providers import PROVIDERS, called_providers
+from .emit import emit
+from .interface import interface_blocks, interface_uniforms, provider_source, type_text
+from .lexer import Source, Token, significant, tok_error, tokenize
+from .names import PRECISIONS, QUALIFIERS, STAGES, TEXTURE_UNIFORMS
+from .preprocessor import Macro, glsl_int, group_directives, preprocess
+from .sourcemap import Translation
+from .stage import Stage, Var
+from .toplevel import TopItem, split_top_level
+
+
+def translate_program(
+    vertex: Source,
+    fragment: Source,
+    *,
+    attributes: Sequence[str],
+    providers: Sequence[tuple[str, str]],
+    flags: frozenset[str] = frozenset(),
+) -> tuple[Translation, Translation]:
+    """Translate a vertex + fragment pair of GLSL 1.20 sources to Vulkan GLSL 450.
+
+    ``attributes`` is the vertex layout (location = index), ``providers`` the variant's
+    ``(slot, texture|constant|cube)`` pairs, ``flags`` the variant's feature flags.
+    Raises ``ShaderError`` naming the construct and ``file:line:col`` of the 1.20 source.
+    """
+    vs = _analyse("vertex", vertex, providers, flags)
+    fs = _analyse("fragment", fragment, providers, flags)
+    _check_attributes(vs, attributes)
+    locations = _varying_locations(vs, fs)
+    return (
+        emit(vs, attributes, locations, flags, set(vs.uniforms) | set(fs.uniforms)),
+        emit(fs, attributes, locations, flags, set(vs.uniforms) | set(fs.uniforms)),
+    )
+
+
+def translate_stage(
+    source: Source,
+    stage: str,
+    *,
+    attributes: Sequence[str],
+    providers: Sequence[tuple[str, str]],
+    flags: frozenset[str] = frozenset(),
+) -> Translation:
+    """Translate one stage alone (``a4wgpu translate`` of a file without its twin): varyings
+    get locations in this file's declaration order."""
+    st = _analyse(stage, source, providers, flags)
+    _check_attributes(st, attributes)
+    locations = {}
+    next_loc = 0
+    for name, var in st.varyings.items():
+        locations[name] = next_loc
+        next_loc += location_count(var)
+    return emit(st, attributes, locations, flags, set(st.uniforms))
+
+
+def _check_attributes(vs: Stage, attributes: Sequence[str]) -> None:
+    for name, var in vs.attributes.items():
+        if name not in attributes:
+            raise tok_error(
+                var.tok,
+                f"attribute {name} is not a vertex attribute of this mesh layout",
+                f"the framework supplies {', '.join(attributes)}",
+            )
+
+
+def _analyse(
+    stage: str, src: Source, providers: Sequence[tuple[str, str]], flags: frozenset[str]
+) -> Stage:
+    if stage not in STAGES:
+        raise ShaderError(f"unknown stage {stage!r}; expected vertex or fragment")
+    pre = preprocess(src, flags)
+    items = split_top_level(pre.items)
+    called = set(called_providers(pre.text()))  # #define bodies included
+    stage_providers = [(slot, kind) for slot, kind in providers if slot in called]
+    missing = called - {slot for slot, _ in stage_providers}
+    if missing:  # the variant was made from other text than this: a bug, but say it plainly
+        raise ShaderError(f"{stage} stage calls providers {sorted(missing)} the variant lacks")
+    gen = Source("<providers>", provider_source(stage_providers))
+    provider_items = split_top_level(group_directives(tokenize(gen)))
+    st = Stage(stage, src, pre, items, provider_items)
+    defined = {it.name: it for it in items if it.kind == "function"}
+    for name in PROVIDERS:
+        if name in defined:
+            raise tok_error(
+                defined[name].first,
+                f"function {name} is supplied by the framework",
+                "remove your definition and call it as the assignment does",
+            )
+    if "main" not in defined:
+        at = items[0].first if items else Token("ws", "", src, 0)
+        raise tok_error(at, f"the {stage} shader has no main()")
+    consts = _int_constants(items, pre.macros)
+    for it in provider_items + items:
+        if it.kind == "decl":
+            _declare(st, it, consts)
+    return st
+
+
+def _int_constants(items: list[TopItem], macros: dict[str, Macro]) -> dict[str, int]:
+    """Integer constants usable as array sizes: ``const int N = 16;`` and ``#define N 16``."""
+    out = {}
+    for name, macro in macros.items():
+        if macro.params is None and len(macro.body) == 1 and macro.body[0].kind == "num":
+            value = glsl_int(macro.body[0].text)
+            if value is not None:
+                out[name] = value
+    for it in items:
+        sig = significant(it.tokens)
+        texts = [t.text for t in sig]
+        if it.kind == "decl" and texts[:2] == ["const", "int"] and len(sig) == 6:  # noqa: SIM102
+            if texts[3] == "=" and sig[4].kind == "num" and texts[5] == ";":
+                value = glsl_int(texts[4])
+                if value is not None:
+                    out[texts[2]] = value
+    return out
+
+
+def _declare(st: Stage, it: TopItem, consts: dict[str, int]) -> None:
+    """Record a uniform/attribute/varying declaration (and check it against the interface)."""
+    sig = significant(it.tokens)
+    quals = []
+    k = 0
+    while k < len(sig) and sig[k].text in QUALIFIERS | PRECISIONS:
+        quals.append(sig[k])
+        k += 1
+    storage = [q for q in quals if q.text in ("uniform", "attribute", "varying")]
+    if not storage:
+        for q in quals:
+            if q.text in ("in", "out", "inout"):
+                raise tok_error(
+                    q,
+                    f"'{q.text}' at global scope is GLSL 1.30+, not 1.20",
+                    "use 'attribute' or 'varying' as the assignment does",
+                )
+        return
+    if len(storage) > 1:
+        raise tok_error(storage[1], f"'{storage[0].text} {storage[1].text}' is not valid")
+    storage_kw = storage[0].text
+    if k >= len(sig) or sig[k].kind != "id":
+        raise tok_error(storage[0], f"{storage_kw}: expected a type")
+    type_tok = sig[k]
+    if k + 1 < len(sig) and sig[k + 1].text == "{":
+        raise tok_error(
+            type_tok, f"{storage_kw} blocks are not GLSL 1.20", "declare loose uniforms"
+        )
+    for q in quals:
+        if q.text not in ("uniform", "attribute", "varying", *PRECISIONS) and not (
+            q.text == "centroid" and storage_kw == "varying"
+        ):
+            raise tok_error(q, f"qualifier '{q.text}' on a {storage_kw} is not supported")
+    declarators = _declarators(sig[k + 1 :], type_tok, consts)
+    for name_tok, array, init in declarators:
+        var = Var(name_tok.text, type_tok.text, array, name_tok)
+        if init is not None:
+            raise tok_error(
+                init, f"{storage_kw} {var.name}: initializers are not supported",
+                "the framework sets every uniform; remove '= ...'",
+            )  # fmt: skip
+        if storage_kw == "uniform":
+            _declare_uniform(st, var)
+        elif storage_kw == "attribute":
+            if st.stage != "vertex":
+                raise tok_error(storage[0], "'attribute' is only allowed in the vertex shader")
+            st.attributes[var.name] = var
+        else:
+            if var.name in st.varyings:
+                raise tok_error(name_tok, f"varying {var.name} is declared twice")
+            if var.array is not None or var.type.startswith("mat"):
+                # WebGPU (and so naga) pass only scalars and vectors between the stages
+                raise tok_error(
+                    name_tok,
+                    f"varying {type_text(var.type, var.array)} {var.name}: only float and "
+                    "vector varyings can pass between stages here",
+                    "pass the columns or elements as separate vec varyings",
+                )
+            st.varyings[var.name] = var
+
+
+def _declarators(
+    sig: list[Token], type_tok: Token, consts: dict[str, int]
+) -> list[tuple[Token, int | None, Token | None]]:
+    out = []
+    k = 0
+    while k < len(sig):
+        if sig[k].kind != "id":
+            raise tok_error(sig[k], f"expected a variable name after {type_tok.text}")
+        name_tok = sig[k]
+        k += 1
+        array = None
+        init = None
+        if k < len(sig) and sig[k].text == "[":
+            if k + 2 >= len(sig) or sig[k + 2].text != "]":
+                raise tok_error(sig[k], f"{name_tok.text}[...]: array size must be one number "
+                                 "or one constant name")  # fmt: skip
+            size = sig[k + 1]
+            if size.kind == "num" and glsl_int(size.text) is not None:
+                array = glsl_int(size.text)
+            elif size.text in consts:
+                array = consts[size.text]
+            else:
+                raise tok_error(
+                    size, f"array size {size.text} is not an integer constant the translator "
+                    "knows", "use a number, 'const int N = 16;' or '#define N 16'",
+                )  # fmt: skip
+            k += 3
+        if k < len(sig) and sig[k].text == "=":
+            init = sig[k]
+            depth = 0
+            while k < len(sig) and not (depth == 0 and sig[k].text in ",;"):
+                depth += sig[k].text in "([{"
+                depth -= sig[k].text in ")]}"
+                k += 1
+        out.append((name_tok, array, init))
+        if k < len(sig) and sig[k].text == ",":
+            k += 1
+            continue
+        if k < len(sig) and sig[k].text == ";":
+            k += 1
+            break
+        if k < len(sig):
+            raise tok_error(sig[k], f"unexpected {sig[k].text!r} in a declaration")
+    return out
+
+
+def _declare_uniform(st: Stage, var: Var) -> None:
+    if var.name in TEXTURE_UNIFORMS:
+        slot, type_ = TEXTURE_UNIFORMS[var.name]
+        if var.type != type_ or var.array is not None:
+            raise tok_error(var.tok, f"uniform {var.name} is a {type_} in the framework")
+        if var.tok.src.name != "<providers>" and var.name not in st.uniforms:
+            raise tok_error(
+                var.tok, f"uniform {type_} {var.name}: the framework binds this texture only "
+                "for its providers", f"call get{slot.capitalize()}Color(...) instead",
+            )  # fmt: skip
+        st.uniforms[var.name] = var
+        return
+    if var.type in ("sampler2D", "samplerCube", "sampler1D", "sampler3D"):
+        raise tok_error(
+            var.tok,
+            f"uniform {var.type} {var.name}: the framework binds no samplers of a shader's own",
+            "read textures through getDiffuseColor(uv), getSpecularColor(uv), "
+            "getNormalColor(uv) and getEnvironmentColor(dir)",
+        )
+    table = interface_uniforms()
+    if var.name not in table:
+        known = ", ".join(m.name for b in interface_blocks() for m in b.members if "Color" not in
+                          m.name)  # fmt: skip
+        raise tok_error(
+            var.tok,
+            f"uniform {var.name} is not part of the framework's shader interface, so nothing "
+            "would ever set it",
+            f"use one of {known}, or make it a const",
+        )
+    member = table[var.name][1]
+    if (var.type, var.array) != (member.type, member.array):
+        raise tok_error(
+            var.tok,
+            f"uniform {var.name} is declared {type_text(var.type, var.array)}, but the "
+            f"framework supplies {type_text(member.type, member.array)}",
+            f"declare 'uniform {member.type} {var.name}"
+            + (f"[{member.array}]" if member.array is not None else "")
+            + ";'",
+        )
+    st.uniforms[var.name] = var
+
+
+def location_count(var: Var) -> int:
+    per = {"mat2": 2, "mat3": 3, "mat4": 4}.get(var.type, 1)
+    return per * (var.array or 1)
+
+
+def _varying_locations(vs: Stage, fs: Stage) -> dict[str, int]:
+    """Locations by the vertex stage's declaration order; the fragment stage matches by name."""
+    locations = {}
+    next_loc = 0
+    for name, var in vs.varyings.items():
+        locations[name] = next_loc
+        next_loc += location_count(var)
+    for name, var in fs.varyings.items():
+        out = vs.varyings.get(name)
+        if out is None:
+            raise tok_error(
+                var.tok,
+                f"varying {name} is read by the fragment shader but the vertex shader does "
+                "not declare it",
+                "declare and write it in the .vert file (varyings are matched by name)",
+            )
+        if (out.type, out.array) != (var.type, var.array):
+            raise tok_error(
+                var.tok,
+                f"varying {name} is {type_text(var.type, var.array)} here but "
+                f"{type_text(out.type, out.array)} in the vertex shader "
+                f"({out.tok.src.where(out.tok.pos)})",
+            )
+    return locations
