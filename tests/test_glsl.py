@@ -237,14 +237,14 @@ float ramp(float x) {
 def test_vertex_stage_texture_lookups_use_level_zero(gpu):
     vert = VERT.replace(
         "    uv = vUV;",
-        "    uv = vUV;\n    gl_Position.z += 0.0 * texture2D(tNormal, vUV).r"
+        "    uv = vUV;\n    gl_Position.z += 0.0 * texture2D(texNormal, vUV).r"
         " + 0.0 * getNormalColor(vUV).r;",
     )
     frag = FRAG.replace("vec4(uv, 0.0, 1.0)", "getNormalColor(uv)")
     vs, fs = translate(vert, frag, providers=(("normal", "texture"),))
-    assert "textureLod(sampler2D(tNormal, sLinear), uv, 0.0)" in vs.text  # the provider
-    assert "textureLod(sampler2D(tNormal, sLinear), vUV, 0.0)" in vs.text  # the direct call
-    assert "texture(sampler2D(tNormal, sLinear), uv)" in fs.text
+    assert "textureLod(sampler2D(texNormal, sLinear), uv, 0.0)" in vs.text  # the provider
+    assert "textureLod(sampler2D(texNormal, sLinear), vUV, 0.0)" in vs.text  # the direct call
+    assert "texture(sampler2D(texNormal, sLinear), uv)" in fs.text
     assert "texture2D" not in vs.text.replace("uniform texture2D", "")
     compile_450(gpu, vs, fs)
 
@@ -332,9 +332,6 @@ def test_varyings_match_by_name_with_locations(gpu):
     assert "layout(location=3) in vec2 uv;" in fs.text  # the vertex stage's numbers, by name
     assert "layout(location=1) in vec3 b;" in fs.text
     compile_450(gpu, vs, fs)
-    with pytest.raises(ShaderError, match=r"test.vert:8:14: varying mat3 m: only float and "
-                       "vector varyings"):  # fmt: skip
-        translate(vert.replace("varying vec2 uv;", "varying mat3 m;\nvarying vec2 uv;"), frag)
 
 
 def test_names_that_are_keywords_in_450_are_renamed(gpu):
@@ -354,13 +351,6 @@ def test_names_that_are_keywords_in_450_are_renamed(gpu):
             "test.frag:2:19: uniform sampler2D myTexture: the framework binds no samplers of a "
             "shader's own; read textures through getDiffuseColor(uv), getSpecularColor(uv), "
             "getNormalColor(uv) and getEnvironmentColor(dir)",
-        ),
-        (
-            "uniform float glossiness;",
-            "test.frag:2:15: uniform glossiness is not part of the framework's shader interface, "
-            "so nothing would ever set it; use one of mView, mProj, mViewProjection, worldCam, "
-            "exposure, ambientLightIntensity, numLights, lightPosition, lightIntensity, mWorld, "
-            "mWorldIT, shininess, roughness, dispMagnitude, or make it a const",
         ),
         (
             "uniform vec3 lightPosition[8];",
@@ -389,7 +379,7 @@ def test_names_that_are_keywords_in_450_are_renamed(gpu):
             "matched by name)",
         ),
     ],
-    ids=["sampler", "unknown-uniform", "wrong-size", "recursion", "include", "compat-builtin",
+    ids=["sampler", "wrong-size", "recursion", "include", "compat-builtin",
          "unmatched-varying"],
 )  # fmt: skip
 def test_unsupported_constructs_are_refused_with_file_line_col(frag_line, message):
@@ -401,13 +391,13 @@ def test_unsupported_constructs_are_refused_with_file_line_col(frag_line, messag
 
 
 def test_texture_of_a_constant_input_is_refused():
-    frag = FRAG.replace("vec4(uv, 0.0, 1.0)", "texture2D(tDiffuse, uv) + getDiffuseColor(uv)")
+    frag = FRAG.replace("vec4(uv, 0.0, 1.0)", "texture2D(texDiffuse, uv) + getDiffuseColor(uv)")
     with pytest.raises(ShaderError) as info:
         translate(VERT, frag, providers=(("diffuse", "constant"),))
     assert str(info.value) == (
-        "test.frag:4:30: texture2D(tDiffuse, ...): tDiffuse is bound only where the material's "
-        "diffuse input is a texture and this stage calls getDiffuseColor; call "
-        "getDiffuseColor(...) instead"
+        "test.frag:4:30: texture2D(texDiffuse, ...): texDiffuse exists only where the material's "
+        "diffuse input is a texture (for a colour the framework declares colDiffuse); call "
+        "getDiffuseColor(...), which works for both"
     )
 
 

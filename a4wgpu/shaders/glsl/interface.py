@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from functools import cache
 
 from ...errors import ShaderError
-from ..providers import PROVIDERS
+from ..providers import PROVIDERS, TEXTURE_BINDINGS, called_providers
 from ..sources import read_source, source_dir
 
 # --- the interface (SPEC §3), read from wgsl/chunks/interface.wgsl --------------------------------
@@ -77,8 +77,38 @@ def _split_fields(body: str) -> list[str]:
     return [f.strip() for f in [*fields, cur] if f.strip()]
 
 
+# The course framework's prelude names for the material inputs (its shaders may use them
+# directly): a texture ``texX`` or a constant ``colX`` per slot, and ``cubeMap``.
+PRELUDE_TEXTURES = {"texDiffuse": "diffuse", "texSpecular": "specular", "texNormal": "normal"}
+PRELUDE_CUBE = "cubeMap"
+# the framework's constant colours → the material block's members of the same meaning
+PRELUDE_COLORS = {"colDiffuse": "diffuseColor", "colSpecular": "specularColor",
+                  "colNormal": "normalColor"}  # fmt: skip
+# Names the package's own first translator gave the textures; still accepted in glsl_ref/.
+LEGACY_TEXTURES = {"tDiffuse": "texDiffuse", "tSpecular": "texSpecular",
+                   "tNormal": "texNormal", "tEnvironment": "cubeMap"}  # fmt: skip
+_PRELUDE_NAME = re.compile(
+    r"\b(tex(?:Diffuse|Specular|Normal)|col(?:Diffuse|Specular|Normal)|cubeMap)\b"
+)
+
+
+def glsl_name(member: str) -> str:
+    """The GLSL name of an interface member (the framework's ``colX`` for the colours)."""
+    return next((g for g, m in PRELUDE_COLORS.items() if m == member), member)
+
+
 def interface_uniforms() -> dict[str, tuple[Block, Member]]:
-    return {m.name: (b, m) for b in interface_blocks() for m in b.members}
+    """GLSL name → (block, member) of every uniform the framework sets."""
+    return {glsl_name(m.name): (b, m) for b in interface_blocks() for m in b.members}
+
+
+def used_slots(text: str) -> list[str]:
+    """Material slots a (comment-free) stage text uses: through a provider call or a prelude
+    name (``texNormal``, ``colSpecular``, ``cubeMap``) read directly."""
+    used = set(called_providers(text))
+    for name in _PRELUDE_NAME.findall(text):
+        used.add("environment" if name == PRELUDE_CUBE else name[3:].lower())
+    return [slot for slot in TEXTURE_BINDINGS if slot in used]
 
 
 def type_text(type_: str, array: int | None) -> str:
@@ -89,30 +119,47 @@ def type_text(type_: str, array: int | None) -> str:
 
 
 def provider_source(stage_providers: Sequence[tuple[str, str]]) -> str:
-    """GLSL 1.20 text of the providers a stage calls: ``(slot, texture|constant|cube)``."""
+    """GLSL 1.20 text of the prelude for the slots a stage uses, ``(slot, texture|constant|cube)``,
+    written with the course framework's names (``texX``/``colX``, ``cubeMap``)."""
     lines = []
     for slot, kind in stage_providers:
         fn = next(name for name, s in PROVIDERS.items() if s == slot)
+        cap = slot.capitalize()
         if kind == "constant":
             lines += [
-                f"uniform vec4 {slot}Color;",
+                f"uniform vec4 col{cap};",
                 f"vec4 {fn}(vec2 uv) {{",
-                f"    return {slot}Color;",
+                f"    return col{cap};",
                 "}",
             ]
         elif kind == "cube":
             lines += [
-                f"uniform samplerCube t{slot.capitalize()};",
+                f"uniform samplerCube {PRELUDE_CUBE};",
                 "// The raw world-space direction, Vulkan cube convention (+X -X +Y -Y +Z -Z).",
                 f"vec4 {fn}(vec3 dir) {{",
-                f"    return textureCube(t{slot.capitalize()}, dir);",
+                f"    return textureCube({PRELUDE_CUBE}, dir);",
                 "}",
             ]
         else:
             lines += [
-                f"uniform sampler2D t{slot.capitalize()};",
+                f"uniform sampler2D tex{cap};",
                 f"vec4 {fn}(vec2 uv) {{",
-                f"    return texture2D(t{slot.capitalize()}, uv);",
+                f"    return texture2D(tex{cap}, uv);",
                 "}",
             ]
     return "\n".join(lines) + ("\n" if lines else "")
+
+
+def framework_prelude(textures: Sequence[str]) -> str:
+    """The course framework's prelude, one line, for a material whose ``textures`` slots are
+    textures (the others constants): what glslangValidator is given before a student's file."""
+    parts = ["uniform samplerCube cubeMap; vec4 getEnvironmentColor(vec3 v) { return "
+             "textureCube(cubeMap, v); }"]  # fmt: skip
+    for name in ("Diffuse", "Normal", "Specular", "FiberColor", "FiberDirection"):
+        if name.lower() in textures:
+            parts.append(f"uniform sampler2D tex{name}; vec4 get{name}Color(vec2 uv) {{ return "
+                         f"texture2D(tex{name}, uv); }}")  # fmt: skip
+        else:
+            parts.append(f"uniform vec4 col{name}; vec4 get{name}Color(vec2 uv) {{ return "
+                         f"col{name}; }}")  # fmt: skip
+    return " ".join(parts)

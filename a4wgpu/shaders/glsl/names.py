@@ -2,17 +2,21 @@
 
 from __future__ import annotations
 
+import re
+
 from ..providers import TEXTURE_BINDINGS
 
 STAGES = ("vertex", "fragment")
 PREFIX = "a4_"  # names the translator invents or renames start with this
 FRAG_OUT = PREFIX + "FragColor"
 SAMPLER = "sLinear"
-# The framework's texture uniforms, one per material slot (as the course's providers had).
+# The framework's texture uniforms, one per material slot, by their prelude names.
 TEXTURE_UNIFORMS = {
-    f"t{slot.capitalize()}": (slot, "samplerCube" if slot == "environment" else "sampler2D")
+    ("cubeMap" if slot == "environment" else f"tex{slot.capitalize()}"): (
+        slot, "samplerCube" if slot == "environment" else "sampler2D"
+    )
     for slot in TEXTURE_BINDINGS
-}
+}  # fmt: skip
 
 # Built-in variables that exist in Vulkan GLSL 450 with the same meaning, per stage.
 ALLOWED_BUILTINS = {
@@ -47,3 +51,36 @@ QUALIFIERS = frozenset(
     ("const", "uniform", "attribute", "varying", "centroid", "invariant", "in", "out", "inout")
 )
 PRECISIONS = frozenset(("highp", "mediump", "lowp"))
+
+# Vertex inputs by the framework's semantics (``// Sem (NAME 0)``); COLOR, BLENDINDICES and
+# BLENDWEIGHT exist in the framework, but its meshes supply nothing for them.
+BITANGENT = "vBitangent"  # derived in the shader: w · cross(normal, tangent), see tangents.py
+SEMANTICS = {
+    "POSITION": "vPosition", "NORMAL": "vNormal", "TEXCOORD": "vUV", "TANGENT": "vTangent",
+    "BINORMAL": BITANGENT, "COLOR": None, "BLENDINDICES": None, "BLENDWEIGHT": None,
+}  # fmt: skip
+SEMANTIC_OF = {v: k for k, v in SEMANTICS.items() if v is not None}
+# the framework's regex for the binding comment, applied to the declaration's line
+SEM_COMMENT = re.compile(r"(\w+)\s*;\s*//\s*sem\s*\(\s*(\w+)\s*(\d+)\s*\)\s*$", re.I)
+# names bound without a comment: the framework's own shaders' names, and the package's extras
+FALLBACK_ATTRIBUTES = frozenset((*SEMANTIC_OF, "vDPdu", "vDPdv"))
+VARYING_TYPES = frozenset(
+    [
+        "float",
+        "vec2",
+        "vec3",
+        "vec4",
+        "mat2",
+        "mat3",
+        "mat4",
+        "mat2x2",
+        "mat2x3",
+        "mat2x4",
+        "mat3x2",
+        "mat3x3",
+        "mat3x4",
+        "mat4x2",
+        "mat4x3",
+        "mat4x4",
+    ]
+)

@@ -27,3 +27,7 @@ class Stage:
     uniforms: dict[str, Var] = field(default_factory=dict)
     attributes: dict[str, Var] = field(default_factory=dict)
     varyings: dict[str, Var] = field(default_factory=dict)
+    bindings: dict[str, str | None] = field(default_factory=dict)  # attribute → vertex input
+    unset: dict[str, Var] = field(default_factory=dict)  # uniforms nothing sets: read zero
+    warnings: list[str] = field(default_factory=list)
+    indirect: set[str] = field(default_factory=set)  # attributes read through a hidden input

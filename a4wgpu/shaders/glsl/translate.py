@@ -5,11 +5,27 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from ...errors import ShaderError
-from ..providers import PROVIDERS, called_providers
+from ..providers import PROVIDERS
 from .emit import emit
-from .interface import interface_blocks, interface_uniforms, provider_source, type_text
+from .interface import (
+    interface_uniforms,
+    provider_source,
+    type_text,
+    used_slots,
+)  # fmt: skip
 from .lexer import Source, Token, significant, tok_error, tokenize
-from .names import PRECISIONS, QUALIFIERS, STAGES, TEXTURE_UNIFORMS
+from .names import (
+    BITANGENT,
+    FALLBACK_ATTRIBUTES,
+    PRECISIONS,
+    QUALIFIERS,
+    SEM_COMMENT,
+    SEMANTIC_OF,
+    SEMANTICS,
+    STAGES,
+    TEXTURE_UNIFORMS,
+    VARYING_TYPES,
+)  # fmt: skip
 from .preprocessor import Macro, glsl_int, group_directives, preprocess
 from .sourcemap import Translation
 from .stage import Stage, Var
@@ -61,8 +77,21 @@ def translate_stage(
 
 
 def _check_attributes(vs: Stage, attributes: Sequence[str]) -> None:
+    bound: dict[str, Var] = {}
     for name, var in vs.attributes.items():
-        if name not in attributes:
+        canonical = vs.bindings[name]
+        if canonical is None:
+            continue  # unbound: reads the generic default, with a warning
+        if canonical in bound:
+            raise tok_error(
+                var.tok,
+                f"attributes {bound[canonical].name} and {name} are both bound to "
+                f"{SEMANTIC_OF[canonical]}",
+                "bind each vertex input once",
+            )
+        bound[canonical] = var
+        needed = "vTangent" if canonical == BITANGENT else canonical
+        if needed not in attributes:
             raise tok_error(
                 var.tok,
                 f"attribute {name} is not a vertex attribute of this mesh layout",
@@ -77,7 +106,7 @@ def _analyse(
         raise ShaderError(f"unknown stage {stage!r}; expected vertex or fragment")
     pre = preprocess(src, flags)
     items = split_top_level(pre.items)
-    called = set(called_providers(pre.text()))  # #define bodies included
+    called = set(used_slots(pre.text()))  # #define bodies included
     stage_providers = [(slot, kind) for slot, kind in providers if slot in called]
     missing = called - {slot for slot, _ in stage_providers}
     if missing:  # the variant was made from other text than this: a bug, but say it plainly
@@ -169,16 +198,15 @@ def _declare(st: Stage, it: TopItem, consts: dict[str, int]) -> None:
             if st.stage != "vertex":
                 raise tok_error(storage[0], "'attribute' is only allowed in the vertex shader")
             st.attributes[var.name] = var
+            st.bindings[var.name] = _attribute_binding(st, var, it)
         else:
             if var.name in st.varyings:
                 raise tok_error(name_tok, f"varying {var.name} is declared twice")
-            if var.array is not None or var.type.startswith("mat"):
-                # WebGPU (and so naga) pass only scalars and vectors between the stages
+            if var.type not in VARYING_TYPES:
                 raise tok_error(
                     name_tok,
-                    f"varying {type_text(var.type, var.array)} {var.name}: only float and "
-                    "vector varyings can pass between stages here",
-                    "pass the columns or elements as separate vec varyings",
+                    f"varying {var.type} {var.name}: a varying must be a float, vector or "
+                    "matrix (or an array of them)",
                 )
             st.varyings[var.name] = var
 
@@ -250,14 +278,14 @@ def _declare_uniform(st: Stage, var: Var) -> None:
         )
     table = interface_uniforms()
     if var.name not in table:
-        known = ", ".join(m.name for b in interface_blocks() for m in b.members if "Color" not in
-                          m.name)  # fmt: skip
-        raise tok_error(
-            var.tok,
-            f"uniform {var.name} is not part of the framework's shader interface, so nothing "
-            "would ever set it",
-            f"use one of {known}, or make it a const",
-        )
+        # As in GL, a uniform nothing sets reads zero: a private global, zero-initialised.
+        if var.name not in st.unset:
+            st.warnings.append(
+                f"{var.tok.src.where(var.tok.pos)}: uniform {var.name} is not set by the "
+                "framework, so it reads zero"
+            )
+        st.unset[var.name] = var
+        return
     member = table[var.name][1]
     if (var.type, var.array) != (member.type, member.array):
         raise tok_error(
@@ -269,6 +297,38 @@ def _declare_uniform(st: Stage, var: Var) -> None:
             + ";'",
         )
     st.uniforms[var.name] = var
+
+
+def _attribute_binding(st: Stage, var: Var, it: TopItem) -> str | None:
+    """The vertex input an attribute reads: by its ``// Sem (NAME N)`` comment (the framework's
+    own regex, on the declaration's line), else by the names the framework's shaders use;
+    None when the mesh supplies nothing for it (it then reads (0, 0, 0, 1), as in GL)."""
+    end = significant(it.tokens)[-1]
+    m = SEM_COMMENT.search(end.src.line_text(end.src.line_col(end.pos)[0]))
+    if m is not None and m.group(1) == var.name:
+        semantic, index = m.group(2).upper(), int(m.group(3))
+        if semantic not in SEMANTICS:
+            raise tok_error(
+                var.tok,
+                f"attribute {var.name}: unknown semantic {m.group(2)} in its // Sem comment",
+                f"use one of {', '.join(SEMANTICS)}",
+            )
+        canonical = SEMANTICS[semantic] if index == 0 else None
+        if canonical is None:
+            st.warnings.append(
+                f"{var.tok.src.where(var.tok.pos)}: attribute {var.name} ({semantic} {index}): "
+                "the meshes supply no such vertex input, so it reads (0, 0, 0, 1)"
+            )
+        return canonical
+    if var.name in FALLBACK_ATTRIBUTES:
+        return var.name
+    st.warnings.append(
+        f"{var.tok.src.where(var.tok.pos)}: attribute {var.name} has no // Sem (...) comment "
+        "and is not one of the framework's names (vPosition, vNormal, vUV, vTangent, "
+        "vBitangent), so nothing feeds it and it reads (0, 0, 0, 1); add e.g. "
+        "'// Sem (POSITION 0)' after its ';'"
+    )
+    return None
 
 
 def location_count(var: Var) -> int:
