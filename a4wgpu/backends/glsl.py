@@ -9,6 +9,7 @@ original 1.20 file, line and column.
 from __future__ import annotations
 
 import re
+import sys
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
@@ -58,13 +59,26 @@ class GlslBackend:
         return f"// ----- vertex stage -----\n{vs.text}\n// ----- fragment stage -----\n{fs.text}"
 
     def create_modules(self, device: Any, variant: Variant) -> tuple[Any, str, Any, str]:
-        modules = []
-        for tr in translate_variant(variant):
-            try:
-                modules.append(device.create_shader_module(label=_LABELS[tr.stage], code=tr.text))
-            except Exception as exc:  # wgpu.GPUValidationError
-                raise naga_error(tr, str(exc), variant) from None
+        stages = translate_variant(variant)
+        modules = [compile_stage(device, tr, variant) for tr in stages]
+        for tr in stages:
+            for warning in tr.warnings:
+                if (variant, warning) not in _WARNED:  # once per variant and process
+                    _WARNED.add((variant, warning))
+                    print(f"a4wgpu: warning: {warning}", file=sys.stderr)
         return modules[0], "main", modules[1], "main"
+
+
+_WARNED: set[tuple[Variant, str]] = set()
+
+
+def compile_stage(device: Any, tr: Translation, variant: Variant | None = None) -> Any:
+    """naga's shader module of a translated stage; its errors as a ShaderError at the 1.20
+    file:line:col."""
+    try:
+        return device.create_shader_module(label=_LABELS[tr.stage], code=tr.text)
+    except Exception as exc:  # wgpu.GPUValidationError
+        raise naga_error(tr, str(exc), variant) from None
 
 
 def naga_error(tr: Translation, message: str, variant: Variant | None = None) -> ShaderError:

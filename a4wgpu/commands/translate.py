@@ -15,7 +15,7 @@ import sys
 from pathlib import Path
 
 from ..errors import A4Error
-from ..shaders.glsl import Source, translate_program, translate_stage
+from ..shaders.glsl import Source, preprocess, scan_markers, translate_program, translate_stage
 from ..shaders.providers import TEXTURE_BINDINGS, called_providers
 from ..shaders.sources import read_source
 from ..shaders.variants import Variant
@@ -55,6 +55,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="a variant flag such as TANGENTS or DISPLACED_NORMALS (repeatable)",
     )  # fmt: skip
     p.add_argument("--no-wgsl", action="store_true", help="do not try naga-wasm")
+    p.add_argument(
+        "--no-validate", action="store_true",
+        help="only translate: do not compile the result with naga (no GPU device needed)",
+    )  # fmt: skip
     p.set_defaults(run=run)
 
 
@@ -88,9 +92,8 @@ def run(args: argparse.Namespace) -> int:
     bad = textures - set(TEXTURE_BINDINGS) - {"environment"}
     if bad:
         raise A4Error(f"--textures: unknown slot {sorted(bad)[0]!r}; use diffuse, specular, normal")
-    from ..shaders.glsl import preprocess
-
     text = "\n".join(preprocess(src, flags).text() for src in sources.values())
+    text += "\n" + " ".join(scan_markers(text))
     providers = tuple(
         (slot, "cube" if slot == "environment" else "texture" if slot in textures else "constant")
         for slot in called_providers(text)
@@ -98,14 +101,24 @@ def run(args: argparse.Namespace) -> int:
     if "vTangent" in text:  # as derive_variant: a shader reading vTangent gets the tangents
         flags = flags | {"TANGENTS"}
     # the variant's vertex layout (locations), the same rule as for a scene's material
-    attributes = Variant("translate", "glsl", providers, flags).attributes
-    opts = {"attributes": attributes, "providers": providers, "flags": flags}
+    variant = Variant("translate", "glsl", providers, flags)
+    opts = {"attributes": variant.attributes, "providers": providers, "flags": flags}
     if len(sources) == 2:
         vs, fs = translate_program(sources["vertex"], sources["fragment"], **opts)
         results = {"vertex": vs, "fragment": fs}
     else:
         stage, src = next(iter(sources.items()))
         results = {stage: translate_stage(src, stage, **opts)}
+    if not args.no_validate:  # naga validates as render would, with the same message
+        from ..backends.device import get_device
+        from ..backends.glsl import compile_stage
+
+        device = get_device()
+        for tr in results.values():
+            compile_stage(device, tr, variant)
+    for tr in results.values():
+        for warning in tr.warnings:
+            print(f"a4wgpu: warning: {warning}", file=sys.stderr)
     naga = None if args.no_wgsl else _naga_wasm()
     for stage in stages:
         tr = results[stage]

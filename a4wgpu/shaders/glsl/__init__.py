@@ -48,20 +48,23 @@ Choices worth knowing:
 
 from __future__ import annotations
 
+import re
 from functools import lru_cache
 from pathlib import Path
 
 from ...errors import ShaderError
+from ..providers import PROVIDERS, strip_comments
 from ..sources import read_source, source_dir
-from .interface import Block, Member, interface_blocks, provider_source
+from .interface import Block, Member, interface_blocks, provider_source, used_slots
 from .lexer import Source, Token, tokenize
+from .names import SEM_COMMENT
 from .preprocessor import preprocess
 from .translate import Translation, translate_program, translate_stage
 
 __all__ = [
     "Block", "Member", "Source", "Token", "Translation", "glsl_shader_paths", "interface_blocks",
-    "load_sources", "preprocess", "provider_source", "scan_glsl", "tokenize", "translate_program",
-    "translate_stage",
+    "load_sources", "preprocess", "provider_source", "scan_glsl", "scan_markers", "tokenize",
+    "translate_program", "translate_stage",
 ]  # fmt: skip
 
 
@@ -103,4 +106,21 @@ def _scan(
 ) -> str:
     # keyed by the files' text: every material of every prepared frame scans its shader
     vert, frag = Source(vert_name, vert_text), Source(frag_name, frag_text)
-    return preprocess(vert, flags).text() + "\n" + preprocess(frag, flags).text()
+    text = preprocess(vert, flags).text() + "\n" + preprocess(frag, flags).text()
+    return text + "\n" + " ".join(scan_markers(text))
+
+
+def scan_markers(text: str) -> list[str]:
+    """What the variant scan must see beyond the text's own provider calls and ``vTangent``:
+    a provider call for each slot read through a prelude name (``texNormal``, ``colSpecular``,
+    ``cubeMap``), and ``vTangent`` where an attribute is bound to TANGENT or BINORMAL."""
+    slots = used_slots(strip_comments(text))
+    markers = [f"{fn}()" for fn, slot in PROVIDERS.items() if slot in slots]
+    for line in text.split("\n"):
+        m = SEM_COMMENT.search(line)
+        if m and m.group(2).upper() in ("TANGENT", "BINORMAL") and m.group(3) == "0":
+            markers.append("vTangent")
+            break
+    if re.search(r"\bvBitangent\b", strip_comments(text)):
+        markers.append("vTangent")
+    return markers

@@ -119,7 +119,7 @@ def emit(
     fn_tokens = {
         name: next(t for t in its[0].tokens if t.text == name) for name, its in functions.items()
     }
-    return Translation(st.stage, st.source, text, SourceMap(pieces), fn_tokens)
+    return Translation(st.stage, st.source, text, SourceMap(pieces), fn_tokens, tuple(st.warnings))
 
 
 def _rewrite_decl(

@@ -53,3 +53,4 @@ class Translation:
     text: str
     source_map: SourceMap
     functions: dict[str, Token]  # user function name → its name token (for validation errors)
+    warnings: tuple[str, ...] = ()  # file:line:col: what reads a default (unset uniforms, ...)

@@ -7,6 +7,7 @@ from collections.abc import Sequence
 from ...errors import ShaderError
 from ..providers import PROVIDERS
 from .emit import emit
+from .glslang import check_with_glslang, wants_reference_check
 from .interface import (
     interface_uniforms,
     provider_source,
@@ -39,13 +40,18 @@ def translate_program(
     attributes: Sequence[str],
     providers: Sequence[tuple[str, str]],
     flags: frozenset[str] = frozenset(),
+    reference: bool | None = None,
 ) -> tuple[Translation, Translation]:
     """Translate a vertex + fragment pair of GLSL 1.20 sources to Vulkan GLSL 450.
 
     ``attributes`` is the vertex layout (location = index), ``providers`` the variant's
     ``(slot, texture|constant|cube)`` pairs, ``flags`` the variant's feature flags.
-    Raises ``ShaderError`` naming the construct and ``file:line:col`` of the 1.20 source.
+    ``reference``: ask glslangValidator first (None: where installed, for files outside
+    ``glsl_ref/``).  Raises ``ShaderError`` naming the construct and ``file:line:col`` of the
+    1.20 source.
     """
+    _reference_check(vertex, "vertex", providers, flags, reference)
+    _reference_check(fragment, "fragment", providers, flags, reference)
     vs = _analyse("vertex", vertex, providers, flags)
     fs = _analyse("fragment", fragment, providers, flags)
     _check_attributes(vs, attributes)
@@ -63,9 +69,11 @@ def translate_stage(
     attributes: Sequence[str],
     providers: Sequence[tuple[str, str]],
     flags: frozenset[str] = frozenset(),
+    reference: bool | None = None,
 ) -> Translation:
     """Translate one stage alone (``a4wgpu translate`` of a file without its twin): varyings
     get locations in this file's declaration order."""
+    _reference_check(source, stage, providers, flags, reference)
     st = _analyse(stage, source, providers, flags)
     _check_attributes(st, attributes)
     locations = {}
@@ -74,6 +82,19 @@ def translate_stage(
         locations[name] = next_loc
         next_loc += location_count(var)
     return emit(st, attributes, locations, flags, set(st.uniforms))
+
+
+def _reference_check(
+    src: Source,
+    stage: str,
+    providers: Sequence[tuple[str, str]],
+    flags: frozenset[str],
+    reference: bool | None,
+) -> None:
+    if reference is False or (reference is None and not wants_reference_check(src)):
+        return
+    textures = [slot for slot, kind in providers if kind == "texture"]
+    check_with_glslang(src, stage, textures, flags)
 
 
 def _check_attributes(vs: Stage, attributes: Sequence[str]) -> None:
@@ -280,9 +301,13 @@ def _declare_uniform(st: Stage, var: Var) -> None:
     if var.name not in table:
         # As in GL, a uniform nothing sets reads zero: a private global, zero-initialised.
         if var.name not in st.unset:
+            what = (
+                "(the framework's clock) is not set: a4wgpu renders still frames"
+                if var.name == "time"
+                else "is not set by the framework"
+            )
             st.warnings.append(
-                f"{var.tok.src.where(var.tok.pos)}: uniform {var.name} is not set by the "
-                "framework, so it reads zero"
+                f"{var.tok.src.where(var.tok.pos)}: uniform {var.name} {what}, so it reads zero"
             )
         st.unset[var.name] = var
         return

@@ -1,0 +1,231 @@
+"""The reference compiler's verdict: glslangValidator on the student's file, in its context.
+
+The course framework compiled every shader with a one-line prelude before it (the providers,
+``cubeMap``, ``texX``/``colX``); validity is what Khronos' glslangValidator says of the file with
+that prelude, so where it is installed it is asked first and its first error is the one
+reported, at the student's own line (the prelude's line is subtracted) and at the column of the
+token it names, rewritten in GLSL terms with a fix.  naga only sees what glslang accepted.
+
+The package's own ``glsl_ref/`` shaders are not checked here (the test suite checks them), and
+``A4WGPU_GLSLANG=0`` turns the check off (to time the translator alone).
+"""
+
+from __future__ import annotations
+
+import difflib
+import os
+import re
+import shutil
+import subprocess
+from collections.abc import Sequence
+from functools import lru_cache
+from pathlib import Path
+
+from ...errors import ShaderError
+from ..sources import source_dir
+from .interface import framework_prelude, interface_uniforms
+from .lexer import Source, error
+
+ENV = "A4WGPU_GLSLANG"
+_SUFFIX = {"vertex": "vert", "fragment": "frag"}
+_ERROR = re.compile(r"^ERROR: \d+:(\d+): '(.*?)' : +(.*?)\s*$", re.M)
+_VERSION = re.compile(r"^[ \t]*#[ \t]*version\b")
+_GLSLANG_TOKENS = {
+    "RIGHT_BRACE": "}", "LEFT_BRACE": "{", "SEMICOLON": ";", "RIGHT_PAREN": ")",
+    "LEFT_PAREN": "(", "COMMA": ",", "RIGHT_BRACKET": "]", "LEFT_BRACKET": "[", "DOT": ".",
+    "EQUAL": "=", "assign": "=",
+}  # fmt: skip
+
+
+def glslang_executable() -> str | None:
+    """The glslangValidator to ask, or None (not installed, or turned off by A4WGPU_GLSLANG=0)."""
+    if os.environ.get(ENV, "1") == "0":
+        return None
+    return shutil.which("glslangValidator")
+
+
+def wants_reference_check(src: Source) -> bool:
+    """True for a shader of the user's (the package's own glsl_ref/ files are checked by the
+    test suite) when glslangValidator is available."""
+    if glslang_executable() is None:
+        return False
+    if src.path is None:
+        return True
+    try:
+        Path(src.path).resolve().relative_to(source_dir("glsl_ref").resolve())
+    except ValueError:
+        return True
+    return False
+
+
+def check_with_glslang(
+    src: Source, stage: str, textures: Sequence[str], flags: frozenset[str] = frozenset()
+) -> None:
+    """Raise the first error glslangValidator finds in ``src`` with the framework's prelude for a
+    material whose ``textures`` slots are textures; return quietly when it accepts the file."""
+    exe = glslang_executable()
+    if exe is None:
+        return
+    found = _run(exe, src.text, stage, tuple(sorted(textures)), tuple(sorted(flags)))
+    if found is not None:
+        line, token, message = found
+        raise _diagnostic(src, line, token, message)
+
+
+@lru_cache(maxsize=256)
+def _run(
+    exe: str, text: str, stage: str, textures: tuple[str, ...], flags: tuple[str, ...]
+) -> tuple[int, str, str] | None:
+    lines = text.split("\n")
+    at = 0  # the prelude goes after a leading #version line (which must come first)
+    for k, line in enumerate(lines):
+        stripped = line.strip()
+        if _VERSION.match(line):
+            at = k + 1
+            break
+        if stripped and not stripped.startswith("//"):
+            break
+    inserted = [f"#define {flag} 1" for flag in flags] + [framework_prelude(textures)]
+    full = "\n".join(lines[:at] + inserted + lines[at:])
+    try:
+        proc = subprocess.run(
+            [exe, "--stdin", "-S", _SUFFIX[stage]],
+            input=full, capture_output=True, text=True, timeout=60, check=False,
+        )  # fmt: skip
+    except (OSError, subprocess.SubprocessError):
+        return None  # the reference compiler could not run: naga still validates
+    if proc.returncode == 0:
+        return None
+    for m in _ERROR.finditer(proc.stdout + proc.stderr):
+        line, token, message = int(m.group(1)), m.group(2), m.group(3)
+        if "compilation terminated" in message:
+            continue
+        if line > at + len(inserted):
+            line -= len(inserted)
+        elif line > at:
+            line = at + 1  # in the prelude: a clash with it, reported where the file starts
+        return line, token, message
+    return None
+
+
+def _glsl_type(phrase: str) -> str:
+    """glslang's type text (`` temp 4-component vector of float``) as GLSL (``vec4``)."""
+    m = re.search(r"(\d)-component vector of (float|int|bool|uint)", phrase)
+    if m:
+        return {"float": "", "int": "i", "bool": "b", "uint": "u"}[m.group(2)] + "vec" + m.group(1)
+    m = re.search(r"(\d)X(\d) matrix of float", phrase)
+    if m:
+        cols, rows = m.groups()
+        return f"mat{cols}" if cols == rows else f"mat{cols}x{rows}"
+    if "structure" in phrase:
+        return "struct"
+    m = re.search(r"\b(float|int|bool|uint|void|sampler2D|samplerCube)\b", phrase)
+    return m.group(1) if m else phrase.strip()
+
+
+def _types_in(message: str) -> str:
+    """Every quoted glslang type in ``message`` rewritten as GLSL."""
+    return re.sub(
+        r"'( [^']*(?:of|float|int|bool|void|sampler)[^']*)'",
+        lambda m: f"'{_glsl_type(m.group(1))}'",
+        message,
+    )
+
+
+def _identifiers(src: Source) -> list[str]:
+    words = set(
+        re.findall(r"\b[A-Za-z_]\w*\b", re.sub(r"//[^\n]*|/\*.*?\*/", "", src.text, flags=re.S))
+    )
+    return sorted(words | set(interface_uniforms()) | {"cubeMap", "texDiffuse", "texNormal",
+                  "texSpecular", "colDiffuse", "colNormal", "colSpecular"})  # fmt: skip
+
+
+def _explain(src: Source, line: int, token: str, message: str) -> tuple[str, str, str]:
+    """(message, fix, token to place the column at) in GLSL terms."""
+    text = src.line_text(line) if 1 <= line <= src.text.count("\n") + 1 else ""
+    m = re.match(
+        r"wrong operand types: no operation '(.+?)' exists that takes a left-hand operand of "
+        r"type '(.+?)' and a right operand of type '(.+?)'",
+        message,
+    )
+    if m:
+        op, left, right = m.group(1), _glsl_type(m.group(2)), _glsl_type(m.group(3))
+        fix = (
+            "convert one side so the types fit, e.g. a swizzle (.xyz) or a constructor "
+            "(vec4(v, 1.0))"
+        )
+        return f"type mismatch: {left} {op} {right} is not defined in GLSL", fix, op
+    m = re.match(
+        r"wrong operand type: no operation '(.+?)' exists that takes an operand of type '(.+?)'",
+        message,
+    )
+    if m:
+        return (f"type mismatch: {m.group(1)} does not apply to a {_glsl_type(m.group(2))}",
+                "convert the operand with a constructor", m.group(1))  # fmt: skip
+    m = re.match(r"cannot convert from '(.+?)' to '(.+?)'", message)
+    if m:
+        have, want = _glsl_type(m.group(1)), _glsl_type(m.group(2))
+        return (f"cannot convert {have} to {want}",
+                f"GLSL 1.20 converts only int to float by itself; write {want}(...) or pick "
+                "the components you mean with a swizzle", "=")  # fmt: skip
+    if message.startswith("undeclared identifier"):
+        if token == "new":
+            made = re.search(r"\bnew\s+(\w+)", text)
+            kind = made.group(1) if made else "vec4"
+            return (f"'new {kind}(...)': GLSL has no 'new'",
+                    f"build the value by calling its type: {kind}(...)", "new")  # fmt: skip
+        close = difflib.get_close_matches(token, [w for w in _identifiers(src) if w != token], 1)
+        fix = (f"did you mean '{close[0]}'?" if close else
+               "declare it before its first use (the framework sets mWorld, mView, mProj, "
+               "mViewProjection, worldCam, lightPosition, lightIntensity, ...)")  # fmt: skip
+        return f"undeclared identifier '{token}'", fix, token
+    if message.startswith("no matching overloaded function found"):
+        return (f"no function '{token}' takes these arguments",
+                "check the number and the types of the arguments", token)  # fmt: skip
+    m = re.match(r"syntax error, unexpected (\w+)(?:, expecting (.+))?", message)
+    if m:
+        got = _GLSLANG_TOKENS.get(m.group(1), m.group(1).lower().replace("_", " "))
+        fix = "check the end of the statement before it"
+        if m.group(2) and "SEMICOLON" in m.group(2):
+            fix = "is a ';' missing at the end of the statement before it?"
+        return f"syntax error: unexpected {got!r}" if len(got) == 1 else \
+            f"syntax error: unexpected {got}", fix, got if len(got) == 1 else ""  # fmt: skip
+    if message.startswith("Reserved word"):
+        return (f"'{token}' is a reserved word in GLSL 1.20",
+                "use if/else instead of switch" if token == "switch" else "use another name",
+                token)  # fmt: skip
+    if message.startswith("not supported for this version"):
+        return (f"'{token}' is not part of GLSL 1.20",
+                "write it with GLSL 1.20 operations (the bitwise operators and % on integers "
+                "came in 1.30)", token)  # fmt: skip
+    if message.startswith("redefinition"):
+        prelude = (
+            {"cubeMap", "getEnvironmentColor"}
+            | {f"{p}{n}" for p in ("tex", "col") for n in ("Diffuse", "Normal", "Specular")}
+            | {f"get{n}Color" for n in ("Diffuse", "Normal", "Specular")}
+        )
+        fix = ("the framework's prelude declares it before your file; remove your declaration"
+               if token in prelude else "give one of them another name")  # fmt: skip
+        return f"'{token}' is declared twice", fix, token
+    readable = _types_in(message)
+    return (f"'{token}': {readable}" if token else readable,
+            "see the GLSL 1.20 specification for this construct", token)  # fmt: skip
+
+
+def _column(text: str, token: str) -> int:
+    token = _GLSLANG_TOKENS.get(token, token)
+    if token:
+        pattern = rf"\b{re.escape(token)}\b" if re.fullmatch(r"\w+", token) else re.escape(token)
+        m = re.search(pattern, text)
+        if m:
+            return m.start() + 1
+    return len(text) - len(text.lstrip()) + 1
+
+
+def _diagnostic(src: Source, line: int, token: str, message: str) -> ShaderError:
+    msg, fix, place = _explain(src, line, token, message)
+    lines = src.text.split("\n")
+    text = lines[line - 1] if 1 <= line <= len(lines) else ""
+    col = _column(text, place)
+    pos = sum(len(x) + 1 for x in lines[: line - 1]) + col - 1
+    return error(src, min(pos, len(src.text)), msg, fix)
