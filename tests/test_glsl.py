@@ -50,14 +50,16 @@ def textured_variant_with(shader: str, flags: frozenset[str]) -> Variant:
     return Variant(shader, "glsl", providers, flags)
 
 
-def translate(vert: str, frag: str, providers=(), flags=frozenset(), tmp: Path | None = None):
-    """Translate in-memory 1.20 sources named test.vert / test.frag."""
+def translate(vert: str, frag: str, providers=(), flags=frozenset(), reference=False):
+    """Translate in-memory 1.20 sources named test.vert / test.frag (by default the
+    translator's own checks alone, without glslangValidator's)."""
     return translate_program(
         Source("test.vert", vert),
         Source("test.frag", frag),
         attributes=BASE_ATTRIBUTES,
         providers=providers,
         flags=flags,
+        reference=reference,
     )
 
 
@@ -423,7 +425,8 @@ def _user_shader(tmp_path: Path, frag_text: str) -> Variant:
     return Variant("Mine", "glsl", providers, shader_file=tmp_path / "Mine.vert")
 
 
-def test_naga_error_reported_at_original_line_and_column(gpu, tmp_path):
+def test_naga_error_reported_at_original_line_and_column(gpu, tmp_path, monkeypatch):
+    monkeypatch.setenv("A4WGPU_GLSLANG", "0")  # naga's own message, mapped back
     text = (GLSL_REF / "Phong.frag").read_text()
     good = "vec3 V = safe_normalize(worldCam - worldPos);"
     assert good in text
@@ -438,7 +441,8 @@ def test_naga_error_reported_at_original_line_and_column(gpu, tmp_path):
     assert f"Mine.frag:{line}:{col}: unknown variable 'wrldPos'" in str(err)
 
 
-def test_naga_syntax_error_mapped(gpu, tmp_path):
+def test_naga_syntax_error_mapped(gpu, tmp_path, monkeypatch):
+    monkeypatch.setenv("A4WGPU_GLSLANG", "0")  # naga's own message, mapped back
     text = (GLSL_REF / "Phong.frag").read_text()
     text = text.replace("vec3 kd = getDiffuseColor(uv).rgb;", "vec3 kd = getDiffuseColor(uv).rgb")
     line = next(i for i, ln in enumerate(text.splitlines(), 1) if "vec3 ks =" in ln)
@@ -450,7 +454,8 @@ def test_naga_syntax_error_mapped(gpu, tmp_path):
     )
 
 
-def test_naga_validation_error_names_the_function(gpu, tmp_path):
+def test_naga_validation_error_names_the_function(gpu, tmp_path, monkeypatch):
+    monkeypatch.setenv("A4WGPU_GLSLANG", "0")  # naga's own message, mapped back
     text = (GLSL_REF / "Phong.frag").read_text()
     text = text.replace("    vec3 ks = getSpecularColor(uv).rgb;",
                         "    vec3 ks = getSpecularColor(uv).rgb;\n    vec2 q = ks;")  # fmt: skip

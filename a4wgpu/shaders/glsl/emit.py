@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -22,6 +23,7 @@ from .names import (
     UNSUPPORTED_CALLS,
 )  # fmt: skip
 from .preprocessor import Directive, Item
+from .shapes import SCALAR, SCALAR_HELPERS, Shapes, declared_types, matrix_comp_mult
 from .sourcemap import Piece, SourceMap, Translation
 from .stage import Stage, Var
 from .toplevel import TopItem
@@ -102,12 +104,15 @@ def emit(
     prologue += initializers
     ctx.rename_main = bool(prologue or epilogue)
     provider_names = {it.name for it in st.provider_items if it.kind == "function"}
+    helpers_at = len(pieces)
     for name in _callee_first(functions, order, st):
         if name in provider_names and provider_names:
             gen("\n// the providers this stage calls, generated for the material's inputs\n")
             provider_names = set()
         for it in functions[name]:
+            ctx.enter_function(it)
             pieces += ctx.rewrite(it.lead + it.body)
+            ctx.leave_function()
     if ctx.rename_main:
         # globals that need run-time values, bitangents, matrix varyings: set around main
         gen("\n// set up what GLSL 1.20 gives before main and passes on after it\nvoid main() {\n")
@@ -115,6 +120,16 @@ def emit(
         gen(f"    {PREFIX}main();\n")
         pieces += epilogue
         gen("}\n")
+    if ctx.helpers:  # genType built-ins on float, matrixCompMult: naga lacks these
+        text = "\n".join(
+            matrix_comp_mult() if h == "matrixCompMult" else SCALAR_HELPERS[h]
+            for h in sorted(ctx.helpers)
+        )
+        pieces[helpers_at:helpers_at] = [
+            Piece(
+                f"\n// GLSL 1.20 built-ins naga lacks, of the same meaning\n{text}\n", None, False
+            )
+        ]
     text = "".join(p.text for p in pieces)
     fn_tokens = {
         name: next(t for t in its[0].tokens if t.text == name) for name, its in functions.items()
@@ -392,6 +407,39 @@ class _Rewriter:
     def __init__(self, st: Stage):
         self.st = st
         self.rename_main = False  # the shader's main becomes a4_main, called by a new main
+        self.helpers: set[str] = set()  # helper functions the rewritten calls need
+        self.global_types: dict[str, str] = {}
+        self.returns: dict[str, str] = {}
+        for it in st.provider_items + st.items:
+            if it.kind == "decl":
+                declared_types(it.tokens, self.global_types)
+            elif it.kind in ("function", "prototype"):
+                head = [t.text for t in significant(it.tokens) if t.text not in PRECISIONS]
+                self.returns[it.name] = head[0] if head else ""
+        for var in [*st.uniforms.values(), *st.unset.values(), *st.attributes.values(),
+                    *st.varyings.values()]:  # fmt: skip
+            self.global_types[var.name] = var.type + ("[]" if var.array is not None else "")
+        self.shapes = Shapes(self.global_types, self.returns)
+        self.as_float: set[int] = set()  # ids of int literals returned by a float function
+
+    def enter_function(self, it: TopItem) -> None:
+        """Typing context of a function: its parameters and locals, and ``return 0;`` in a
+        float function (naga converts no returned int, GLSL 1.20 does)."""
+        types = declared_types(it.tokens, dict(self.global_types))
+        self.shapes = Shapes(types, self.returns)
+        if self.returns.get(it.name) != "float":
+            return
+        sig = significant(it.tokens)
+        for k, tok in enumerate(sig[:-2]):
+            if tok.text == "return":
+                j = k + 1 + (sig[k + 1].text == "-")
+                if sig[j].kind == "num" and re.fullmatch(r"[1-9]\d*|0", sig[j].text) and \
+                        sig[j + 1].text == ";":  # fmt: skip
+                    self.as_float.add(id(sig[j]))
+
+    def leave_function(self) -> None:
+        self.shapes = Shapes(self.global_types, self.returns)
+        self.as_float = set()
 
     def trivia(self, items: list[Item]) -> list[Piece]:
         return self.rewrite(items)
@@ -423,7 +471,10 @@ class _Rewriter:
         while i < len(toks):
             t = toks[i]
             if t.kind != "id":
-                out.append(Piece(t.text, t, True))
+                if id(t) in self.as_float:
+                    out.append(Piece(t.text + ".0", t, False))
+                else:
+                    out.append(Piece(t.text, t, True))
                 i += 1
                 continue
             name = t.text
@@ -443,6 +494,15 @@ class _Rewriter:
                 out.append(Piece(FRAG_OUT, t, False))
                 i = _sig_indices(toks, i + 1, 3)[-1] + 1
                 continue
+            elif (name in SCALAR_HELPERS or name == "matrixCompMult") and is_call:
+                assert nxt is not None
+                args, _ = _split_args(toks, nxt)
+                looked = args if name == "dot" else args[:1]
+                if name == "matrixCompMult" or any(self.shapes.shape(a) == SCALAR for a in looked):
+                    self.helpers.add(name)
+                    out.append(Piece(PREFIX + name, t, False))
+                else:
+                    out.append(Piece(name, t, True))
             elif name == "main" and self.rename_main:
                 out.append(Piece(PREFIX + "main", t, False))
             elif name.startswith("gl_") and name not in ALLOWED_BUILTINS[stage]:
