@@ -16,6 +16,7 @@ from typing import Any
 
 from ..errors import ShaderError
 from ..shaders.glsl import Source, Translation, load_sources, scan_glsl, translate_program
+from ..shaders.glsl.glslang import glslang_executable
 from ..shaders.variants import Variant
 
 # wgpu-py takes a string as GLSL when it starts with '#version' and reads the stage from the
@@ -32,12 +33,18 @@ def translate_variant(variant: Variant) -> tuple[Translation, Translation]:
     The files are read on every call and the translation is cached by their text, so an edited
     shader (a viewer's live reload) is translated again and an unchanged one is not."""
     vert, frag = load_sources(variant.shader, variant.shader_file)
-    return _translate(variant, vert.name, vert.text, frag.name, frag.text)
+    reference = glslang_executable()  # in the key: a verdict depends on who gave it
+    return _translate(variant, vert.name, vert.text, frag.name, frag.text, reference)
 
 
 @lru_cache(maxsize=128)
 def _translate(
-    variant: Variant, vert_name: str, vert_text: str, frag_name: str, frag_text: str
+    variant: Variant,
+    vert_name: str,
+    vert_text: str,
+    frag_name: str,
+    frag_text: str,
+    reference: str | None,
 ) -> tuple[Translation, Translation]:
     return translate_program(
         Source(vert_name, vert_text, Path(vert_name)),

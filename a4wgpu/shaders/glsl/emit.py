@@ -105,14 +105,13 @@ def emit(
     ctx.rename_main = bool(prologue or epilogue)
     provider_names = {it.name for it in st.provider_items if it.kind == "function"}
     helpers_at = len(pieces)
-    for name in _callee_first(functions, order, st):
-        if name in provider_names and provider_names:
+    for it in _callee_first(functions, order, st):
+        if it.name in provider_names and provider_names:
             gen("\n// the providers this stage calls, generated for the material's inputs\n")
             provider_names = set()
-        for it in functions[name]:
-            ctx.enter_function(it)
-            pieces += ctx.rewrite(it.lead + it.body)
-            ctx.leave_function()
+        ctx.enter_function(it)
+        pieces += ctx.rewrite(it.lead + it.body)
+        ctx.leave_function()
     if ctx.rename_main:
         # globals that need run-time values, bitangents, matrix varyings: set around main
         gen("\n// set up what GLSL 1.20 gives before main and passes on after it\nvoid main() {\n")
@@ -188,7 +187,9 @@ def _rewrite_decl(
         pieces.append(Piece("\n", None, False))
     trailing = it.body[len(it.body) - 1]
     if isinstance(trailing, Token) and trailing.kind == "nl" and pieces:
-        pieces.pop()
+        last = pieces.pop()  # the generated newline, replaced by the file's own (and comments)
+        if last.text != "\n":
+            pieces.append(Piece(last.text.removesuffix("\n"), last.origin, False))
         tail = [t for t in it.body[::-1] if isinstance(t, Token)]
         comments = []
         for t in tail[1:]:
@@ -351,16 +352,19 @@ def _spaced(toks: list[Token]) -> list[Token]:
     return out
 
 
-def _callee_first(functions: dict[str, list[TopItem]], order: list[str], st: Stage) -> list[str]:
-    """Function names ordered so each comes after everything it calls, else in file order."""
+def _callee_first(
+    functions: dict[str, list[TopItem]], order: list[str], st: Stage
+) -> list[TopItem]:
+    """Function definitions ordered so each comes after everything it may call (every overload
+    of a name it calls), else in file order; recursion is refused."""
     macro_refs = {
         name: [t.text for t in m.body if t.kind == "id"] for name, m in st.pre.macros.items()
     }
 
-    def callees(name: str) -> list[str]:
+    def callees(item: TopItem) -> list[TopItem]:
         # calls, and (transitively) every identifier in the body of a macro the function uses
-        out: list[str] = []
-        stack = [c for it in functions[name] for c in it.calls]
+        out: list[TopItem] = []
+        stack = list(item.calls)
         seen = set()
         while stack:
             c = stack.pop(0)
@@ -370,34 +374,37 @@ def _callee_first(functions: dict[str, list[TopItem]], order: list[str], st: Sta
             bare = c.lstrip("?")
             if bare in st.pre.macros:
                 stack.extend(macro_refs[bare])
-            elif c in functions and c not in out:
-                out.append(c)
+            elif c in functions:
+                overloads = functions[c]
+                if len(overloads) == 1 and overloads[0] is item:
+                    out.append(item)  # a call of itself: recursion
+                out += [o for o in overloads if o is not item and o not in out]
         return out
 
-    result: list[str] = []
-    state: dict[str, int] = {}  # 1 visiting, 2 done
-    path: list[str] = []
+    result: list[TopItem] = []
+    state: dict[int, int] = {}  # 1 visiting, 2 done
+    path: list[TopItem] = []
 
-    def visit(name: str) -> None:
-        if state.get(name) == 2:
+    def visit(item: TopItem) -> None:
+        if state.get(id(item)) == 2:
             return
-        if state.get(name) == 1:
-            cycle = [*path[path.index(name) :], name]
-            tok = functions[name][0].first
+        if state.get(id(item)) == 1:
+            cycle = [x.name for x in path[path.index(item) :]] + [item.name]
             raise tok_error(
-                tok, f"recursion ({' → '.join(cycle)}) is not allowed in GLSL",
+                item.first, f"recursion ({' → '.join(cycle)}) is not allowed in GLSL",
                 "rewrite it as a loop",
             )  # fmt: skip
-        state[name] = 1
-        path.append(name)
-        for callee in callees(name):
+        state[id(item)] = 1
+        path.append(item)
+        for callee in callees(item):
             visit(callee)
         path.pop()
-        state[name] = 2
-        result.append(name)
+        state[id(item)] = 2
+        result.append(item)
 
     for name in order:
-        visit(name)
+        for item in functions[name]:
+            visit(item)
     return result
 
 
@@ -458,6 +465,8 @@ class _Rewriter:
         return out
 
     def _directive(self, d: Directive) -> list[Piece]:
+        if d.name == "extension" and d.args and d.args[0].text == "GL_ARB_shader_texture_lod":
+            return [Piece("// " + "".join(t.text for t in d.tokens), d.at, False)]  # built in
         if d.name == "define":  # rewrite the body like code (it may hold gl_FragColor)
             sig_idx = [i for i, t in enumerate(d.tokens) if not t.trivia]
             head = d.tokens[: sig_idx[2] + 1]

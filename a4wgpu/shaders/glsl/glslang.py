@@ -33,7 +33,9 @@ _VERSION = re.compile(r"^[ \t]*#[ \t]*version\b")
 _GLSLANG_TOKENS = {
     "RIGHT_BRACE": "}", "LEFT_BRACE": "{", "SEMICOLON": ";", "RIGHT_PAREN": ")",
     "LEFT_PAREN": "(", "COMMA": ",", "RIGHT_BRACKET": "]", "LEFT_BRACKET": "[", "DOT": ".",
-    "EQUAL": "=", "assign": "=",
+    "EQUAL": "=", "assign": "=", "bitwise and": "&", "bitwise inclusive or": "|",
+    "bitwise exclusive or": "^", "bitwise not": "~", "bit shift left": "<<",
+    "bit shift right": ">>",
 }  # fmt: skip
 
 
@@ -195,9 +197,13 @@ def _explain(src: Source, line: int, token: str, message: str) -> tuple[str, str
                 "use if/else instead of switch" if token == "switch" else "use another name",
                 token)  # fmt: skip
     if message.startswith("not supported for this version"):
-        return (f"'{token}' is not part of GLSL 1.20",
-                "write it with GLSL 1.20 operations (the bitwise operators and % on integers "
-                "came in 1.30)", token)  # fmt: skip
+        op = _GLSLANG_TOKENS.get(token, token)
+        return (f"'{op}' is not part of GLSL 1.20 (integer bit operators and % came in 1.30)",
+                "use mod() on floats, or arithmetic (* 2, / 2) for shifts", op)  # fmt: skip
+    m = re.match(r"required extension not requested: (\w+)", message)
+    if m:
+        return (f"'{token}' needs the extension {m.group(1)} in GLSL 1.20",
+                f"add '#extension {m.group(1)} : enable' after #version", token)  # fmt: skip
     if message.startswith("redefinition"):
         prelude = (
             {"cubeMap", "getEnvironmentColor"}

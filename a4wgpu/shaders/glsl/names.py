@@ -84,3 +84,16 @@ VARYING_TYPES = frozenset(
         "mat4x4",
     ]
 )
+
+# GLSL 1.20's reserved words (§3.6) that a 450 compiler would take as real keywords or types;
+# the translator refuses them as glslangValidator does for #version 120.
+RESERVED_120 = frozenset(
+    "asm class union enum typedef template this packed goto switch case default inline noinline "  # noqa: SIM905
+    "volatile public static extern external interface long short double half fixed unsigned "
+    "input output hvec2 hvec3 hvec4 dvec2 dvec3 dvec4 fvec2 fvec3 fvec4 sampler2DRect "
+    "sampler3DRect sampler2DRectShadow sizeof cast namespace using dmat2 dmat3 dmat4".split()
+)
+# precision qualifiers came with GLSL ES and desktop 1.30: plain identifiers in 1.20
+NOT_IN_120 = frozenset(("highp", "mediump", "lowp", "precision"))
+# integer bit operators and % arrived in GLSL 1.30
+BIT_OPERATORS = frozenset("% %= & &= | |= ^ ^= ~ << <<= >> >>=".split())  # noqa: SIM905

@@ -16,10 +16,13 @@ from .interface import (
 )  # fmt: skip
 from .lexer import Source, Token, significant, tok_error, tokenize
 from .names import (
+    BIT_OPERATORS,
     BITANGENT,
     FALLBACK_ATTRIBUTES,
+    NOT_IN_120,
     PRECISIONS,
     QUALIFIERS,
+    RESERVED_120,
     SEM_COMMENT,
     SEMANTIC_OF,
     SEMANTICS,
@@ -126,6 +129,7 @@ def _analyse(
     if stage not in STAGES:
         raise ShaderError(f"unknown stage {stage!r}; expected vertex or fragment")
     pre = preprocess(src, flags)
+    _check_dialect(pre.items)
     items = split_top_level(pre.items)
     called = set(used_slots(pre.text()))  # #define bodies included
     stage_providers = [(slot, kind) for slot, kind in providers if slot in called]
@@ -150,7 +154,54 @@ def _analyse(
     for it in provider_items + items:
         if it.kind == "decl":
             _declare(st, it, consts)
+    _check_const_initializers(st)
     return st
+
+
+def _check_const_initializers(st: Stage) -> None:
+    """A ``const`` must be initialised by a constant expression: refuse one that reads a
+    uniform, attribute or varying (naga would take it, GLSL does not)."""
+    inputs = {**st.uniforms, **st.unset, **st.attributes, **st.varyings}
+    for it in st.items:
+        sig = significant(it.tokens)
+        for k, tok in enumerate(sig):
+            if tok.text != "const":
+                continue
+            eq = next((j for j in range(k, len(sig)) if sig[j].text in ("=", ";", ")")), None)
+            if eq is None or sig[eq].text != "=":
+                continue
+            name = sig[eq - 1].text if sig[eq - 1].kind == "id" else "?"
+            depth, j = 0, eq + 1
+            while j < len(sig) and not (depth == 0 and sig[j].text in ",;"):
+                depth += sig[j].text in "([{"
+                depth -= sig[j].text in ")]}"
+                if sig[j].text in inputs:
+                    raise tok_error(
+                        sig[j], f"const {name}: its initializer reads {sig[j].text}, which is "
+                        "not a constant", "drop 'const', or initialise it with constants only",
+                    )  # fmt: skip
+                j += 1
+
+
+def _check_dialect(items: list) -> None:
+    """Refuse what GLSL 1.20 does not have but a 450 compiler would take (as glslang does)."""
+    for tok in items:
+        if not isinstance(tok, Token) or tok.trivia:
+            continue
+        if tok.kind == "id" and tok.text in RESERVED_120:
+            fix = "use if/else instead" if tok.text in ("switch", "case", "default") else \
+                "use another name"  # fmt: skip
+            raise tok_error(tok, f"'{tok.text}' is a reserved word in GLSL 1.20", fix)
+        if tok.kind == "id" and tok.text in NOT_IN_120:
+            raise tok_error(
+                tok, f"'{tok.text}' is not part of GLSL 1.20 (precision qualifiers came with "
+                "GLSL ES and 1.30)", "remove it: desktop GLSL 1.20 computes in full float",
+            )  # fmt: skip
+        if tok.kind == "punct" and tok.text in BIT_OPERATORS:
+            raise tok_error(
+                tok, f"'{tok.text}' is not part of GLSL 1.20 (integer bit operators and % came "
+                "in 1.30)", "use mod() on floats, or arithmetic (* 2, / 2) for shifts",
+            )  # fmt: skip
 
 
 def _int_constants(items: list[TopItem], macros: dict[str, Macro]) -> dict[str, int]:
@@ -280,13 +331,13 @@ def _declarators(
 
 def _declare_uniform(st: Stage, var: Var) -> None:
     if var.name in TEXTURE_UNIFORMS:
-        slot, type_ = TEXTURE_UNIFORMS[var.name]
+        type_ = TEXTURE_UNIFORMS[var.name][1]
         if var.type != type_ or var.array is not None:
             raise tok_error(var.tok, f"uniform {var.name} is a {type_} in the framework")
-        if var.tok.src.name != "<providers>" and var.name not in st.uniforms:
+        if var.tok.src.name != "<providers>":
             raise tok_error(
-                var.tok, f"uniform {type_} {var.name}: the framework binds this texture only "
-                "for its providers", f"call get{slot.capitalize()}Color(...) instead",
+                var.tok, f"'{var.name}' is declared twice",
+                "the framework's prelude declares it before your file; remove your declaration",
             )  # fmt: skip
         st.uniforms[var.name] = var
         return

@@ -1,0 +1,6 @@
+// expect: invalid
+#version 120
+attribute vec2 fUV;
+void main() {
+    gl_FragColor = vec4(fUV, 0.0, 1.0);
+}
