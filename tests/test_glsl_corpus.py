@@ -1,4 +1,4 @@
-"""The GLSL 1.20 corpus (tests/corpus/glsl/), differentially against glslangValidator.
+"""The GLSL 1.20 corpus (tests/glsl_corpus/), differentially against glslangValidator.
 
 For every program: glslangValidator, given the course framework's prelude for the corpus
 material, agrees with the program's label; the translator *alone* (glslang turned off, so the
@@ -20,7 +20,7 @@ from a4wgpu.scene.parser import load_scene
 from a4wgpu.shaders.glsl import Source
 from a4wgpu.shaders.glsl.glslang import check_with_glslang
 
-CORPUS = Path(__file__).parent / "corpus" / "glsl"
+CORPUS = Path(__file__).parent / "glsl_corpus"
 PROGRAMS = sorted({p.stem for p in (*CORPUS.glob("*.vert"), *CORPUS.glob("*.frag"))})
 TEXTURES = ("diffuse", "normal")  # the corpus material; its specular input is a colour
 SIZE = (16, 12)

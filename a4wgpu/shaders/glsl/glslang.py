@@ -92,7 +92,8 @@ def _run(
     try:
         proc = subprocess.run(
             [exe, "--stdin", "-S", _SUFFIX[stage]],
-            input=full, capture_output=True, text=True, timeout=60, check=False,
+            input=full, capture_output=True, text=True, errors="replace", timeout=60,
+            check=False,
         )  # fmt: skip
     except (OSError, subprocess.SubprocessError):
         return None  # the reference compiler could not run: naga still validates
