@@ -21,7 +21,10 @@ def with_tangents(mesh: Mesh) -> Mesh:
     """A copy of ``mesh`` with ``tangents`` (N, 4) float32: unit xyz and handedness w = ±1.
 
     The tangent points along +u (dP/du), the bitangent is ``w · cross(normal, tangent)`` and
-    points along +v.  Per triangle, dP/du and dP/dv are solved from the edge and uv deltas,
+    points along +v; the GLSL translator derives a shader's ``// Sem (BINORMAL 0)`` attribute
+    from these two in the vertex stage.  (The course framework stored dP/dv of the last triangle
+    written to a vertex instead: neither averaged, normalised nor orthogonal to the normal.)
+    Per triangle, dP/du and dP/dv are solved from the edge and uv deltas,
     weighted by the triangle's uv area (so slivers in uv do not dominate), summed per vertex,
     and made perpendicular to the vertex normal (Gram-Schmidt).  Where the uvs are degenerate
     (no uv area around a vertex, or dP/du parallel to the normal) the tangent is some unit vector

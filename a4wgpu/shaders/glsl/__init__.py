@@ -1,4 +1,4 @@
-"""GLSL 1.20 (the assignment's dialect) → Vulkan GLSL 450 for naga (SPEC §7).
+"""GLSL 1.20 (the assignment's dialect) → Vulkan GLSL 450 for naga (docs/design.md §7).
 
 The translation works on tokens, never on raw text, so a comment or a macro body that holds
 ``uniform`` or ``varying`` is left alone.  Per stage it
@@ -9,9 +9,9 @@ The translation works on tokens, never on raw text, so a comment or a macro body
    it moves functions and a conditional may not straddle a move; ``#define`` is passed through
    and the flags are also emitted as ``#define FLAG 1``;
 3. splits the file into top-level items (directives, declarations, prototypes, functions);
-4. replaces the loose ``uniform``s of the framework interface (SPEC §3) by std140 blocks whose
-   layout is read from ``wgsl/chunks/interface.wgsl`` — the same buffers the WGSL backend binds.
-   A uniform outside the interface is an error: nothing would ever set it;
+4. replaces the loose ``uniform``s of the framework interface (docs/design.md §3) by std140
+   blocks whose layout is read from ``wgsl/chunks/interface.wgsl`` — the same buffers the WGSL
+   backend binds;
 5. turns ``attribute`` into ``layout(location=N) in`` in the variant's attribute order and
    ``varying`` into ``out``/``in`` with locations taken from the vertex stage's order, matched by
    name in the fragment stage; ``gl_FragColor`` becomes ``layout(location=0) out vec4``;
@@ -26,17 +26,27 @@ Every piece of output remembers the token it came from (``SourceMap``), so naga'
 spans map back to the original 1.20 file, line and column.  Anything the translator cannot turn
 into 450 is refused with a ``ShaderError`` naming the construct and ``file:line:col``.
 
+Where glslangValidator is installed, a user's file is checked by it first, with the framework's
+prelude (``glslang.py``): its verdict and its first error are the ones reported.
+
 Choices worth knowing:
 
 - Block members a stage pair never declares are named ``a4_NAME`` (an undeclared uniform is
   not visible, as in GLSL); both stages use the same member names, so the pair also links as
   one program (glslangValidator checks that).  Identifiers that are keywords in 450 but legal
   in 1.20 (``sample``, ``buffer``, ``texture``...) are renamed ``a4_NAME``.
-- Samplers of a shader's own are refused: the framework binds textures only for its providers
-  (``tDiffuse``, ``tSpecular``, ``tNormal``, ``tEnvironment``, sampler ``sLinear``), which user
-  code may also pass to ``texture2D`` & co.  ``texelFetch`` and ``textureSize`` (GLSL 1.30) are
-  accepted on those textures as an extension of the dialect.
-- Varyings must be floats or vectors (WebGPU passes nothing else between stages).
+- The framework's prelude names (``cubeMap``, ``texX``, ``colX``) are the bound textures and the
+  material block's colours.  A uniform nothing sets (``time``, or the shader's own) is a private
+  global that reads zero, with a warning; samplers of a shader's own are refused (the framework
+  binds none).  ``texelFetch`` and ``textureSize`` (GLSL 1.30) are accepted on the framework's
+  textures as an extension of the dialect (``glsl_ref/`` uses them; glslang does not).
+- Attributes bind by ``// Sem (NAME N)`` (the framework's regex), else by its names; the
+  bitangent is derived from the normal and the tangent.  Matrix and array varyings, globals with
+  run-time initializers and the bitangent need code around ``main``: the shader's ``main``
+  becomes ``a4_main`` and a new ``main`` sets them up before it and copies varyings out after.
+- The genType built-ins naga lacks on ``float`` (``dot``, ``normalize``, ``reflect``,
+  ``refract``, ``faceforward``) and ``matrixCompMult`` go through ``a4_`` helpers where
+  ``shapes.py`` can tell the argument is a scalar.
 - ``#undef`` and redefining a macro are refused, because functions move: a macro has to mean
   one thing in the whole file.  Macros are passed through to naga's preprocessor untouched.
 - ``gl_FragCoord`` keeps Vulkan's top-left origin (GL's is bottom-left); nothing in the

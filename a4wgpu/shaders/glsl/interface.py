@@ -11,7 +11,7 @@ from ...errors import ShaderError
 from ..providers import PROVIDERS, TEXTURE_BINDINGS, called_providers
 from ..sources import read_source, source_dir
 
-# --- the interface (SPEC §3), read from wgsl/chunks/interface.wgsl --------------------------------
+# --- the interface (docs/design.md §3), read from wgsl/chunks/interface.wgsl ---------------------
 
 
 @dataclass(frozen=True)
