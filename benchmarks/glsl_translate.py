@@ -4,13 +4,14 @@ the corpus size and the agreement of the translator alone with glslang, in one r
     .venv/bin/python benchmarks/glsl_translate.py [--repeats 5]
 
 For every pair — the corpus programs (tests/glsl_corpus/) glslang accepts and the package's own
-glsl_ref/ pairs — one measurement is: the glslang check of both stages (as a user's shader gets
-it), the translation of the pair and naga's ``create_shader_module`` of both stages.  glslang's
-result cache is emptied before each measurement, so every one runs the subprocesses.  The
-baseline, measured in the same run and interleaved pair by pair, is the same without glslang
-(the translator and naga alone).  Reported: the median over pairs of each pair's median over
-``--repeats``, and glslang's share of the full time.  Agreement: the translator alone (no
-glslang) + naga on every corpus program against glslang's verdict.
+glsl_ref/ pairs — one measurement is: the glslang check of both stages (one glslangValidator
+run, as a user's shader gets it), the translation of the pair and naga's
+``create_shader_module`` of both stages.  glslang's result cache is emptied before each
+measurement, so every one runs the subprocess.  The baseline, measured in the same run and
+interleaved pair by pair, is the same without glslang (the translator and naga alone).
+Reported: the median over pairs of each pair's median over ``--repeats``, and glslang's share
+of the full time.  Agreement: the translator alone (no glslang) + naga on every corpus program
+against glslang's verdict.
 """
 
 from __future__ import annotations
@@ -74,10 +75,9 @@ def build(device, vs: Source, fs: Source, reference: bool) -> tuple[float, float
     g = 0.0
     if reference:
         textures = [s for s, k in opts["providers"] if k == "texture"]
-        for src, stage in ((vs, "vertex"), (fs, "fragment")):
-            g0 = time.perf_counter()
-            gl.check_with_glslang(src, stage, textures, opts["flags"])
-            g += time.perf_counter() - g0
+        g0 = time.perf_counter()  # one glslangValidator run for the pair, as the package does
+        gl.check_stages_with_glslang([(vs, "vertex"), (fs, "fragment")], textures, opts["flags"])
+        g += time.perf_counter() - g0
     stages = translate_program(vs, fs, reference=False, **opts)
     for tr in stages:
         device.create_shader_module(label=LABELS[tr.stage], code=tr.text)
@@ -108,8 +108,7 @@ def main() -> int:
         vs, fs = pair_sources(vert, frag)
         textures = TEXTURES
         try:
-            gl.check_with_glslang(vs, "vertex", textures)
-            gl.check_with_glslang(fs, "fragment", textures)
+            gl.check_stages_with_glslang([(vs, "vertex"), (fs, "fragment")], textures)
             reference_ok = True
         except ShaderError:
             reference_ok = False

@@ -17,6 +17,7 @@ import os
 import re
 import shutil
 import subprocess
+import tempfile
 from collections.abc import Sequence
 from functools import lru_cache
 from pathlib import Path
@@ -65,21 +66,33 @@ def check_with_glslang(
 ) -> None:
     """Raise the first error glslangValidator finds in ``src`` with the framework's prelude for a
     material whose ``textures`` slots are textures; return quietly when it accepts the file."""
+    check_stages_with_glslang([(src, stage)], textures, flags)
+
+
+def check_stages_with_glslang(
+    stages: Sequence[tuple[Source, str]],
+    textures: Sequence[str],
+    flags: frozenset[str] = frozenset(),
+) -> None:
+    """``check_with_glslang`` of several stages in one glslangValidator run (it takes several
+    files; a process start is most of its time); the first stage with an error raises."""
     exe = glslang_executable()
     if exe is None:
         return
-    found = _run(exe, src.text, stage, tuple(sorted(textures)), tuple(sorted(flags)))
-    if found is not None:
-        line, token, message = found
-        raise _diagnostic(src, line, token, message)
+    key = tuple((src.text, stage) for src, stage in stages)
+    found = _run(exe, key, tuple(sorted(textures)), tuple(sorted(flags)))
+    for (src, _), result in zip(stages, found, strict=True):
+        if result is not None:
+            raise _diagnostic(src, *result)
 
 
-@lru_cache(maxsize=256)
-def _run(
-    exe: str, text: str, stage: str, textures: tuple[str, ...], flags: tuple[str, ...]
-) -> tuple[int, str, str] | None:
+def _with_prelude(
+    text: str, textures: tuple[str, ...], flags: tuple[str, ...]
+) -> tuple[str, int, int]:
+    """The file with the prelude after its leading #version line (which must come first):
+    (text, line the prelude follows, lines inserted)."""
     lines = text.split("\n")
-    at = 0  # the prelude goes after a leading #version line (which must come first)
+    at = 0
     for k, line in enumerate(lines):
         stripped = line.strip()
         if _VERSION.match(line):
@@ -88,23 +101,56 @@ def _run(
         if stripped and not stripped.startswith("//"):
             break
     inserted = [f"#define {flag} 1" for flag in flags] + [framework_prelude(textures)]
-    full = "\n".join(lines[:at] + inserted + lines[at:])
-    try:
-        proc = subprocess.run(
-            [exe, "--stdin", "-S", _SUFFIX[stage]],
-            input=full, capture_output=True, text=True, errors="replace", timeout=60,
-            check=False,
-        )  # fmt: skip
-    except (OSError, subprocess.SubprocessError):
-        return None  # the reference compiler could not run: naga still validates
+    return "\n".join(lines[:at] + inserted + lines[at:]), at, len(inserted)
+
+
+@lru_cache(maxsize=256)
+def _run(
+    exe: str,
+    stages: tuple[tuple[str, str], ...],
+    textures: tuple[str, ...],
+    flags: tuple[str, ...],
+) -> tuple[tuple[int, str, str] | None, ...]:
+    """Per stage, glslang's first error (line in the student's file, token, message) or None."""
+    with tempfile.TemporaryDirectory(prefix="a4wgpu-glslang-") as tmp:
+        files, shifts = [], []
+        for k, (text, stage) in enumerate(stages):
+            full, at, count = _with_prelude(text, textures, flags)
+            path = Path(tmp) / f"s{k}.{_SUFFIX[stage]}"
+            path.write_text(full, encoding="utf-8", errors="replace")
+            files.append(str(path))
+            shifts.append((at, count))
+        try:
+            proc = subprocess.run(
+                [exe, *files], capture_output=True, text=True, errors="replace", timeout=60,
+                check=False,
+            )  # fmt: skip
+        except (OSError, subprocess.SubprocessError):
+            return (None,) * len(stages)  # the reference could not run: naga still validates
     if proc.returncode == 0:
-        return None
-    for m in _ERROR.finditer(proc.stdout + proc.stderr):
+        return (None,) * len(stages)
+    # glslang prints each file's path on a line of its own before that file's messages
+    sections: dict[str, list[str]] = {}
+    current = None
+    for line in (proc.stdout + proc.stderr).splitlines():
+        if line.strip() in files:
+            current = line.strip()
+            sections.setdefault(current, [])
+        elif current is not None:
+            sections[current].append(line)
+    out = []
+    for path, (at, count) in zip(files, shifts, strict=True):
+        out.append(_first_error("\n".join(sections.get(path, [])), at, count))
+    return tuple(out)
+
+
+def _first_error(output: str, at: int, count: int) -> tuple[int, str, str] | None:
+    for m in _ERROR.finditer(output):
         line, token, message = int(m.group(1)), m.group(2), m.group(3)
         if "compilation terminated" in message:
             continue
-        if line > at + len(inserted):
-            line -= len(inserted)
+        if line > at + count:
+            line -= count
         elif line > at:
             line = at + 1  # in the prelude: a clash with it, reported where the file starts
         return line, token, message

@@ -7,7 +7,7 @@ from collections.abc import Sequence
 from ...errors import ShaderError
 from ..providers import PROVIDERS
 from .emit import emit
-from .glslang import check_with_glslang, wants_reference_check
+from .glslang import check_stages_with_glslang, wants_reference_check
 from .interface import (
     interface_uniforms,
     provider_source,
@@ -53,8 +53,7 @@ def translate_program(
     ``glsl_ref/``).  Raises ``ShaderError`` naming the construct and ``file:line:col`` of the
     1.20 source.
     """
-    _reference_check(vertex, "vertex", providers, flags, reference)
-    _reference_check(fragment, "fragment", providers, flags, reference)
+    _reference_check([(vertex, "vertex"), (fragment, "fragment")], providers, flags, reference)
     vs = _analyse("vertex", vertex, providers, flags)
     fs = _analyse("fragment", fragment, providers, flags)
     _check_attributes(vs, attributes)
@@ -76,7 +75,7 @@ def translate_stage(
 ) -> Translation:
     """Translate one stage alone (``a4wgpu translate`` of a file without its twin): varyings
     get locations in this file's declaration order."""
-    _reference_check(source, stage, providers, flags, reference)
+    _reference_check([(source, stage)], providers, flags, reference)
     st = _analyse(stage, source, providers, flags)
     _check_attributes(st, attributes)
     locations = {}
@@ -88,16 +87,17 @@ def translate_stage(
 
 
 def _reference_check(
-    src: Source,
-    stage: str,
+    stages: list[tuple[Source, str]],
     providers: Sequence[tuple[str, str]],
     flags: frozenset[str],
     reference: bool | None,
 ) -> None:
-    if reference is False or (reference is None and not wants_reference_check(src)):
+    if reference is None:
+        stages = [(src, stage) for src, stage in stages if wants_reference_check(src)]
+    if reference is False or not stages:
         return
     textures = [slot for slot, kind in providers if kind == "texture"]
-    check_with_glslang(src, stage, textures, flags)
+    check_stages_with_glslang(stages, textures, flags)
 
 
 def _check_attributes(vs: Stage, attributes: Sequence[str]) -> None:
