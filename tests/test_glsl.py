@@ -109,6 +109,22 @@ def test_scene_glsl_matches_wgsl(gpu, scene_path, record_property):
     assert m.float_max <= 1e-6, m
 
 
+STRESS = [p for p in sorted((ROOT / "scenes" / "stress").glob("*.xml"))
+          if not p.stem.startswith("reject_")]  # fmt: skip
+
+
+def test_stress_scenes_glsl_bit_identical_to_wgsl(gpu):
+    """Every stress scene that loads, in rgba32float: the same bits (NaN where NaN)."""
+    from a4wgpu.render import render
+
+    assert len(STRESS) >= 30
+    for path in STRESS:
+        scene = load_scene(path)
+        wgsl = render(scene, (32, 24), backend="wgsl", target_format="rgba32float")
+        glsl = render(scene, (32, 24), backend="glsl", target_format="rgba32float")
+        assert np.array_equal(wgsl, glsl, equal_nan=True), path.name
+
+
 def test_flag_variants_glsl_matches_wgsl(gpu, flag_scene):
     flag, scene = flag_scene
     keys = {gpu.variant(scene, scene.material_of(o), "glsl").key for o in scene.drawables()}
