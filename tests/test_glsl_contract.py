@@ -296,32 +296,29 @@ def render_error(tmp_path: Path, frag: str, vert: str = VERT) -> str:
 
 
 @needs_glslang
-def test_message_type_mismatch(gpu, tmp_path):
-    frag = FRAG_HEAD + "void main() {\n    vec4 kd = getDiffuseColor(fUV);\n" \
-        "    gl_FragColor = kd * normalize(fN);\n}\n"  # fmt: skip
-    assert render_error(tmp_path, frag) == (
-        f"{tmp_path / 'r0' / 'Prog.frag'}:7:23: type mismatch: vec4 * vec3 is not defined in GLSL; "
-        "convert one side so the types fit, e.g. a swizzle (.xyz) or a constructor "
-        "(vec4(v, 1.0))"
-    )
-
-
-@needs_glslang
-def test_message_undeclared_identifier(gpu, tmp_path):
-    frag = FRAG_HEAD + "void main() {\n    gl_FragColor = vec4(fUv, 0.0, 1.0);\n}\n"
-    assert render_error(tmp_path, frag) == (
-        f"{tmp_path / 'r0' / 'Prog.frag'}:6:25: undeclared identifier 'fUv'; did you mean 'fUV'?"
-    )
-
-
-@needs_glslang
-def test_message_new_vec4(gpu, tmp_path):
-    frag = FRAG_HEAD + "void main() {\n    vec4 n = getNormalColor(fUV);\n" \
-        "    gl_FragColor = new vec4(n.rgb, 1.0);\n}\n"  # fmt: skip
-    assert render_error(tmp_path, frag) == (
-        f"{tmp_path / 'r0' / 'Prog.frag'}:7:20: 'new vec4(...)': GLSL has no 'new'; build the "
-        "value by calling its type: vec4(...)"
-    )
+@pytest.mark.parametrize(
+    ("body", "message"),
+    [
+        (
+            "    vec4 kd = getDiffuseColor(fUV);\n    gl_FragColor = kd * normalize(fN);\n",
+            "7:23: type mismatch: vec4 * vec3 is not defined in GLSL; convert one side so the "
+            "types fit, e.g. a swizzle (.xyz) or a constructor (vec4(v, 1.0))",
+        ),
+        (
+            "    gl_FragColor = vec4(fUv, 0.0, 1.0);\n",
+            "6:25: undeclared identifier 'fUv'; did you mean 'fUV'?",
+        ),
+        (
+            "    vec4 n = getNormalColor(fUV);\n    gl_FragColor = new vec4(n.rgb, 1.0);\n",
+            "7:20: 'new vec4(...)': GLSL has no 'new'; build the value by calling its type: "
+            "vec4(...)",
+        ),
+    ],
+    ids=["type-mismatch", "undeclared", "new"],
+)
+def test_messages_from_the_reference_compiler(gpu, tmp_path, body, message):
+    frag = FRAG_HEAD + "void main() {\n" + body + "}\n"
+    assert render_error(tmp_path, frag) == f"{tmp_path / 'r0' / 'Prog.frag'}:{message}"
 
 
 def test_message_uniform_of_the_wrong_type(gpu, tmp_path):
