@@ -210,6 +210,21 @@ void main() {
     ) in err
 
 
+def test_fiber_inputs_of_the_prelude_read_zero(gpu, tmp_path, capsys):
+    frag = FRAG_HEAD + (
+        "void main() { gl_FragColor = getFiberColorColor(fUV) + colFiberDirection "
+        "+ vec4(0.25, 0.5, 0.75, 1.0); }\n"
+    )
+    px = covered(render(tmp_path, frag))
+    np.testing.assert_array_equal(px, np.tile([0.25, 0.5, 0.75, 1.0], (len(px), 1)))
+    err = capsys.readouterr().err
+    for name in ("colFiberColor", "colFiberDirection"):
+        assert (
+            f"a4wgpu: warning: {tmp_path / 'r0' / 'Prog.frag'}: uniform {name} (the framework's "
+            "fiber input) is not set: a4wgpu's materials have none, so it reads zero"
+        ) in err
+
+
 # --- the language --------------------------------------------------------------------------------
 
 # every genType built-in of GLSL 1.20 on float, against numpy (x = 0.3, y = 0.7)

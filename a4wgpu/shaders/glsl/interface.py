@@ -150,6 +150,18 @@ def provider_source(stage_providers: Sequence[tuple[str, str]]) -> str:
     return "\n".join(lines) + ("\n" if lines else "")
 
 
+def fiber_source(text: str) -> str:
+    """The prelude's FiberColor / FiberDirection inputs where a stage uses them: the framework
+    had them for its hair materials; a4wgpu's materials have no such input, so their colour is
+    a uniform nothing sets (it reads zero, with a warning)."""
+    lines = []
+    for name in ("FiberColor", "FiberDirection"):
+        if re.search(rf"\b(get{name}Color|col{name})\b", text):
+            lines.append(f"uniform vec4 col{name}; vec4 get{name}Color(vec2 uv) {{ return "
+                         f"col{name}; }}")  # fmt: skip
+    return "\n".join(lines) + ("\n" if lines else "")
+
+
 def framework_prelude(textures: Sequence[str]) -> str:
     """The course framework's prelude, one line, for a material whose ``textures`` slots are
     textures (the others constants): what glslangValidator is given before a student's file."""

@@ -9,6 +9,7 @@ from ..providers import PROVIDERS
 from .emit import emit
 from .glslang import check_stages_with_glslang, wants_reference_check
 from .interface import (
+    fiber_source,
     interface_uniforms,
     provider_source,
     type_text,
@@ -136,7 +137,8 @@ def _analyse(
     missing = called - {slot for slot, _ in stage_providers}
     if missing:  # the variant was made from other text than this: a bug, but say it plainly
         raise ShaderError(f"{stage} stage calls providers {sorted(missing)} the variant lacks")
-    gen = Source("<providers>", provider_source(stage_providers))
+    text = provider_source(stage_providers) + fiber_source(pre.text())
+    gen = Source("<providers>", text)
     provider_items = split_top_level(group_directives(tokenize(gen)))
     st = Stage(stage, src, pre, items, provider_items)
     defined = {it.name: it for it in items if it.kind == "function"}
@@ -355,11 +357,13 @@ def _declare_uniform(st: Stage, var: Var) -> None:
             what = (
                 "(the framework's clock) is not set: a4wgpu renders still frames"
                 if var.name == "time"
+                else "(the framework's fiber input) is not set: a4wgpu's materials have none"
+                if var.tok.src.name == "<providers>"
                 else "is not set by the framework"
             )
-            st.warnings.append(
-                f"{var.tok.src.where(var.tok.pos)}: uniform {var.name} {what}, so it reads zero"
-            )
+            where = st.source.name if var.tok.src.name == "<providers>" else \
+                var.tok.src.where(var.tok.pos)  # fmt: skip
+            st.warnings.append(f"{where}: uniform {var.name} {what}, so it reads zero")
         st.unset[var.name] = var
         return
     member = table[var.name][1]
