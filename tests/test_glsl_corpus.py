@@ -83,8 +83,8 @@ def render_program(name: str, folder: Path) -> np.ndarray:
 
 def test_corpus_size_and_both_kinds():
     valid = [n for n in PROGRAMS if label(n)]
-    assert len(PROGRAMS) >= 40, len(PROGRAMS)
-    assert len(valid) >= 20 and len(PROGRAMS) - len(valid) >= 20
+    assert len(PROGRAMS) >= 50, len(PROGRAMS)
+    assert len(valid) >= 24 and len(PROGRAMS) - len(valid) >= 25
 
 
 @pytest.mark.parametrize("name", PROGRAMS)

@@ -308,6 +308,17 @@ class _Rewriter:
                         sig[j + 1].text == ";":  # fmt: skip
                     self.as_float.add(id(sig[j]))
 
+    def _check_constructor(self, t: Token, args: list[list[Token]]) -> None:
+        """GLSL refuses a vector constructor with arguments left over once it is full (naga
+        drops them silently)."""
+        sizes = [self.shapes.components(a) for a in args]
+        want = int(t.text[-1])
+        if len(args) > 1 and None not in sizes and sum(sizes[:-1]) >= want:  # type: ignore[arg-type]
+            raise tok_error(
+                t, f"too many arguments to {t.text}(...): it has all {want} components before "
+                "the last argument", "drop the extra arguments or use a swizzle (v.xy)",
+            )  # fmt: skip
+
     def leave_function(self) -> None:
         self.shapes = Shapes(self.global_types, self.returns)
         self.as_float = set()
@@ -376,6 +387,10 @@ class _Rewriter:
                     out.append(Piece(PREFIX + name, t, False))
                 else:
                     out.append(Piece(name, t, True))
+            elif is_call and re.fullmatch(r"[ib]?vec[234]", name):
+                assert nxt is not None
+                self._check_constructor(t, _split_args(toks, nxt)[0])
+                out.append(Piece(name, t, True))
             elif name == "main" and self.rename_main:
                 out.append(Piece(PREFIX + "main", t, False))
             elif name.startswith("gl_") and name not in ALLOWED_BUILTINS[stage]:

@@ -101,6 +101,8 @@ def _with_prelude(
         if stripped and not stripped.startswith("//"):
             break
     inserted = [f"#define {flag} 1" for flag in flags] + [framework_prelude(textures)]
+    if at == 0:  # no #version: GLSL 1.10, as the framework's desktop GL took it (glslang
+        inserted.insert(0, "#version 110")  # would otherwise read the file as GLSL ES 1.00)
     return "\n".join(lines[:at] + inserted + lines[at:]), at, len(inserted)
 
 
@@ -228,6 +230,11 @@ def _explain(src: Source, line: int, token: str, message: str) -> tuple[str, str
                "declare it before its first use (the framework sets mWorld, mView, mProj, "
                "mViewProjection, worldCam, lightPosition, lightIntensity, ...)")  # fmt: skip
         return f"undeclared identifier '{token}'", fix, token
+    if token == "constructor" and message.startswith("too many arguments"):
+        made = re.search(r"\b(?:[ib]?vec[234]|mat[234](?:x[234])?)\s*\(", text)
+        return ("too many arguments to a constructor: it has all its components before the "
+                "last argument", "drop the extra arguments or use a swizzle (v.xy)",
+                made.group(0).rstrip("( ") if made else "")  # fmt: skip
     if message.startswith("no matching overloaded function found"):
         return (f"no function '{token}' takes these arguments",
                 "check the number and the types of the arguments", token)  # fmt: skip

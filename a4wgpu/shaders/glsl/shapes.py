@@ -146,6 +146,27 @@ class Shapes:
             k = end + 1
         return shape, k
 
+    def components(self, toks: Sequence[Token]) -> int | None:
+        """How many components a simple expression has (a name, a swizzle, a literal, a
+        constructor); None for anything else."""
+        sig = [t for t in toks if not t.trivia]
+        if len(sig) == 1 and sig[0].kind == "num":
+            return 1
+        if not sig or sig[0].kind != "id":
+            return None
+        head = sig[0].text
+        if len(sig) > 1 and sig[1].text == "(":
+            _, end = _group(sig, 1)
+            return _size(head) if end == len(sig) - 1 else None
+        type_ = self.types.get(head)
+        if type_ is None or type_.endswith("[]"):
+            return None
+        if len(sig) == 1:
+            return _size(type_)
+        if len(sig) == 3 and sig[1].text == "." and "vec" in type_:
+            return len(sig[2].text) if _SWIZZLE.fullmatch(sig[2].text) else None
+        return None
+
     def _call(self, name: str, args: list[list[Token]]) -> str | None:
         if name in SCALARS or name in _SCALAR_RESULT:
             return SCALAR
@@ -160,6 +181,13 @@ class Shapes:
         if name.startswith(("texture", "get")):
             return OTHER
         return None
+
+
+def _size(type_: str) -> int | None:
+    if type_ in SCALARS:
+        return 1
+    m = re.fullmatch(r"[ib]?vec([234])", type_)
+    return int(m.group(1)) if m else None
 
 
 def _group(sig: list[Token], k: int) -> tuple[list[Token], int]:

@@ -1,0 +1,7 @@
+// expect: invalid
+#version 120
+precision mediump float;
+varying vec2 fUV;
+void main() {
+    gl_FragColor = vec4(fUV, 0.0, 1.0);
+}

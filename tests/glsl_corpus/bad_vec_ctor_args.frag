@@ -1,0 +1,6 @@
+// expect: invalid
+#version 120
+varying vec2 fUV;
+void main() {
+    gl_FragColor = vec4(fUV, fUV, 1.0);
+}
