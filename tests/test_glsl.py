@@ -479,7 +479,19 @@ def test_naga_validation_error_names_the_function(gpu, tmp_path, monkeypatch):
     with pytest.raises(ShaderError) as info:
         GLSL.create_modules(gpu.device, _user_shader(tmp_path, text))
     assert (info.value.line, info.value.column) == (line, 6)  # no span from the validator
-    assert f"Mine.frag:{line}:6: " in str(info.value)
+    assert f"Mine.frag:{line}:6: in this function a value of another type is assigned or " \
+        "initialised (GLSL converts only int to float by itself); use a constructor " \
+        "(vec3(...)) or a swizzle" in str(info.value)  # fmt: skip
+    # glslangValidator, where installed, finds the line and the column itself
+    if shutil.which("glslangValidator"):
+        monkeypatch.setenv("A4WGPU_GLSLANG", "1")
+        with pytest.raises(ShaderError) as info:
+            GLSL.create_modules(gpu.device, _user_shader(tmp_path, text))
+        assert str(info.value) == (
+            f"{tmp_path / 'Mine.frag'}:{text.splitlines().index('    vec2 q = ks;') + 1}:12: "
+            "cannot convert vec3 to vec2; GLSL 1.20 converts only int to float by itself; write "
+            "vec2(...) or pick the components you mean with a swizzle"
+        )
 
 
 def test_user_glsl_shader_renders_from_scene_folder(gpu, tmp_path):

@@ -191,7 +191,51 @@ def _token_text(tok: str) -> str:
 def _validation_detail(message: str) -> str:
     notes = [ln.strip()[2:] for ln in message.splitlines() if ln.strip().startswith("= ")]
     head = next((ln.strip() for ln in message.splitlines() if "error" in ln.lower()), "")
-    return _unmangle("; ".join(notes) or head or message.strip().splitlines()[-1])
+    return _glsl_terms(_unmangle("; ".join(notes) or head or message.strip().splitlines()[-1]))
+
+
+_SIZES = {"Bi": 2, "Tri": 3, "Quad": 4}
+_KINDS = {"Float": "", "Sint": "i", "Uint": "u", "Bool": "b"}
+_SCALARS = {"Float": "float", "Sint": "int", "Uint": "uint", "Bool": "bool"}
+_OPERATORS = {
+    "Add": "+", "Subtract": "-", "Multiply": "*", "Divide": "/", "Modulo": "%", "Equal": "==",
+    "NotEqual": "!=", "Less": "<", "LessEqual": "<=", "Greater": ">", "GreaterEqual": ">=",
+    "LogicalAnd": "&&", "LogicalOr": "||",
+}  # fmt: skip
+
+
+def _glsl_terms(text: str) -> str:
+    """naga's IR wording (``Vector { size: Quad, scalar: ... }``, ``Expression [13]``) in GLSL
+    terms, for the errors glslangValidator did not catch first (or where it is not installed)."""
+    scalar = r"Scalar \{ kind: (\w+), width: \d+ \}"
+    text = re.sub(
+        r"Vector \{ size: (\w+), scalar: " + scalar + r" \}",
+        lambda m: f"{_KINDS.get(m.group(2), '')}vec{_SIZES.get(m.group(1), '?')}",
+        text,
+    )
+    text = re.sub(
+        r"Matrix \{ columns: (\w+), rows: (\w+), scalar: " + scalar + r" \}",
+        lambda m: (
+            f"mat{_SIZES.get(m.group(1))}"
+            if m.group(1) == m.group(2)
+            else f"mat{_SIZES.get(m.group(1))}x{_SIZES.get(m.group(2))}"
+        ),
+        text,
+    )
+    text = re.sub(scalar, lambda m: _SCALARS.get(m.group(1), m.group(1)), text)  # fmt: skip
+    m = re.search(r"Operation (\w+) can't work with \[\d+\] \(of type (\w+)\) and "
+                  r"\[\d+\] \(of type (\w+)\)", text)  # fmt: skip
+    if m:
+        op = _OPERATORS.get(m.group(1), m.group(1))
+        return (f"type mismatch: {m.group(2)} {op} {m.group(3)} is not defined in GLSL; convert "
+                "one side so the types fit, e.g. a swizzle (.xyz) or a constructor "
+                "(vec4(v, 1.0))")  # fmt: skip
+    if re.fullmatch(r"The type of \[\d+\] doesn't match the type stored in \[\d+\]", text):
+        return (
+            "in this function a value of another type is assigned or initialised (GLSL "
+            "converts only int to float by itself); use a constructor (vec3(...)) or a swizzle"
+        )
+    return re.sub(r"^Expression \[\d+\] is invalid; ", "", text)
 
 
 GLSL = GlslBackend()
