@@ -264,7 +264,7 @@ def test_matrix_varyings_pass_as_columns(gpu, tmp_path):
     vert = VERT.replace("varying vec2 fUV;", "varying vec2 fUV;\nvarying mat3 mTBN;")
     body = (
         "fUV = vUV;\n    mTBN = mat3(0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9);\n"
-        "    if (vUV.x > 2.0) return;\n    mTBN[1] = vec3(0.4, 0.25, 0.6);"
+        "    if (vUV.x > 2.0) return;\n    mTBN[1].y = 0.25;"
     )
     vert = vert.replace("fUV = vUV;", body)
     frag = FRAG_HEAD + "varying mat3 mTBN;\nvoid main() { gl_FragColor = vec4(mTBN[1], 1.0); }\n"

@@ -210,6 +210,7 @@ def _rewrite_decl(
     return pieces
 
 
+_COMPONENT = {c: k for names in ("xyzw", "rgba", "stpq") for k, c in enumerate(names)}
 _ZERO_OK = frozenset(
     "float int bool vec2 vec3 vec4 ivec2 ivec3 ivec4 bvec2 bvec3 bvec4 mat2 mat3 mat4 mat2x2 "  # noqa: SIM905
     "mat2x3 mat2x4 mat3x2 mat3x3 mat3x4 mat4x2 mat4x3 mat4x4".split()
@@ -348,12 +349,40 @@ class _Rewriter:
             return [Piece(t.text, t, True) for t in head] + self._tokens(d.tokens[sig_idx[2] + 1 :])
         return [Piece(t.text, t, True) for t in d.tokens]
 
+    def _column_components(self, toks: list[Token]) -> dict[int, str]:
+        """``m[i].y`` of a matrix ``m`` as ``m[i][1]`` (token id → replacement text; the '.'
+        becomes nothing): naga cannot assign through a swizzle of a matrix column."""
+        out: dict[int, str] = {}
+        sig = [t for t in toks if not t.trivia]
+        for k, tok in enumerate(sig[:-4]):
+            type_ = self.shapes.types.get(tok.text) if tok.kind == "id" else None
+            if type_ is None or not type_.startswith("mat") or sig[k + 1].text != "[":
+                continue
+            depth, j = 0, k + 1
+            while j < len(sig):
+                depth += sig[j].text == "["
+                depth -= sig[j].text == "]"
+                if depth == 0:
+                    break
+                j += 1
+            if j + 2 < len(sig) and sig[j + 1].text == "." and sig[j + 2].kind == "id":
+                index = _COMPONENT.get(sig[j + 2].text)
+                if index is not None:
+                    out[id(sig[j + 1])] = ""
+                    out[id(sig[j + 2])] = f"[{index}]"
+        return out
+
     def _tokens(self, toks: list[Token]) -> list[Piece]:
         out: list[Piece] = []
         i = 0
         stage = self.st.stage
+        columns = self._column_components(toks)
         while i < len(toks):
             t = toks[i]
+            if id(t) in columns:
+                out.append(Piece(columns[id(t)], t, False))
+                i += 1
+                continue
             if t.kind != "id":
                 if id(t) in self.as_float:
                     out.append(Piece(t.text + ".0", t, False))
