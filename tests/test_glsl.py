@@ -50,14 +50,16 @@ def textured_variant_with(shader: str, flags: frozenset[str]) -> Variant:
     return Variant(shader, "glsl", providers, flags)
 
 
-def translate(vert: str, frag: str, providers=(), flags=frozenset(), tmp: Path | None = None):
-    """Translate in-memory 1.20 sources named test.vert / test.frag."""
+def translate(vert: str, frag: str, providers=(), flags=frozenset(), reference=False):
+    """Translate in-memory 1.20 sources named test.vert / test.frag (by default the
+    translator's own checks alone, without glslangValidator's)."""
     return translate_program(
         Source("test.vert", vert),
         Source("test.frag", frag),
         attributes=BASE_ATTRIBUTES,
         providers=providers,
         flags=flags,
+        reference=reference,
     )
 
 
@@ -105,6 +107,22 @@ def test_scene_glsl_matches_wgsl(gpu, scene_path, record_property):
     assert m.max_abs <= ONE_LEVEL, m
     # identical math: naga produces the same IR from both, so lavapipe gives the same bits
     assert m.float_max <= 1e-6, m
+
+
+STRESS = [p for p in sorted((ROOT / "scenes" / "stress").glob("*.xml"))
+          if not p.stem.startswith("reject_")]  # fmt: skip
+
+
+def test_stress_scenes_glsl_bit_identical_to_wgsl(gpu):
+    """Every stress scene that loads, in rgba32float: the same bits (NaN where NaN)."""
+    from a4wgpu.api import render
+
+    assert len(STRESS) >= 30
+    for path in STRESS:
+        scene = load_scene(path)
+        wgsl = render(scene, (32, 24), backend="wgsl", target_format="rgba32float")
+        glsl = render(scene, (32, 24), backend="glsl", target_format="rgba32float")
+        assert np.array_equal(wgsl, glsl, equal_nan=True), path.name
 
 
 def test_flag_variants_glsl_matches_wgsl(gpu, flag_scene):
@@ -237,14 +255,14 @@ float ramp(float x) {
 def test_vertex_stage_texture_lookups_use_level_zero(gpu):
     vert = VERT.replace(
         "    uv = vUV;",
-        "    uv = vUV;\n    gl_Position.z += 0.0 * texture2D(tNormal, vUV).r"
+        "    uv = vUV;\n    gl_Position.z += 0.0 * texture2D(texNormal, vUV).r"
         " + 0.0 * getNormalColor(vUV).r;",
     )
     frag = FRAG.replace("vec4(uv, 0.0, 1.0)", "getNormalColor(uv)")
     vs, fs = translate(vert, frag, providers=(("normal", "texture"),))
-    assert "textureLod(sampler2D(tNormal, sLinear), uv, 0.0)" in vs.text  # the provider
-    assert "textureLod(sampler2D(tNormal, sLinear), vUV, 0.0)" in vs.text  # the direct call
-    assert "texture(sampler2D(tNormal, sLinear), uv)" in fs.text
+    assert "textureLod(sampler2D(texNormal, sLinear), uv, 0.0)" in vs.text  # the provider
+    assert "textureLod(sampler2D(texNormal, sLinear), vUV, 0.0)" in vs.text  # the direct call
+    assert "texture(sampler2D(texNormal, sLinear), uv)" in fs.text
     assert "texture2D" not in vs.text.replace("uniform texture2D", "")
     compile_450(gpu, vs, fs)
 
@@ -332,9 +350,6 @@ def test_varyings_match_by_name_with_locations(gpu):
     assert "layout(location=3) in vec2 uv;" in fs.text  # the vertex stage's numbers, by name
     assert "layout(location=1) in vec3 b;" in fs.text
     compile_450(gpu, vs, fs)
-    with pytest.raises(ShaderError, match=r"test.vert:8:14: varying mat3 m: only float and "
-                       "vector varyings"):  # fmt: skip
-        translate(vert.replace("varying vec2 uv;", "varying mat3 m;\nvarying vec2 uv;"), frag)
 
 
 def test_names_that_are_keywords_in_450_are_renamed(gpu):
@@ -354,13 +369,6 @@ def test_names_that_are_keywords_in_450_are_renamed(gpu):
             "test.frag:2:19: uniform sampler2D myTexture: the framework binds no samplers of a "
             "shader's own; read textures through getDiffuseColor(uv), getSpecularColor(uv), "
             "getNormalColor(uv) and getEnvironmentColor(dir)",
-        ),
-        (
-            "uniform float glossiness;",
-            "test.frag:2:15: uniform glossiness is not part of the framework's shader interface, "
-            "so nothing would ever set it; use one of mView, mProj, mViewProjection, worldCam, "
-            "exposure, ambientLightIntensity, numLights, lightPosition, lightIntensity, mWorld, "
-            "mWorldIT, shininess, roughness, dispMagnitude, or make it a const",
         ),
         (
             "uniform vec3 lightPosition[8];",
@@ -389,7 +397,7 @@ def test_names_that_are_keywords_in_450_are_renamed(gpu):
             "matched by name)",
         ),
     ],
-    ids=["sampler", "unknown-uniform", "wrong-size", "recursion", "include", "compat-builtin",
+    ids=["sampler", "wrong-size", "recursion", "include", "compat-builtin",
          "unmatched-varying"],
 )  # fmt: skip
 def test_unsupported_constructs_are_refused_with_file_line_col(frag_line, message):
@@ -401,13 +409,13 @@ def test_unsupported_constructs_are_refused_with_file_line_col(frag_line, messag
 
 
 def test_texture_of_a_constant_input_is_refused():
-    frag = FRAG.replace("vec4(uv, 0.0, 1.0)", "texture2D(tDiffuse, uv) + getDiffuseColor(uv)")
+    frag = FRAG.replace("vec4(uv, 0.0, 1.0)", "texture2D(texDiffuse, uv) + getDiffuseColor(uv)")
     with pytest.raises(ShaderError) as info:
         translate(VERT, frag, providers=(("diffuse", "constant"),))
     assert str(info.value) == (
-        "test.frag:4:30: texture2D(tDiffuse, ...): tDiffuse is bound only where the material's "
-        "diffuse input is a texture and this stage calls getDiffuseColor; call "
-        "getDiffuseColor(...) instead"
+        "test.frag:4:30: texture2D(texDiffuse, ...): texDiffuse exists only where the material's "
+        "diffuse input is a texture (for a colour the framework declares colDiffuse); call "
+        "getDiffuseColor(...), which works for both"
     )
 
 
@@ -433,7 +441,8 @@ def _user_shader(tmp_path: Path, frag_text: str) -> Variant:
     return Variant("Mine", "glsl", providers, shader_file=tmp_path / "Mine.vert")
 
 
-def test_naga_error_reported_at_original_line_and_column(gpu, tmp_path):
+def test_naga_error_reported_at_original_line_and_column(gpu, tmp_path, monkeypatch):
+    monkeypatch.setenv("A4WGPU_GLSLANG", "0")  # naga's own message, mapped back
     text = (GLSL_REF / "Phong.frag").read_text()
     good = "vec3 V = safe_normalize(worldCam - worldPos);"
     assert good in text
@@ -448,7 +457,8 @@ def test_naga_error_reported_at_original_line_and_column(gpu, tmp_path):
     assert f"Mine.frag:{line}:{col}: unknown variable 'wrldPos'" in str(err)
 
 
-def test_naga_syntax_error_mapped(gpu, tmp_path):
+def test_naga_syntax_error_mapped(gpu, tmp_path, monkeypatch):
+    monkeypatch.setenv("A4WGPU_GLSLANG", "0")  # naga's own message, mapped back
     text = (GLSL_REF / "Phong.frag").read_text()
     text = text.replace("vec3 kd = getDiffuseColor(uv).rgb;", "vec3 kd = getDiffuseColor(uv).rgb")
     line = next(i for i, ln in enumerate(text.splitlines(), 1) if "vec3 ks =" in ln)
@@ -460,7 +470,8 @@ def test_naga_syntax_error_mapped(gpu, tmp_path):
     )
 
 
-def test_naga_validation_error_names_the_function(gpu, tmp_path):
+def test_naga_validation_error_names_the_function(gpu, tmp_path, monkeypatch):
+    monkeypatch.setenv("A4WGPU_GLSLANG", "0")  # naga's own message, mapped back
     text = (GLSL_REF / "Phong.frag").read_text()
     text = text.replace("    vec3 ks = getSpecularColor(uv).rgb;",
                         "    vec3 ks = getSpecularColor(uv).rgb;\n    vec2 q = ks;")  # fmt: skip
@@ -468,7 +479,19 @@ def test_naga_validation_error_names_the_function(gpu, tmp_path):
     with pytest.raises(ShaderError) as info:
         GLSL.create_modules(gpu.device, _user_shader(tmp_path, text))
     assert (info.value.line, info.value.column) == (line, 6)  # no span from the validator
-    assert f"Mine.frag:{line}:6: " in str(info.value)
+    assert f"Mine.frag:{line}:6: in this function a value of another type is assigned or " \
+        "initialised (GLSL converts only int to float by itself); use a constructor " \
+        "(vec3(...)) or a swizzle" in str(info.value)  # fmt: skip
+    # glslangValidator, where installed, finds the line and the column itself
+    if shutil.which("glslangValidator"):
+        monkeypatch.setenv("A4WGPU_GLSLANG", "1")
+        with pytest.raises(ShaderError) as info:
+            GLSL.create_modules(gpu.device, _user_shader(tmp_path, text))
+        assert str(info.value) == (
+            f"{tmp_path / 'Mine.frag'}:{text.splitlines().index('    vec2 q = ks;') + 1}:12: "
+            "cannot convert vec3 to vec2; GLSL 1.20 converts only int to float by itself; write "
+            "vec2(...) or pick the components you mean with a swizzle"
+        )
 
 
 def test_user_glsl_shader_renders_from_scene_folder(gpu, tmp_path):

@@ -31,11 +31,11 @@ def distinct_values(block):
     (GLSL expression, WGSL expression, expected value), in the order the probes write them."""
     values, reads = {}, []
     for i, f in enumerate(block.fields):
-        t = TYPES[f.type]
+        t, g = TYPES[f.type], f.glsl_name  # GLSL reads by the framework's name
         base = 1000.0 * (i + 1)
         if t.integer:
             values[f.name] = 7 + i
-            reads.append((f"float({f.name})", f"f32({block.var}.{f.name})", 7.0 + i))
+            reads.append((f"float({g})", f"f32({block.var}.{f.name})", 7.0 + i))
         elif f.count is not None:
             n = f.count - 3  # a short array: the rest must read as zeros
             arr = base + np.arange(n * t.rows).reshape(n, t.rows)
@@ -43,24 +43,20 @@ def distinct_values(block):
             for k in range(f.count):
                 for c in range(t.rows):
                     expect = arr[k, c] if k < n else 0.0
-                    reads.append((f"{f.name}[{k}][{c}]", f"{block.var}.{f.name}[{k}][{c}]", expect))
+                    reads.append((f"{g}[{k}][{c}]", f"{block.var}.{f.name}[{k}][{c}]", expect))
         elif t.columns > 1:
             mat = base + 10 * np.arange(t.rows)[:, None] + np.arange(t.columns)[None, :]
             values[f.name] = mat
             for c in range(t.columns):
                 for r in range(t.rows):  # [c][r]: column c, row r in both languages
-                    reads.append(
-                        (f"{f.name}[{c}][{r}]", f"{block.var}.{f.name}[{c}][{r}]", mat[r, c])
-                    )
+                    reads.append((f"{g}[{c}][{r}]", f"{block.var}.{f.name}[{c}][{r}]", mat[r, c]))
         elif t.rows == 1:
             values[f.name] = base + 0.5
-            reads.append((f.name, f"{block.var}.{f.name}", base + 0.5))
+            reads.append((g, f"{block.var}.{f.name}", base + 0.5))
         else:
             vec = base + np.arange(t.rows)
             values[f.name] = vec
-            reads += [
-                (f"{f.name}[{c}]", f"{block.var}.{f.name}[{c}]", vec[c]) for c in range(t.rows)
-            ]
+            reads += [(f"{g}[{c}]", f"{block.var}.{f.name}[{c}]", vec[c]) for c in range(t.rows)]
     return values, reads
 
 

@@ -9,12 +9,14 @@ original 1.20 file, line and column.
 from __future__ import annotations
 
 import re
+import sys
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
 from ..errors import ShaderError
 from ..shaders.glsl import Source, Translation, load_sources, scan_glsl, translate_program
+from ..shaders.glsl.glslang import glslang_executable
 from ..shaders.variants import Variant
 
 # wgpu-py takes a string as GLSL when it starts with '#version' and reads the stage from the
@@ -31,12 +33,18 @@ def translate_variant(variant: Variant) -> tuple[Translation, Translation]:
     The files are read on every call and the translation is cached by their text, so an edited
     shader (a viewer's live reload) is translated again and an unchanged one is not."""
     vert, frag = load_sources(variant.shader, variant.shader_file)
-    return _translate(variant, vert.name, vert.text, frag.name, frag.text)
+    reference = glslang_executable()  # in the key: a verdict depends on who gave it
+    return _translate(variant, vert.name, vert.text, frag.name, frag.text, reference)
 
 
 @lru_cache(maxsize=128)
 def _translate(
-    variant: Variant, vert_name: str, vert_text: str, frag_name: str, frag_text: str
+    variant: Variant,
+    vert_name: str,
+    vert_text: str,
+    frag_name: str,
+    frag_text: str,
+    reference: str | None,
 ) -> tuple[Translation, Translation]:
     return translate_program(
         Source(vert_name, vert_text, Path(vert_name)),
@@ -58,13 +66,26 @@ class GlslBackend:
         return f"// ----- vertex stage -----\n{vs.text}\n// ----- fragment stage -----\n{fs.text}"
 
     def create_modules(self, device: Any, variant: Variant) -> tuple[Any, str, Any, str]:
-        modules = []
-        for tr in translate_variant(variant):
-            try:
-                modules.append(device.create_shader_module(label=_LABELS[tr.stage], code=tr.text))
-            except Exception as exc:  # wgpu.GPUValidationError
-                raise naga_error(tr, str(exc), variant) from None
+        stages = translate_variant(variant)
+        modules = [compile_stage(device, tr, variant) for tr in stages]
+        for tr in stages:
+            for warning in tr.warnings:
+                if (variant, warning) not in _WARNED:  # once per variant and process
+                    _WARNED.add((variant, warning))
+                    print(f"a4wgpu: warning: {warning}", file=sys.stderr)
         return modules[0], "main", modules[1], "main"
+
+
+_WARNED: set[tuple[Variant, str]] = set()
+
+
+def compile_stage(device: Any, tr: Translation, variant: Variant | None = None) -> Any:
+    """naga's shader module of a translated stage; its errors as a ShaderError at the 1.20
+    file:line:col."""
+    try:
+        return device.create_shader_module(label=_LABELS[tr.stage], code=tr.text)
+    except Exception as exc:  # wgpu.GPUValidationError
+        raise naga_error(tr, str(exc), variant) from None
 
 
 def naga_error(tr: Translation, message: str, variant: Variant | None = None) -> ShaderError:
@@ -170,7 +191,51 @@ def _token_text(tok: str) -> str:
 def _validation_detail(message: str) -> str:
     notes = [ln.strip()[2:] for ln in message.splitlines() if ln.strip().startswith("= ")]
     head = next((ln.strip() for ln in message.splitlines() if "error" in ln.lower()), "")
-    return _unmangle("; ".join(notes) or head or message.strip().splitlines()[-1])
+    return _glsl_terms(_unmangle("; ".join(notes) or head or message.strip().splitlines()[-1]))
+
+
+_SIZES = {"Bi": 2, "Tri": 3, "Quad": 4}
+_KINDS = {"Float": "", "Sint": "i", "Uint": "u", "Bool": "b"}
+_SCALARS = {"Float": "float", "Sint": "int", "Uint": "uint", "Bool": "bool"}
+_OPERATORS = {
+    "Add": "+", "Subtract": "-", "Multiply": "*", "Divide": "/", "Modulo": "%", "Equal": "==",
+    "NotEqual": "!=", "Less": "<", "LessEqual": "<=", "Greater": ">", "GreaterEqual": ">=",
+    "LogicalAnd": "&&", "LogicalOr": "||",
+}  # fmt: skip
+
+
+def _glsl_terms(text: str) -> str:
+    """naga's IR wording (``Vector { size: Quad, scalar: ... }``, ``Expression [13]``) in GLSL
+    terms, for the errors glslangValidator did not catch first (or where it is not installed)."""
+    scalar = r"Scalar \{ kind: (\w+), width: \d+ \}"
+    text = re.sub(
+        r"Vector \{ size: (\w+), scalar: " + scalar + r" \}",
+        lambda m: f"{_KINDS.get(m.group(2), '')}vec{_SIZES.get(m.group(1), '?')}",
+        text,
+    )
+    text = re.sub(
+        r"Matrix \{ columns: (\w+), rows: (\w+), scalar: " + scalar + r" \}",
+        lambda m: (
+            f"mat{_SIZES.get(m.group(1))}"
+            if m.group(1) == m.group(2)
+            else f"mat{_SIZES.get(m.group(1))}x{_SIZES.get(m.group(2))}"
+        ),
+        text,
+    )
+    text = re.sub(scalar, lambda m: _SCALARS.get(m.group(1), m.group(1)), text)  # fmt: skip
+    m = re.search(r"Operation (\w+) can't work with \[\d+\] \(of type (\w+)\) and "
+                  r"\[\d+\] \(of type (\w+)\)", text)  # fmt: skip
+    if m:
+        op = _OPERATORS.get(m.group(1), m.group(1))
+        return (f"type mismatch: {m.group(2)} {op} {m.group(3)} is not defined in GLSL; convert "
+                "one side so the types fit, e.g. a swizzle (.xyz) or a constructor "
+                "(vec4(v, 1.0))")  # fmt: skip
+    if re.fullmatch(r"The type of \[\d+\] doesn't match the type stored in \[\d+\]", text):
+        return (
+            "in this function a value of another type is assigned or initialised (GLSL "
+            "converts only int to float by itself); use a constructor (vec3(...)) or a swizzle"
+        )
+    return re.sub(r"^Expression \[\d+\] is invalid; ", "", text)
 
 
 GLSL = GlslBackend()

@@ -60,13 +60,19 @@ TYPES = {
 
 @dataclass(frozen=True)
 class Field:
-    """One uniform: its name in every language, its type (a key of ``TYPES``), an array
-    length (None: not an array) and a comment for the generated WGSL."""
+    """One uniform: its name (WGSL and the packers), its type (a key of ``TYPES``), an array
+    length (None: not an array), a comment for the generated WGSL and, where the course
+    framework's GLSL calls it otherwise (its prelude's ``colDiffuse``), that GLSL name."""
 
     name: str
     type: str
     count: int | None = None
     comment: str = ""
+    glsl: str = ""
+
+    @property
+    def glsl_name(self) -> str:
+        return self.glsl or self.name
 
 
 @dataclass(frozen=True)
@@ -111,9 +117,9 @@ OBJECT = UniformBlock(
 MATERIAL = UniformBlock(
     "Material", "material", 2, MATERIAL_UNIFORM_BINDING,
     (
-        Field("diffuseColor", "vec4"),
-        Field("specularColor", "vec4"),
-        Field("normalColor", "vec4"),
+        Field("diffuseColor", "vec4", glsl="colDiffuse"),
+        Field("specularColor", "vec4", glsl="colSpecular"),
+        Field("normalColor", "vec4", glsl="colNormal"),
         Field("shininess", "float"),
         Field("roughness", "float"),
         Field("dispMagnitude", "float"),
@@ -227,7 +233,7 @@ def glsl_block(block: UniformBlock) -> str:
         f"layout(set={block.group}, binding={block.binding}, std140) uniform {block.glsl_name} {{"
     ]
     for f in block.fields:
-        lines.append(f"    {f.type} {f.name}{'' if f.count is None else f'[{f.count}]'};")
+        lines.append(f"    {f.type} {f.glsl_name}{'' if f.count is None else f'[{f.count}]'};")
     return "\n".join(lines) + "\n};\n"
 
 
