@@ -4,12 +4,15 @@ exposes ``register(subparsers)``; errors print one paragraph on stderr and exit 
 from __future__ import annotations
 
 import argparse
+import contextlib
+import difflib
 import importlib
 import os
 import sys
 import traceback
 from collections.abc import Sequence
 
+from . import __version__
 from .errors import A4Error
 
 # Subcommand modules under a4wgpu/commands, in the order ``--help`` lists them.
@@ -18,6 +21,7 @@ COMMANDS = ("render", "plan", "view", "compare", "translate", "stress", "texgen"
 EXIT_USER_ERROR = 2
 EXIT_INTERNAL_ERROR = 3
 EXIT_INTERRUPTED = 130
+EXIT_BROKEN_PIPE = 141  # 128 + SIGPIPE, what a shell reports for a tool killed by the signal
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -26,18 +30,58 @@ def build_parser() -> argparse.ArgumentParser:
         description="Render the CS 4620 shader scenes through WebGPU (WGSL), the translated "
         "GLSL 1.20 reference, or a numpy float64 reference.",
     )
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for name in COMMANDS:
         importlib.import_module(f".commands.{name}", __package__).register(subparsers)
+    scenes = subparsers.add_parser(
+        "scenes", help="list the bundled scenes (each usable by name, e.g. TestScenePhong)",
+        description="List the scenes shipped with the package. Every command that takes a "
+        "SCENE accepts these bare names from any folder.",
+    )  # fmt: skip
+    scenes.set_defaults(run=_run_scenes)
+    return parser
+
+
+def _run_scenes(args: argparse.Namespace) -> int:
+    from .commands import list_scenes
+
+    print(list_scenes())
+    return 0
+
+
+def parse_args(parser: argparse.ArgumentParser, argv: Sequence[str] | None) -> argparse.Namespace:
+    """Like ``parser.parse_args``, but an unknown option is reported by its subcommand (with
+    that command's usage and the closest option), not by the top-level parser."""
+    args, extra = parser.parse_known_args(argv)
+    if extra:
+        sub = _subparser(parser, args.command)
+        message = f"unrecognized arguments: {' '.join(extra)}"
+        options = [o for a in sub._actions for o in a.option_strings]
+        for word in extra:
+            close = difflib.get_close_matches(word, options, n=1)
+            if word.startswith("-") and close:
+                message += f" (did you mean {close[0]}?)"
+                break
+        sub.error(message)
+    return args
+
+
+def _subparser(parser: argparse.ArgumentParser, name: str) -> argparse.ArgumentParser:
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            return action.choices[name]
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``a4wgpu`` console script; returns the exit code."""
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parse_args(parser, argv)
     try:
         return int(args.run(args) or 0)
+    except BrokenPipeError:
+        return _quiet_broken_pipe()
     except A4Error as exc:
         print(f"a4wgpu: error: {exc}", file=sys.stderr)
         return EXIT_USER_ERROR
@@ -53,6 +97,15 @@ def main(argv: Sequence[str] | None = None) -> int:
             file=sys.stderr,
         )
         return EXIT_INTERNAL_ERROR
+
+
+def _quiet_broken_pipe() -> int:
+    """The reader of stdout went away (``| head``): exit quietly as Unix tools do.  stdout is
+    pointed at /dev/null so the interpreter's final flush does not complain again."""
+    with contextlib.suppress(OSError):
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    return EXIT_BROKEN_PIPE
 
 
 if __name__ == "__main__":

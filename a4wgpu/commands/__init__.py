@@ -15,8 +15,12 @@ from ..shaders.sources import source_dir
 def parse_size(text: str) -> tuple[int, int]:
     """``800x600`` → (800, 600)."""
     m = re.fullmatch(r"\s*(\d+)\s*[xX×]\s*(\d+)\s*", text)
-    if not m or min(int(m.group(1)), int(m.group(2))) < 1:
+    if not m:
         raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT such as 800x600, got {text!r}")
+    if min(int(m.group(1)), int(m.group(2))) < 1:
+        raise argparse.ArgumentTypeError(
+            f"width and height must be at least 1 pixel, such as 800x600, got {text!r}"
+        )
     return int(m.group(1)), int(m.group(2))
 
 
@@ -38,15 +42,51 @@ def bundled_scenes() -> list[Path]:
     return sorted(source_dir("scenes").glob("*.xml"))
 
 
+def bundled_scene(name: str | Path) -> Path | None:
+    """The bundled scene a bare name means: ``TestScenePhong``, ``TestScenePhong.xml`` or
+    ``scenes/TestScenePhong.xml`` (as the README writes it), or None."""
+    path = Path(name)
+    if path.parent not in (Path("."), Path("scenes")) or path.suffix not in ("", ".xml"):
+        return None
+    candidate = source_dir("scenes") / f"{path.stem}.xml"
+    return candidate if candidate.is_file() else None
+
+
+def resolve_scene(name: str | Path) -> Path:
+    """A scene argument as a file: the path itself when it exists, else the bundled scene of
+    that name; a missing file is left for the parser to report (it says where it looked)."""
+    path = Path(name)
+    if path.exists():
+        return path
+    return bundled_scene(name) or path
+
+
 def load(path: str | Path, args: argparse.Namespace) -> Scene:
-    return load_scene(path, asset_path=args.asset_path, shader_dir=args.shader_dir)
+    return load_scene(resolve_scene(path), asset_path=args.asset_path, shader_dir=args.shader_dir)
 
 
 def scene_paths(names: list[str]) -> list[Path]:
-    """The scenes named on the command line, or the bundled ones when none are."""
+    """The scenes named on the command line (a folder stands for its ``*.xml``), or the
+    bundled ones when none are."""
     if not names:
         scenes = bundled_scenes()
         if not scenes:
             raise A4Error("no bundled scenes found; reinstall a4wgpu or name a scene file")
         return scenes
-    return [Path(n) for n in names]
+    paths: list[Path] = []
+    for name in names:
+        path = resolve_scene(name)
+        if path.is_dir():
+            found = sorted(path.glob("*.xml"))
+            if not found:
+                raise A4Error("a folder with no scene files (*.xml) in it; name scene files "
+                              "or a folder that holds some", file=path)  # fmt: skip
+            paths.extend(found)
+        else:
+            paths.append(path)
+    return paths
+
+
+def list_scenes() -> str:
+    """The bundled scenes, one a line: the name to give and the file it is."""
+    return "\n".join(f"{p.stem:28s} {p}" for p in bundled_scenes())

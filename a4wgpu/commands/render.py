@@ -9,9 +9,9 @@ from pathlib import Path
 
 from ..backends import BACKENDS
 from ..errors import A4Error, DeviceError
-from ..outputs.files import write_npy, write_png
+from ..outputs.files import check_writable, output_targets, write_npy, write_png
 from ..render import render
-from . import add_scene_options, load, parse_size, scene_paths
+from . import add_scene_options, list_scenes, load, parse_size, scene_paths
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -21,17 +21,22 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "bundled test scenes into out/. Every good scene is rendered; bad ones are reported "
         "and the exit code is 2 at the end.",
     )  # fmt: skip
-    p.add_argument("scenes", nargs="*", metavar="SCENE", help="scene XML files")
     p.add_argument(
-        "-o", "--output", metavar="PATH", default="out",
-        help="output folder, or a .png file when rendering one scene (default: out/)",
+        "scenes", nargs="*", metavar="SCENE",
+        help="scene XML files, folders of them, or bundled scene names (see --list)",
     )  # fmt: skip
+    p.add_argument(
+        "-o", "--output", metavar="PATH", default="out/",
+        help="a .png file (one scene), or a folder: an existing one or a name ending in '/' "
+        "(default: out/)",
+    )  # fmt: skip
+    p.add_argument("--list", action="store_true", help="list the bundled scenes and exit")
     p.add_argument("--size", type=parse_size, default=(800, 600), metavar="WxH",
                    help="image size in pixels (default 800x600)")  # fmt: skip
     p.add_argument(
         "--save-float", metavar="FILE.npy",
-        help="also write the float32 H×W×4 image (rgba32float target, values before clamping); "
-        "with several scenes, a folder",
+        help="also write the float32 H×W×4 image (rgba32float target, values before clamping): "
+        "a .npy file (one scene), or a folder as for -o",
     )  # fmt: skip
     p.add_argument("--backend", choices=BACKENDS, default="wgsl", help="default: wgsl")
     p.add_argument("--samples", type=int, choices=(1, 4), default=1, help="MSAA sample count")
@@ -39,28 +44,27 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.set_defaults(run=run)
 
 
-def _output_for(args: argparse.Namespace, scene_path: Path, count: int) -> Path:
-    out = Path(args.output)
-    if out.suffix.lower() == ".png":
-        if count > 1:
-            raise A4Error(f"-o {out} names one PNG file, but {count} scenes were given; "
-                          "give a folder instead")  # fmt: skip
-        return out
-    return out / f"{scene_path.stem}.png"
-
-
-def _float_output_for(args: argparse.Namespace, scene_path: Path, count: int) -> Path:
-    out = Path(args.save_float)
-    if count == 1 and out.suffix.lower() == ".npy":
-        return out
-    return out / f"{scene_path.stem}.npy"
+def plan_outputs(args: argparse.Namespace, paths: list[Path]) -> tuple[list, list]:
+    """(PNG paths, .npy paths or Nones), one per scene, each checked before any rendering."""
+    named = bool(args.scenes)
+    pngs = output_targets("-o", args.output, paths, ".png", scenes_named=named)
+    check_writable(pngs, "-o")
+    npys: list = [None] * len(paths)
+    if args.save_float:
+        npys = output_targets("--save-float", args.save_float, paths, ".npy", scenes_named=named)
+        check_writable(npys, "--save-float")
+    return pngs, npys
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.list:
+        print(list_scenes())
+        return 0
     paths = scene_paths(args.scenes)
+    pngs, npys = plan_outputs(args, paths)
     width, height = args.size
     failures = 0
-    for path in paths:
+    for path, png_path, npy_path in zip(paths, pngs, npys, strict=True):
         try:
             start = time.perf_counter()
             scene = load(path, args)
@@ -68,12 +72,12 @@ def run(args: argparse.Namespace) -> int:
                 print(f"a4wgpu: warning: {path}: {warning}", file=sys.stderr)
             image = render(scene, (width, height), backend=args.backend,
                            sample_count=args.samples)  # fmt: skip
-            png = write_png(_output_for(args, path, len(paths)), image)
+            png = write_png(png_path, image)
             message = f"{png}  ({width}x{height}, {args.backend}"
             if args.save_float:
                 floats = render(scene, (width, height), backend=args.backend,
                                 target_format="rgba32float")  # fmt: skip
-                npy = write_npy(_float_output_for(args, path, len(paths)), floats)
+                npy = write_npy(npy_path, floats)
                 message += f", float32 in {npy}"
             print(f"{message}, {time.perf_counter() - start:.2f} s)")
         except DeviceError:

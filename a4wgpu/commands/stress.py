@@ -78,7 +78,9 @@ def available_backends(requested: list[str]) -> tuple[list[str], list[str]]:
     usable, notes = [], []
     for name in requested:
         if name not in BACKENDS:
-            raise A4Error(f"unknown backend {name!r} in --backends; choose from {BACKENDS}")
+            raise A4Error(
+                f"unknown backend {name!r} in --backends; choose from {', '.join(BACKENDS)}"
+            )
         module = {"wgsl": "a4wgpu.backends.wgsl", "glsl": "a4wgpu.backends.glsl",
                   "numpy": "a4wgpu.backends.numpy"}[name]  # fmt: skip
         if importlib.util.find_spec(module) is None:

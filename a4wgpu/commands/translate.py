@@ -66,6 +66,12 @@ def _files(name: str) -> tuple[Path | None, Path | None, list[str]]:
         pair = (path, twin) if path.suffix == ".vert" else (twin, path)
         vert, frag = (p if p.is_file() or p == path else None for p in pair)
         return vert, frag, [_STAGE_OF[path.suffix]]
+    if path.suffix and path.is_file():  # README.md: a file, but not a shader stage
+        raise A4Error(
+            f"not a GLSL shader file (the suffix {path.suffix} is neither .vert nor .frag); "
+            "give NAME.vert, NAME.frag, or NAME for both",
+            file=path,
+        )
     vert, frag = path.with_suffix(".vert"), path.with_suffix(".frag")
     if not vert.is_file() and not frag.is_file():
         raise A4Error(f"no {vert.name} or {frag.name} found", file=path.parent)

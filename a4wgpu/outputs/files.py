@@ -1,15 +1,42 @@
-"""Atomic output files: a PNG, .npy or report is either complete or absent, never half-written."""
+"""Atomic output files: a PNG, .npy or report is either complete or absent, never half-written.
+
+A new file gets the mode the umask gives (0644 under umask 022), as ``open()`` would; an
+overwritten file keeps its mode.  ``mkstemp`` alone would leave every output 0600.
+"""
 
 from __future__ import annotations
 
+import errno
 import io
 import os
+import stat
 import tempfile
+import threading
+from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from ..errors import A4Error
+
+_UMASK_LOCK = threading.Lock()
+
+
+def _current_umask() -> int:
+    # os.umask can only be read by setting it; the lock keeps two writers from racing.
+    with _UMASK_LOCK:
+        mask = os.umask(0o022)
+        os.umask(mask)
+    return mask
+
+
+def _mode_for(path: Path) -> int:
+    """The existing file's permission bits, or 0666 less the umask for a new file."""
+    try:
+        return stat.S_IMODE(path.stat().st_mode)
+    except OSError:
+        return 0o666 & ~_current_umask()
 
 
 def write_atomic(path: str | Path, data: bytes) -> Path:
@@ -27,6 +54,7 @@ def write_atomic(path: str | Path, data: bytes) -> Path:
         ) from None
     try:
         with os.fdopen(fd, "wb") as f:
+            os.fchmod(f.fileno(), _mode_for(path))
             f.write(data)
             f.flush()
             os.fsync(f.fileno())
@@ -66,3 +94,104 @@ def write_npy(path: str | Path, array: np.ndarray) -> Path:
 
 def write_text(path: str | Path, text: str) -> Path:
     return write_atomic(path, text.encode("utf-8"))
+
+
+def _folder_hint(suffix: str) -> str:
+    return (
+        f"name a {suffix} file, or a folder (an existing one, or a name ending in '/' to create "
+        "it)"
+    )
+
+
+def output_targets(
+    option: str,
+    value: str | Path,
+    sources: Sequence[Path],
+    suffix: str,
+    *,
+    scenes_named: bool = True,
+    name: Callable[[Path], str] | None = None,
+) -> list[Path]:
+    """The file each of ``sources`` is written to under ``option VALUE``, by the one rule of
+    every command: a name ending in ``suffix`` (``.png``, ``.npy``) is a file, an existing
+    folder or a name ending in '/' is a folder (``FOLDER/STEM<suffix>``), anything else is an
+    ``A4Error`` saying so.  Two sources that would share a path are refused too, all before
+    any work is done."""
+    text = str(value)
+    out = Path(text)
+    if out.suffix.lower() == suffix and not out.is_dir():
+        if len(sources) != 1:
+            given = (
+                f"{len(sources)} scenes were given"
+                if scenes_named
+                else f"no SCENE was given, so all {len(sources)} bundled scenes are rendered"
+            )
+            raise A4Error(
+                f"{option} {text} names one {suffix} file, but {given}; name one SCENE, or "
+                "give a folder such as out/"
+            )
+        return [out]
+    if not (out.is_dir() or text.endswith(("/", os.sep))):
+        if out.exists():
+            raise A4Error(
+                f"{option} {text} is an existing file, not a {suffix} file or a folder; "
+                + _folder_hint(suffix)
+            )
+        raise A4Error(f"{option} {text} is neither a {suffix} file name nor a folder; "
+                      + _folder_hint(suffix))  # fmt: skip
+    stem = name or (lambda p: p.stem)
+    targets = [out / f"{stem(s)}{suffix}" for s in sources]
+    refuse_shared(option, sources, targets)
+    return targets
+
+
+def folder_option(option: str, value: str | Path) -> Path:
+    """A folder-only option (``--diff``, ``report -o``): any name but an existing file or a
+    name with a file suffix of ours."""
+    out = Path(value)
+    if out.is_dir():
+        return out
+    if out.exists():
+        raise A4Error(f"{option} {value} is an existing file; {option} takes a folder")
+    if out.suffix.lower() in (".png", ".npy", ".md", ".csv", ".txt"):
+        raise A4Error(f"{option} {value} names a file; {option} takes a folder, e.g. out/")
+    return out
+
+
+def refuse_shared(option: str, sources: Sequence[Any], targets: Sequence[Path]) -> None:
+    """An ``A4Error`` when two sources would be written to one path."""
+    seen: dict[Path, Any] = {}
+    for source, target in zip(sources, targets):
+        key = Path(os.path.abspath(target))
+        if key in seen:
+            raise A4Error(
+                f"{seen[key]} and {source} would both be written to {target}; rename one "
+                f"scene file, or render them in separate runs with different {option} folders"
+            )
+        seen[key] = source
+
+
+def check_writable(paths: Iterable[Path], option: str) -> None:
+    """Before any work: every path's folder exists and is writable or can be made, and no path
+    is an existing folder.  Raises the ``A4Error`` that writing would raise later."""
+    checked: set[Path] = set()
+    for path in paths:
+        path = Path(path)
+        if path.is_dir():
+            raise A4Error(f"cannot write the output ({os.strerror(errno.EISDIR)}); choose "
+                          f"another {option}", file=path)  # fmt: skip
+        folder = Path(os.path.abspath(path.parent))
+        if folder in checked:
+            continue
+        checked.add(folder)
+        existing = folder
+        while not existing.exists() and existing != existing.parent:
+            existing = existing.parent
+        code = None
+        if not existing.is_dir():
+            code = errno.ENOTDIR
+        elif not os.access(existing, os.W_OK | os.X_OK):
+            code = errno.EACCES
+        if code is not None:
+            raise A4Error(f"cannot write the output ({os.strerror(code)}: {existing}); choose "
+                          f"another {option}", file=path)  # fmt: skip

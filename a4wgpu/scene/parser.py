@@ -87,6 +87,8 @@ def load_scene(
     search = [path.parent.resolve(), *map(Path, asset_path)]
     search += [Path(p) for p in os.environ.get(ASSET_PATH_ENV, "").split(os.pathsep) if p]
     search.append(Path.cwd())
+    # One folder once (the scene's folder is often the current one): the message lists each.
+    search = list(dict.fromkeys(p.resolve() for p in search))
     builder = _SceneBuilder(path, search, Path(shader_dir or path.parent).resolve())
     return builder.build(root)
 
