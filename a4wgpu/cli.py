@@ -10,10 +10,11 @@ import importlib
 import os
 import sys
 import traceback
+import warnings
 from collections.abc import Sequence
 
 from . import __version__
-from .errors import A4Error
+from .errors import A4Error, A4Warning
 
 # Subcommand modules under a4wgpu/commands, in the order ``--help`` lists them.
 COMMANDS = ("render", "plan", "view", "compare", "translate", "stress", "texgen", "probe", "report")
@@ -79,7 +80,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parse_args(parser, argv)
     try:
-        return int(args.run(args) or 0)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", A4Warning)  # each command prints scene warnings
+            return int(args.run(args) or 0)
     except BrokenPipeError:
         return _quiet_broken_pipe()
     except A4Error as exc:

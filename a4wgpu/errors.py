@@ -36,3 +36,9 @@ class DeviceError(A4Error):
 
 class ShaderError(A4Error):
     """A shader failed to assemble, translate or compile."""
+
+
+class A4Warning(UserWarning):
+    """Something in a scene that renders but is likely not what was meant (two cameras, more
+    lights than the shaders take).  Raised through ``warnings.warn`` by ``load_scene``; the
+    command line prints these itself, once, as ``a4wgpu: warning: …``."""

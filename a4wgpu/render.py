@@ -2,33 +2,52 @@
 
 from __future__ import annotations
 
+import os
+import threading
+
 import numpy as np
 
 from .backends import BACKENDS, GPU_BACKENDS
 from .errors import A4Error
 from .scene.model import Scene
 
+# The shared GpuRenderer (one device, caches of pipelines and textures) is not thread-safe;
+# render() serialises its GPU work so that several threads may call it.
+_GPU_LOCK = threading.Lock()
+
 
 def render(
-    scene: Scene,
+    scene: Scene | str | os.PathLike,
     size: tuple[int, int] = (800, 600),
     *,
     backend: str = "wgsl",
     target_format: str = "rgba8unorm",
     sample_count: int = 1,
 ) -> np.ndarray:
-    """Render ``scene`` at ``size`` = (width, height) pixels.
+    """Render ``scene`` (a ``Scene``, or the path of a scene file) at ``size`` = (width,
+    height) pixels.
 
     Returns (H, W, 4), row 0 at the top: uint8 for ``rgba8unorm`` (the shader's values clamped
     to [0, 1], linear, not sRGB), float32 for ``rgba16float``/``rgba32float`` (values before
-    clamping).  ``backend`` is ``wgsl`` (default), ``glsl`` or ``numpy``.
+    clamping).  ``backend`` is ``wgsl`` (default), ``glsl`` or ``numpy``.  Safe to call from
+    several threads (GPU renders run one at a time); ``backends.gpu.renderer()`` itself is not.
     """
-    width, height = size
+    if isinstance(scene, str | os.PathLike):
+        from .scene.parser import load_scene
+
+        scene = load_scene(scene)
+    if not isinstance(scene, Scene):
+        raise A4Error(
+            f"render() takes a Scene (from a4wgpu.load_scene) or a scene file's path, got "
+            f"{type(scene).__name__}"
+        )
+    width, height = _check_size(size)
     if backend in GPU_BACKENDS:
         from .backends.device import device_errors
         from .backends.gpu import renderer
 
-        with device_errors():  # a lost device or no GPU memory: a DeviceError, not a wgpu one
+        # A lost device or no GPU memory: a DeviceError, not a wgpu one.
+        with _GPU_LOCK, device_errors():
             frame = renderer().prepare(
                 scene, width, height, backend=backend, target_format=target_format,
                 sample_count=sample_count,
@@ -41,3 +60,17 @@ def render(
             scene, width, height, target_format=target_format, sample_count=sample_count
         )
     raise A4Error(f"unknown backend {backend!r}; choose one of {', '.join(BACKENDS)}")
+
+
+def _check_size(size: tuple[int, int]) -> tuple[int, int]:
+    try:
+        width, height = (int(n) for n in size)
+        ok = (width, height) == tuple(size)
+    except (TypeError, ValueError):
+        ok = False
+    if not ok or min(width, height) < 1:
+        raise A4Error(
+            f"size must be (width, height) in whole pixels, each at least 1, such as (800, 600); "
+            f"got {size!r}"
+        )
+    return width, height

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import stat
 import tempfile
 from collections.abc import Iterator
 from functools import cache
@@ -17,12 +18,38 @@ INSTALL_HINT = (
 )
 
 
-def _private_runtime_dir() -> None:
-    # Vulkan warns "XDG_RUNTIME_DIR is invalid or not set" without a private 0700 folder.
+def _runtime_dir() -> str:
+    """One private folder per user, reused by every process (never one per run): made 0700,
+    and trusted only if it is a real folder of ours with no access for anyone else."""
+    path = os.path.join(tempfile.gettempdir(), f"a4wgpu-xdg-{os.getuid()}")
+    with contextlib.suppress(FileExistsError):
+        os.mkdir(path, 0o700)
+    st = os.lstat(path)
+    if not stat.S_ISDIR(st.st_mode) or st.st_uid != os.getuid() or st.st_mode & 0o077:
+        raise DeviceError(
+            f"{path} exists but is not a private folder of this user (mode 0700); remove it, "
+            "or set XDG_RUNTIME_DIR to one"
+        )
+    return path
+
+
+@contextlib.contextmanager
+def _runtime_dir_for_vulkan() -> Iterator[None]:
+    # Vulkan warns "XDG_RUNTIME_DIR is invalid or not set" at instance creation without a
+    # private 0700 folder.  It is set only while the adapter is requested, then restored, so
+    # the process and its children see the environment they were given.
     current = os.environ.get("XDG_RUNTIME_DIR")
     if current and os.path.isdir(current):
+        yield
         return
-    os.environ["XDG_RUNTIME_DIR"] = tempfile.mkdtemp(prefix="a4wgpu-xdg-")
+    os.environ["XDG_RUNTIME_DIR"] = _runtime_dir()
+    try:
+        yield
+    finally:
+        if current is None:
+            os.environ.pop("XDG_RUNTIME_DIR", None)
+        else:
+            os.environ["XDG_RUNTIME_DIR"] = current
 
 
 @cache
@@ -32,7 +59,11 @@ def get_device() -> Any:
     Vulkan is forced because without it wgpu silently falls back to OpenGL (llvmpipe), where
     rgba32float targets and window presentation fail.
     """
-    _private_runtime_dir()
+    with _runtime_dir_for_vulkan():
+        return _request_device()
+
+
+def _request_device() -> Any:
     import wgpu
     from wgpu.backends.wgpu_native.extras import set_instance_extras
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from ..backends import GPU_BACKENDS
-from . import add_scene_options, parse_size
+from . import add_scene_options, parse_size, resolve_scene
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -16,7 +16,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "F fly, scroll zooms, B backend, +/- exposure, R reset, P screenshot, H help. Saving a "
         "shader or the scene rebuilds the next frame. Needs a display (X11 or Wayland).",
     )  # fmt: skip
-    p.add_argument("scene", metavar="SCENE", help="scene XML file")
+    p.add_argument("scene", metavar="SCENE", help="scene XML file or bundled scene name")
     p.add_argument("--size", type=parse_size, default=(800, 600), metavar="WxH",
                    help="window size in pixels (default 800x600)")  # fmt: skip
     p.add_argument("--backend", choices=GPU_BACKENDS, default="wgsl", help="default: wgsl")
@@ -31,7 +31,7 @@ def run(args: argparse.Namespace) -> int:
     from ..outputs.window import Viewer
 
     viewer = Viewer(
-        args.scene, size=args.size, backend=args.backend, asset_path=args.asset_path,
+        resolve_scene(args.scene), size=args.size, backend=args.backend, asset_path=args.asset_path,
         shader_dir=args.shader_dir, screenshot_dir=args.screenshot_dir,
     )  # fmt: skip
     viewer.run()

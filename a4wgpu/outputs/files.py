@@ -97,10 +97,8 @@ def write_text(path: str | Path, text: str) -> Path:
 
 
 def _folder_hint(suffix: str) -> str:
-    return (
-        f"name a {suffix} file, or a folder (an existing one, or a name ending in '/' to create "
-        "it)"
-    )
+    folder = "a folder (an existing one, or a name ending in '/' to create it)"
+    return f"name a {suffix} file, or {folder}"
 
 
 def output_targets(

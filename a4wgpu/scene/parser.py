@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import os
+import warnings
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
@@ -19,7 +20,7 @@ import defusedxml
 import defusedxml.ElementTree as DET
 
 from .. import limits
-from ..errors import A4Error
+from ..errors import A4Error, A4Warning
 from ..resources.loader import register_all
 from ..resources.registry import CUBEMAPS, MESHES, TEXTURES, Registry, short_type_name
 from . import transforms
@@ -90,7 +91,10 @@ def load_scene(
     # One folder once (the scene's folder is often the current one): the message lists each.
     search = list(dict.fromkeys(p.resolve() for p in search))
     builder = _SceneBuilder(path, search, Path(shader_dir or path.parent).resolve())
-    return builder.build(root)
+    scene = builder.build(root)
+    for warning in scene.warnings:  # API users see them too, not only in scene.warnings
+        warnings.warn(A4Warning(f"{path}: {warning}"), stacklevel=2)
+    return scene
 
 
 # --- XML reading -------------------------------------------------------------------------------
