@@ -520,3 +520,31 @@ def format_table(results: list[TermResult]) -> str:
     rows.append("")
     rows.append(f"non-finite GPU outputs: {bad}")
     return "\n".join(rows)
+
+
+def format_text(results: list[TermResult], width: int = 100) -> str:
+    """The table of :func:`format_table` for a terminal: a block per term, lines of at most
+    ``width`` characters (the markdown rows run to 400)."""
+    import textwrap
+
+    def where(w: dict[str, float]) -> str:
+        return ", ".join(f"{k}={v:.7g}" for k, v in w.items())
+
+    def field(label: str, text: str) -> list[str]:
+        return textwrap.wrap(text, width, initial_indent=f"  {label:<10}",
+                             subsequent_indent=" " * 12, break_on_hyphens=False)  # fmt: skip
+
+    lines = []
+    for r in results:
+        verdict = "ok" if r.within_bound else "OVER ITS BOUND"
+        lines.append(f"{r.term.name}: {verdict}")
+        lines += field("error", f"max rel. {r.max_rel:.2e} at {where(r.worst_rel_at)}; "
+                       f"{r.max_ulp:.1f} ULPs; {r.max_ratio:.2f} of the bound")  # fmt: skip
+        lines += field("bound", r.term.bound)
+        lines += field("region", f"{r.term.region} ({r.valid_count}/{r.count} probes)")
+        lines += field("worst", f"{where(r.worst)}: gpu {r.worst_gpu:.8g} vs float64 "
+                       f"{r.worst_ref:.8g}")  # fmt: skip
+        lines += field("anywhere", f"max rel. {r.max_rel_all:.2e} at {where(r.worst_all)}")
+        lines.append("")
+    lines.append(f"non-finite GPU outputs: {sum(r.nonfinite for r in results)}")
+    return "\n".join(lines)

@@ -47,6 +47,7 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -58,11 +59,12 @@ DIVISION_MESHES = ("MeshGenSphere", "MeshGenPlane")
 FORMATS = ("rgba8unorm", "rgba16float", "rgba32float")
 BACKENDS = ("wgsl", "glsl", "numpy")
 ONE_LEVEL = 1.0 / 255.0
+QUICK_FRAMES = 15
 
 CSV_COLUMNS = (
     "scene", "knob", "value", "backend", "divisions", "width", "height", "texture_scale",
     "target_format", "samples", "max_abs", "rmse", "share_over_1_255", "first_frame_s",
-    "steady_median_s", "steady_min_s", "steady_frames", "pareto", "note",
+    "steady_median_s", "steady_min_s", "steady_frames", "pareto", "note", "flip",
 )  # fmt: skip
 
 
@@ -99,7 +101,9 @@ class SweepConfig:
 
     @classmethod
     def quick(cls) -> SweepConfig:
-        return cls((160, 120), (8, "×1"), (0.5, 1.0), (0.5, 1.0), 2, 2, 1.0, 2, 1)
+        # 15 steady frames: at 160x120 a frame is a millisecond or two, and with fewer the
+        # medians are noise that reorders the points (and the Pareto front).
+        return cls((160, 120), (8, "×1"), (0.5, 1.0), (0.5, 1.0), 2, 2, 1.0, QUICK_FRAMES, 1)
 
 
 @dataclass
@@ -113,6 +117,7 @@ class PointResult:
     max_abs: float = float("nan")
     rmse: float = float("nan")
     share_off: float = float("nan")
+    flip: float = float("nan")  # mean FLIP error of the shown image against the reference
     first_s: float = float("nan")
     steady_s: float = float("nan")  # median
     steady_min_s: float = float("nan")  # the least noisy estimate on a shared machine
@@ -135,7 +140,7 @@ class PointResult:
             "share_over_1_255": _num(self.share_off), "first_frame_s": _num(self.first_s),
             "steady_median_s": _num(self.steady_s), "steady_min_s": _num(self.steady_min_s),
             "steady_frames": self.frames,
-            "pareto": int(self.pareto), "note": self.note,
+            "pareto": int(self.pareto), "note": self.note, "flip": _num(self.flip),
         }  # fmt: skip
 
 
@@ -297,12 +302,24 @@ def resample(image: np.ndarray, size: tuple[int, int]) -> np.ndarray:
     return rows[:, c0] * (1 - fx)[None, :, None] + rows[:, c1] * fx[None, :, None]
 
 
-def errors(image: np.ndarray, reference: np.ndarray) -> tuple[float, float, float]:
-    """(max abs, RMSE, share of pixels with a channel off by more than 1/255)."""
+def errors(image: np.ndarray, reference: np.ndarray) -> tuple[float, float, float, float]:
+    """(max abs, RMSE, share of pixels with a channel off by more than 1/255, mean FLIP)."""
     shown = resample(display_values(image), (reference.shape[1], reference.shape[0]))
     diff = np.abs(shown - reference)
     worst = diff.max(axis=-1)
-    return float(diff.max()), float(np.sqrt(np.mean(diff**2))), float(np.mean(worst > ONE_LEVEL))
+    return (float(diff.max()), float(np.sqrt(np.mean(diff**2))),
+            float(np.mean(worst > ONE_LEVEL)), flip_of(shown, reference))  # fmt: skip
+
+
+def flip_of(shown: np.ndarray, reference: np.ndarray) -> float:
+    """Mean LDR FLIP of two (H, W, ≥3) images of display values in [0, 1]."""
+    import flip_evaluator
+
+    if np.array_equal(shown[..., :3], reference[..., :3]):
+        return 0.0
+    ref = np.ascontiguousarray(np.clip(reference[..., :3], 0, 1), dtype=np.float32)
+    tst = np.ascontiguousarray(np.clip(shown[..., :3], 0, 1), dtype=np.float32)
+    return float(flip_evaluator.evaluate(ref, tst, "LDR", applyMagma=False)[1])
 
 
 def _time_gpu(scene: Scene, s: Settings, frames: int) -> tuple[np.ndarray, float, list[float]]:
@@ -368,7 +385,7 @@ def measure(
         return result
     result.first_s = first
     result.steady_s, result.steady_min_s = statistics.median(steady), min(steady)
-    result.max_abs, result.rmse, result.share_off = errors(image, reference)
+    result.max_abs, result.rmse, result.share_off, result.flip = errors(image, reference)
     return result
 
 
@@ -400,29 +417,23 @@ def mark_pareto(results: Sequence[PointResult]) -> None:
 
 
 class Progress:
-    """A one-line progress bar on stderr (a line per step when stderr is not a terminal)."""
+    """The sweep's progress bar: tqdm on stderr, silent when stderr is not a terminal."""
 
     def __init__(self, total: int, stream=None):
-        self.total, self.done = max(total, 1), 0
-        self.stream = stream or sys.stderr
-        self.tty = hasattr(self.stream, "isatty") and self.stream.isatty()
-        self.start = time.perf_counter()
+        from tqdm import tqdm
+
+        from .outputs.progress import enabled
+
+        stream = stream or sys.stderr
+        tty = stream.isatty() if stream is not sys.stderr else enabled()
+        self.bar = tqdm(total=total, file=stream, disable=not tty, leave=False, unit="point")
 
     def step(self, label: str) -> None:
-        self.done += 1
-        frac = self.done / self.total
-        bar = "#" * int(28 * frac) + "-" * (28 - int(28 * frac))
-        text = f"[{bar}] {self.done}/{self.total} {time.perf_counter() - self.start:5.1f}s {label}"
-        if self.tty:
-            self.stream.write("\r" + text[:120].ljust(120))
-        else:
-            self.stream.write(text + "\n")
-        self.stream.flush()
+        self.bar.set_postfix_str(label, refresh=False)
+        self.bar.update(1)
 
     def close(self) -> None:
-        if self.tty:
-            self.stream.write("\n")
-            self.stream.flush()
+        self.bar.close()
 
 
 @dataclass
@@ -447,7 +458,8 @@ def markdown(report: Report) -> str:
         f"{cfg.reference_textures:g}× their size, {g}×{g} jittered samples per pixel, each "
         "clamped to [0, 1], box-averaged. Errors over all pixels, RGB, display units "
         "(1/255 = one level). Steady = median frame (draw + read back); first = fresh "
-        "renderer to first image. **P** = on the Pareto front (time × RMSE).",
+        "renderer to first image. **P** = on the Pareto front (time × RMSE). FLIP = mean NVIDIA "
+        "FLIP error against the reference (0 = no visible difference).",
         "",
         f"Total {report.seconds:.1f} s.",
     ]
@@ -457,15 +469,16 @@ def markdown(report: Report) -> str:
             "",
             f"## {scene}",
             "",
-            "| knob | value | backend | max abs | RMSE | >1/255 | steady ms | first ms | P "
-            "| note |",
-            "|---|---|---|---:|---:|---:|---:|---:|:-:|---|",
+            "| knob | value | backend | max abs | RMSE | >1/255 | FLIP | steady ms | first ms "
+            "| P | note |",
+            "|---|---|---|---:|---:|---:|---:|---:|---:|:-:|---|",
         ]
         for r in (r for r in report.results if r.scene == scene):
             lines.append(
                 f"| {r.knob} | {r.value} | {r.settings.backend} | "
                 f"{_fmt(r.max_abs * 255, '.1f', '/255')} | {_fmt(r.rmse * 255, '.3f', '/255')} | "
-                f"{_fmt(r.share_off * 100, '.2f', ' %')} | {_fmt(r.steady_s * 1e3, '.1f')} | "
+                f"{_fmt(r.share_off * 100, '.2f', ' %')} | {_fmt(r.flip, '.4f')} | "
+                f"{_fmt(r.steady_s * 1e3, '.1f')} | "
                 f"{_fmt(r.first_s * 1e3, '.0f')} | {'P' if r.pareto else ''} | {r.note} |"
             )
     return "\n".join(lines) + "\n"
@@ -490,41 +503,85 @@ KNOB_COLORS = {
 }  # fmt: skip
 
 
-def plot_png(scene: str, results: Sequence[PointResult]) -> bytes | None:
-    """RMSE against steady time (log–log) with the Pareto front; None without matplotlib."""
-    try:
-        import matplotlib
+def plain_number(value: float, _pos: object = None) -> str:
+    """A log axis's tick label as a plain number (2, 30, 0.5), never 2×10⁰."""
+    return f"{value:g}"
 
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        return None
+
+def _two_and_five(value: float, _pos: object = None) -> str:
+    mantissa = round(value / 10 ** np.floor(np.log10(value)), 6)
+    return plain_number(value) if mantissa in (2.0, 5.0) else ""
+
+
+def plain_log_axes(ax: Any) -> None:
+    """Log scales on both axes with plain tick labels; minor ticks labelled only where the
+    axis spans less than two decades, and then only 2 and 5 (else they crowd)."""
+    from matplotlib.ticker import FuncFormatter, NullFormatter
+
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    for axis, (lo, hi) in ((ax.xaxis, ax.get_xlim()), (ax.yaxis, ax.get_ylim())):
+        axis.set_major_formatter(FuncFormatter(plain_number))
+        few = lo > 0 and hi / lo < 100
+        axis.set_minor_formatter(FuncFormatter(_two_and_five) if few else NullFormatter())
+
+
+def plot_figure(scene: str, results: Sequence[PointResult]) -> Any:
+    """The matplotlib figure of :func:`plot_png`; raises ImportError without matplotlib or
+    adjustText (the ``report`` extra)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from adjustText import adjust_text
+
     pts = [r for r in results if r.ok and np.isfinite(r.steady_s) and r.rmse > 0]
-    fig, ax = plt.subplots(figsize=(7.5, 5), dpi=110)
+    fig, (ax, side) = plt.subplots(1, 2, figsize=(10, 5), dpi=110,
+                                   gridspec_kw={"width_ratios": (3, 1)})  # fmt: skip
+    labelled = []
     for knob, color in KNOB_COLORS.items():
         sel = [r for r in pts if r.knob == knob]
         if not sel:
             continue
         ax.scatter([r.steady_s * 1e3 for r in sel], [r.rmse * 255 for r in sel], c=color,
                    label=knob, s=36, zorder=3)  # fmt: skip
-        for r in sel:
-            ax.annotate(r.value, (r.steady_s * 1e3, r.rmse * 255), fontsize=7,
-                        xytext=(4, 3), textcoords="offset points")  # fmt: skip
+        labelled += [(r, color) for r in sel]
     front = sorted((r for r in pts if r.pareto), key=lambda r: r.steady_s)
     if front:
         ax.plot([r.steady_s * 1e3 for r in front], [r.rmse * 255 for r in front], "k--",
                 lw=1, label="Pareto front", zorder=2)  # fmt: skip
         ax.scatter([r.steady_s * 1e3 for r in front], [r.rmse * 255 for r in front],
                    facecolors="none", edgecolors="k", s=110, zorder=4)  # fmt: skip
-    ax.set_xscale("log")
-    ax.set_yscale("log")
+    plain_log_axes(ax)
     ax.set_xlabel("steady frame time (ms, median)")
     ax.set_ylabel("RMSE vs reference (1/255 levels)")
     ax.set_title(f"{scene}: error against run time")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
-    buf = io.BytesIO()
+    # Points a few percent apart (the formats, 'as declared') cannot carry their names side
+    # by side: each gets a number, placed by adjustText, and the names go in a table beside.
+    side.axis("off")
+    rows = [f"{n:>2}  {r.knob}: {r.value}" for n, (r, _) in enumerate(labelled, 1)]
+    side.text(0.0, 1.0, "\n".join(rows), va="top", ha="left", family="monospace", fontsize=8,
+              transform=side.transAxes)  # fmt: skip
     fig.tight_layout()
+    texts = [ax.text(r.steady_s * 1e3, r.rmse * 255, str(n), fontsize=7, color=color,
+                     zorder=5) for n, (r, color) in enumerate(labelled, 1)]  # fmt: skip
+    if texts:
+        adjust_text(texts, ax=ax, expand=(1.6, 1.8), max_move=None,
+                    arrowprops={"arrowstyle": "-", "lw": 0.5, "color": "0.4"})  # fmt: skip
+    return fig
+
+
+def plot_png(scene: str, results: Sequence[PointResult]) -> bytes | None:
+    """RMSE against steady time (log–log) with the Pareto front; None without matplotlib."""
+    try:
+        fig = plot_figure(scene, results)
+    except ImportError:
+        return None
+    import matplotlib.pyplot as plt
+
+    buf = io.BytesIO()
     fig.savefig(buf, format="png")
     plt.close(fig)
     return buf.getvalue()

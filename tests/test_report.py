@@ -69,7 +69,7 @@ def test_quick_report_end_to_end(gpu, scenes_dir, tmp_path, capsys):
     assert code == 0
     printed = capsys.readouterr()
     assert str(out / "report.csv") in printed.out and str(out / "report.md") in printed.out
-    assert "/" in printed.err  # the progress bar (n/total) went to stderr
+    assert printed.err == ""  # no progress bar when stderr is not a terminal
     with open(out / "report.csv", newline="") as f:
         reader = csv.DictReader(f)
         rows = list(reader)

@@ -87,7 +87,8 @@ def test_texgen_errors(tmp_path, capsys):
         "TexGenCheckerBoard, "
     )
     assert _error(capsys, "TexGenUVGrid", "-o", str(tmp_path / "x.jpg")) == (
-        f"a4wgpu: error: -o {tmp_path / 'x.jpg'}: the output is a PNG; name a .png file"
+        f"a4wgpu: error: -o {tmp_path / 'x.jpg'} is neither a .png file name nor a folder; name "
+        "a .png file, or a folder (an existing one, or a name ending in '/' to create it)"
     )
     assert _error(capsys, "TexGenUVGrid") == "a4wgpu: error: give the output file with -o OUT.png"
     assert not (tmp_path / "x.png").exists()

@@ -3,19 +3,24 @@
 from __future__ import annotations
 
 import argparse
+import itertools
 import re
 import sys
+from pathlib import Path
 
-from ..backends import BACKENDS
+from ..backends import BACKENDS, GPU_BACKENDS
+from ..backends.numpy.sampling import FILTERS
 from ..errors import A4Error
 from ..outputs.compare import (
     ONE_LEVEL,
     compare_renders,
     diff_image,
+    flip_image,
     format_table,
     render_backend,
 )
-from ..outputs.files import write_png
+from ..outputs.files import check_writable, folder_option, refuse_shared, write_png
+from ..outputs.progress import progress
 from . import add_scene_options, load, parse_size, scene_paths
 
 EXIT_OVER_TOLERANCE = 1
@@ -55,11 +60,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "compare", help="render scenes through several backends and measure the differences",
         description="Render each SCENE (default: the bundled scenes) through each backend and "
         "print, per pair, the max abs difference, RMSE and share of pixels off by more than "
-        "1/255 on rgba8, and the max difference of rgba32float renders, on the pixels both "
-        "backends cover (a pixel is covered where it does not change with the background "
-        "colour). Exit code 1 when a pair's max abs difference exceeds --tolerance.",
+        "1/255 on rgba8, the max difference of rgba32float renders and the mean FLIP "
+        "error, on the pixels both backends cover (a pixel is covered where it does not "
+        "change with the background colour). Exit code 1 when a pair's max abs difference "
+        "exceeds --tolerance.",
     )  # fmt: skip
-    p.add_argument("scenes", nargs="*", metavar="SCENE", help="scene XML files")
+    p.add_argument("scenes", nargs="*", metavar="SCENE",
+                   help="scene XML files, folders of them, or bundled scene names")  # fmt: skip
     p.add_argument(
         "--backends", type=parse_backends, default=["wgsl", "glsl"], metavar="A,B[,C]",
         help=f"backends to compare, comma-separated, from {', '.join(BACKENDS)} "
@@ -68,7 +75,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--diff", metavar="DIR",
         help="write amplified diff images DIR/SCENE_A_vs_B.png (×32: one level shows as "
-        "32/255; magenta where only one backend drew)",
+        "32/255; magenta where only one backend drew) and FLIP error maps "
+        "DIR/SCENE_A_vs_B.flip.png (magma: black = no visible difference)",
     )  # fmt: skip
     p.add_argument(
         "--tolerance", type=parse_tolerance, default=ONE_LEVEL, metavar="T",
@@ -76,33 +84,88 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )  # fmt: skip
     p.add_argument("--size", type=parse_size, default=(400, 300), metavar="WxH",
                    help="render size (default 400x300)")  # fmt: skip
+    p.add_argument(
+        "--numpy-filter", choices=FILTERS, metavar="{unorm8,exact}",
+        help="how the numpy backend filters 2D textures: unorm8 emulates lavapipe's 8-bit "
+        "filter (the default when a GPU backend is compared), exact is the float64 bilinear "
+        "reference (the default otherwise)",
+    )  # fmt: skip
     add_scene_options(p)
     p.set_defaults(run=run)
 
 
+def numpy_filter(args: argparse.Namespace) -> str:
+    """``unorm8`` (lavapipe's 8-bit texture filter emulated) when a GPU backend is compared,
+    so that a default run measures the shaders, not the filter; else the exact reference."""
+    if args.numpy_filter:
+        return args.numpy_filter
+    return "unorm8" if any(b in GPU_BACKENDS for b in args.backends) else "exact"
+
+
+def _render_fn(filtering: str):
+    from ..render import render
+
+    def render_fn(scene, size, *, backend, target_format):
+        if backend != "numpy":
+            return render(scene, size, backend=backend, target_format=target_format)
+        from ..backends.numpy import render_numpy
+
+        return render_numpy(scene, *size, target_format=target_format, filtering=filtering)
+
+    return render_fn
+
+
+def diff_paths(args: argparse.Namespace, paths: list[Path]) -> dict[Path, list[Path]]:
+    """Every file --diff will write, per scene, checked (distinct, writable) before rendering."""
+    if not args.diff:
+        return {p: [] for p in paths}
+    folder = folder_option("--diff", args.diff)
+    pairs = list(itertools.combinations(args.backends, 2))
+    planned = {
+        p: [folder / f"{p.stem}_{a}_vs_{b}{kind}.png" for a, b in pairs for kind in ("", ".flip")]
+        for p in paths
+    }
+    sources = [p for p in paths for _ in planned[p]]
+    targets = [t for p in paths for t in planned[p]]
+    refuse_shared("--diff", sources, targets)
+    check_writable(targets, "--diff")
+    return planned
+
+
 def run(args: argparse.Namespace) -> int:
     paths = scene_paths(args.scenes)
+    diffs = diff_paths(args, paths)
+    filtering = numpy_filter(args)
+    render_fn = _render_fn(filtering)
     rows = []
     failures = 0
     timings = []
-    for path in paths:
+    for path in progress(paths, desc="compare"):
         try:
             scene = load(path, args)
-            renders = [render_backend(scene, args.size, b) for b in args.backends]
+            renders = [render_backend(scene, args.size, b, render_fn) for b in args.backends]
         except A4Error as exc:
             failures += 1
             print(f"a4wgpu: error: {exc}", file=sys.stderr)
             continue
         timings.append((path.stem, renders))
+        planned = iter(diffs[path])
         for metrics in compare_renders(renders):
             rows.append((path.stem, metrics))
             if args.diff:
                 a = next(r for r in renders if r.backend == metrics.a)
                 b = next(r for r in renders if r.backend == metrics.b)
-                write_png(f"{args.diff}/{path.stem}_{a.backend}_vs_{b.backend}.png",
-                          diff_image(a, b))  # fmt: skip
+                write_png(next(planned), diff_image(a, b))
+                write_png(next(planned), flip_image(a, b))
     width, height = args.size
     print(f"{width}x{height}, tolerance {args.tolerance * 255:g}/255 on rgba8")
+    if "numpy" in args.backends:
+        print(
+            "numpy samples textures "
+            + ("with lavapipe's 8-bit filter emulated (--numpy-filter exact for the float64 "
+               "bilinear reference)" if filtering == "unorm8"
+               else "with the exact float64 bilinear filter")
+        )  # fmt: skip
     print(format_table(rows, args.tolerance))
     if timings:
         print(

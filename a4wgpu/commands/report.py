@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
+from ..outputs.files import check_writable, folder_option
 from . import add_scene_options, load, scene_paths
 
 
@@ -23,7 +24,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="output folder (default: out/report)")  # fmt: skip
     p.add_argument(
         "--quick", action="store_true",
-        help="a tiny sweep of the same shape (160x120, two values per knob), under 30 s",
+        help="a tiny sweep of the same shape (160x120, two values per knob, 15 steady frames "
+        "a point), under a minute",
     )  # fmt: skip
     add_scene_options(p)
     p.set_defaults(run=run)
@@ -32,13 +34,15 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from ..report import run_report
 
+    out = folder_option("-o", args.output)
+    check_writable([out / "report.md", out / "plots" / "x.png"], "-o")
     scenes = []
     for path in scene_paths(args.scenes):
         scene = load(path, args)
         for warning in scene.warnings:
             print(f"a4wgpu: warning: {path}: {warning}", file=sys.stderr)
         scenes.append(scene)
-    report = run_report(scenes, args.output, quick=args.quick)
+    report = run_report(scenes, out, quick=args.quick)
     points = len(report.results)
     skipped = [r for r in report.results if not r.ok]
     print(f"{points} points over {len(scenes)} scenes in {report.seconds:.1f} s"

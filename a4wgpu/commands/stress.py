@@ -20,7 +20,8 @@ import numpy as np
 
 from ..backends import BACKENDS
 from ..errors import A4Error
-from ..outputs.files import write_npy, write_png, write_text
+from ..outputs.files import check_writable, folder_option, write_npy, write_png, write_text
+from ..outputs.progress import progress, write
 from ..render import render
 from ..shaders.sources import source_dir
 from . import add_scene_options, load, parse_size
@@ -122,7 +123,9 @@ def run(args: argparse.Namespace) -> int:
     if "numpy" not in backends:
         notes.append("no numpy reference: the Δnumpy columns are left empty")
     size = args.size
-    out = Path(args.output) if args.output else None
+    out = folder_option("-o", args.output) if args.output else None
+    if out is not None:
+        check_writable([out / "stress.txt"], "-o")
     lines = [f"{'case':24s} {'backend':7s} {'NaN':>5s} {'Inf':>5s} {'max':>10s} "
              f"{'Δnumpy':>9s} {'Δ/peak':>9s}"]  # fmt: skip
     print(lines[0])
@@ -130,9 +133,9 @@ def run(args: argparse.Namespace) -> int:
 
     def emit(line: str) -> None:
         lines.append(line)
-        print(line, flush=True)
+        write(line)  # above the progress bar, which stays on the last line
 
-    for path in paths:
+    for path in progress(paths, desc="stress"):
         case = path.stem
         expect_reject = case.startswith(REJECT_PREFIX)
         try:

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import A4Error
-from ..outputs.files import write_png
+from ..outputs.files import check_writable, output_targets, write_png
 from ..resources.loader import register_all
 from ..resources.registry import CUBEMAPS, TEXTURES, Generator, Param
 
@@ -45,7 +45,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="a generator parameter (repeatable); see --list for each generator's parameters",
     )  # fmt: skip
     p.add_argument("--size", type=int, metavar="N", help="shorthand for --set size=N")
-    p.add_argument("-o", "--output", metavar="OUT.png", help="the PNG to write")
+    p.add_argument(
+        "-o", "--output", metavar="OUT.png",
+        help="the PNG to write, or a folder (an existing one, or ending in '/') for TYPE.png",
+    )  # fmt: skip
     p.add_argument("--list", action="store_true", help="list the generators and their parameters")
     p.set_defaults(run=run)
 
@@ -142,9 +145,8 @@ def run(args: argparse.Namespace) -> int:
         raise A4Error("name a generator TYPE (see a4wgpu texgen --list)")
     if not args.output:
         raise A4Error("give the output file with -o OUT.png")
-    out = Path(args.output)
-    if out.suffix.lower() != ".png":
-        raise A4Error(f"-o {out}: the output is a PNG; name a .png file")
+    (out,) = output_targets("-o", args.output, [Path(args.type)], ".png")
+    check_writable([out], "-o")
     image = generate_image(args.type, args.params, args.size)
     path = write_png(out, image)
     print(f"{path}  ({image.shape[1]}x{image.shape[0]}, {args.type})")

@@ -10,6 +10,9 @@ second background goes into a copy made with ``dataclasses.replace``.
 Metrics are taken on the pixels covered in both renders, over the RGB channels (alpha is 1
 everywhere): max abs difference, RMSE and the share of pixels with some channel off by more
 than 1/255 on rgba8 (values in [0, 1]), and the max abs difference of the float32 renders.
+Beside them, NVIDIA's FLIP (``flip-evaluator``, the perceptual metric of wgpu's and other
+renderers' image tests): the mean of its per-pixel error over the whole rgba8 image, in [0, 1],
+with the PNG bytes taken as sRGB as an image viewer shows them.
 """
 
 from __future__ import annotations
@@ -51,6 +54,7 @@ class PairMetrics:
     float_max: float  # max abs difference of the rgba32float renders
     compared: int  # pixels covered in both
     coverage_mismatch: int  # pixels covered by exactly one of the two
+    flip: float = 0.0  # mean FLIP error of the rgba8 images (0 = identical)
 
     def exceeds(self, tolerance: float) -> bool:
         """True when the rgba8 max abs difference is above ``tolerance`` (in [0, 1] units)."""
@@ -96,8 +100,9 @@ def compare_pair(a: Renders, b: Renders) -> PairMetrics:
     both = a.covered & b.covered
     n = int(both.sum())
     mismatch = int((a.covered ^ b.covered).sum())
+    flip = flip_mean(a.rgba8, b.rgba8)
     if n == 0:
-        return PairMetrics(a.backend, b.backend, 0.0, 0.0, 0.0, 0.0, 0, mismatch)
+        return PairMetrics(a.backend, b.backend, 0.0, 0.0, 0.0, 0.0, 0, mismatch, flip)
     d8 = np.abs(a.rgba8[..., :3].astype(np.int32) - b.rgba8[..., :3].astype(np.int32))[both]
     d8 = d8.astype(np.float64) / 255.0
     df = _float_difference(a.rgba32[..., :3][both], b.rgba32[..., :3][both])
@@ -110,7 +115,40 @@ def compare_pair(a: Renders, b: Renders) -> PairMetrics:
         float_max=float(df.max()),
         compared=n,
         coverage_mismatch=mismatch,
+        flip=flip,
     )
+
+
+def flip_map(reference: np.ndarray, test: np.ndarray) -> tuple[np.ndarray, float]:
+    """(H, W) FLIP error in [0, 1] and its mean, of two (H, W, ≥3) uint8 images (LDR FLIP,
+    default viewing conditions of 67 pixels per degree)."""
+    import flip_evaluator
+
+    if np.array_equal(reference[..., :3], test[..., :3]):  # FLIP of identical images is 0
+        return np.zeros(reference.shape[:2], np.float32), 0.0
+    ref = reference[..., :3].astype(np.float32) / 255.0
+    tst = test[..., :3].astype(np.float32) / 255.0
+    error, mean, _ = flip_evaluator.evaluate(ref, tst, "LDR", applyMagma=False)
+    return np.asarray(error)[..., 0], float(mean)
+
+
+def flip_mean(reference: np.ndarray, test: np.ndarray) -> float:
+    """The mean FLIP error of two uint8 images (see :func:`flip_map`)."""
+    return flip_map(reference, test)[1]
+
+
+def flip_image(a: Renders, b: Renders) -> np.ndarray:
+    """(H, W, 4) uint8: the FLIP error map of ``b`` against ``a`` in FLIP's magma colour map
+    (black = no visible difference, pale yellow = FLIP error 1)."""
+    import flip_evaluator
+
+    ref = a.rgba8[..., :3].astype(np.float32) / 255.0
+    tst = b.rgba8[..., :3].astype(np.float32) / 255.0
+    coloured, _, _ = flip_evaluator.evaluate(ref, tst, "LDR", applyMagma=True)
+    out = np.empty((*ref.shape[:2], 4), np.uint8)
+    out[..., :3] = np.round(np.clip(np.asarray(coloured), 0.0, 1.0) * 255.0).astype(np.uint8)
+    out[..., 3] = 255
+    return out
 
 
 def _float_difference(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -147,7 +185,7 @@ def format_table(rows: Sequence[tuple[str, PairMetrics]], tolerance: float) -> s
     """A fixed-width table: one row per (scene, pair)."""
     header = (
         f"{'scene':<28} {'pair':<16} {'max abs':>9} {'RMSE':>9} {'>1/255':>8} "
-        f"{'float32 max':>12} {'pixels':>8}  result"
+        f"{'float32 max':>12} {'FLIP':>8} {'pixels':>8}  result"
     )
     lines = [header, "-" * len(header)]
     for scene, m in rows:
@@ -156,6 +194,7 @@ def format_table(rows: Sequence[tuple[str, PairMetrics]], tolerance: float) -> s
             verdict += f" ({m.coverage_mismatch} px covered by one only)"
         lines.append(
             f"{scene:<28} {m.pair:<16} {m.max_abs * 255:>5.0f}/255 {m.rmse:>9.2e} "
-            f"{m.share_off * 100:>7.3f}% {m.float_max:>12.3e} {m.compared:>8}  {verdict}"
+            f"{m.share_off * 100:>7.3f}% {m.float_max:>12.3e} {m.flip:>8.5f} {m.compared:>8}  "
+            f"{verdict}"
         )
     return "\n".join(lines)
