@@ -15,6 +15,8 @@ import os
 import select
 import shutil
 import subprocess
+import sys
+import threading
 import time
 from pathlib import Path
 
@@ -376,7 +378,7 @@ def test_backend_key_h_and_screenshot(open_viewer, tmp_path):
 
 def test_real_event_loop_draws_and_closes(open_viewer):
     viewer = open_viewer(max_fps=200)
-    viewer._loop.call_later(0.4, key, viewer, "Escape")  # delivered by the loop: closes
+    threading.Timer(0.4, key, (viewer, "Escape")).start()  # delivered by the loop: closes
     start = time.perf_counter()
     viewer.run()
     assert viewer.closed and viewer.frames >= 2
@@ -481,3 +483,94 @@ def test_glsl_user_shader_edit_reloads(open_viewer, tmp_path):
     edit(frag, original.replace("gl_FragColor = vec4(", "gl_FragColor = vec4(undeclared + "))
     np.testing.assert_array_equal(viewer.step(0.0, capture=True), darker)
     assert "MyPhong.frag" in viewer.err.getvalue() and not viewer.closed
+
+
+# -- the window's life: drawing on demand, Ctrl-C
+
+
+def _when_drawn(viewer, then, timeout=10.0):
+    """Run ``then()`` on a thread once the viewer has drawn its first frame."""
+
+    def wait_then():
+        end = time.perf_counter() + timeout
+        while viewer.frames < 1 and time.perf_counter() < end:
+            time.sleep(0.005)
+        then()
+
+    thread = threading.Thread(target=wait_then, daemon=True)
+    thread.start()
+    return thread
+
+
+def test_idle_window_draws_nothing_and_uses_no_cpu(open_viewer):
+    """Idle for 2 s: no frame and (nearly) no CPU; a held key animates, its release stops."""
+    viewer = open_viewer(watch_interval=0.25)
+    seen = {}
+
+    def measure():
+        time.sleep(0.3)  # the first frame's work is over
+        frames, cpu = viewer.frames, time.process_time()
+        time.sleep(2.0)
+        seen["idle_frames"] = viewer.frames - frames
+        seen["idle_cpu"] = time.process_time() - cpu
+        key(viewer, "w")  # held: the camera moves, so the window draws continuously
+        time.sleep(0.5)
+        seen["held_frames"] = viewer.frames - frames - seen["idle_frames"]
+        key(viewer, "w", down=False)
+        time.sleep(0.2)
+        after = viewer.frames
+        time.sleep(0.5)
+        seen["after_release"] = viewer.frames - after
+        viewer.stop()
+
+    thread = _when_drawn(viewer, measure)
+    viewer.run()
+    thread.join()
+    assert seen["idle_frames"] == 0, seen
+    assert seen["idle_cpu"] < 0.1, seen  # was a whole core: 200 frames in 4 s
+    assert seen["held_frames"] >= 5, seen
+    assert seen["after_release"] == 0, seen
+    assert viewer.closed
+
+
+def test_ctrl_c_always_exits_cleanly(open_viewer):
+    """SIGINT at random moments of a window that draws every frame (a key is held): each time
+    run() shuts down and raises KeyboardInterrupt, never a wgpu panic or another error."""
+    import random
+    import signal
+
+    rng = random.Random(4620)
+    for _ in range(30):
+        viewer = open_viewer(max_fps=1000)
+        key(viewer, "d")  # keeps it drawing, so the signal lands in or between frames
+        delay = rng.uniform(0.0, 0.03)
+
+        def interrupt(delay=delay):
+            time.sleep(delay)
+            os.kill(os.getpid(), signal.SIGINT)
+
+        thread = _when_drawn(viewer, interrupt)
+        with pytest.raises(KeyboardInterrupt):
+            viewer.run()
+        thread.join()
+        assert viewer.closed and viewer.last_error is None
+        assert viewer.err.getvalue() == ""
+
+
+def test_view_command_exits_130_on_ctrl_c(display):
+    """The command itself: Ctrl-C prints one line and exits 130, as render does."""
+    import signal
+
+    for delay in (0.0, 0.3):
+        proc = subprocess.Popen(
+            [sys.executable, "-m", "a4wgpu", "view", "TestScenePhong", "--size", "64x48"],
+            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+            env={**os.environ, "DISPLAY": display},
+        )  # fmt: skip
+        first = proc.stdout.readline()
+        assert first.startswith("a4wgpu: viewing "), first + proc.stderr.read()
+        time.sleep(delay)
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=30)
+        assert proc.returncode == 130, err
+        assert err == "a4wgpu: interrupted; no partial output was written\n"

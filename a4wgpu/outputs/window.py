@@ -10,6 +10,13 @@ same 8-bit values as the PNG (an sRGB surface would brighten them).  Screenshots
 Live reload polls the modification times of the shader sources and the scene XML; a change
 reloads the scene and rebuilds on the next frame, and a failure prints the error and keeps the
 last good frame on screen.
+
+The window draws on demand: after input, while a key that moves the camera is held, after a
+reload and on a resize; an idle window sleeps in glfw's event wait.  ``run()`` is its own small
+loop rather than rendercanvas's: Ctrl-C only sets a flag, seen between frames, so the window is
+never closed while a surface texture is in flight (closing it from the signal handler, as
+rendercanvas's loop does, aborted the process now and then in a wgpu-hal panic), and ``run()``
+then raises ``KeyboardInterrupt`` after a clean shutdown (the command exits with 130).
 """
 
 from __future__ import annotations
@@ -17,7 +24,9 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import os
+import signal
 import sys
+import threading
 import time
 import warnings
 from collections.abc import Callable, Iterable, Sequence
@@ -185,6 +194,9 @@ class Viewer:
         if backend not in GPU_BACKENDS:
             raise A4Error(f"the window draws with a GPU backend: {', '.join(GPU_BACKENDS)}")
         canvas_class, self._loop = glfw_canvas()
+        import glfw
+
+        self._glfw = glfw
         try:
             shader_backend(backend)
         except Exception as exc:  # e.g. the glsl module is not there yet
@@ -211,7 +223,7 @@ class Viewer:
         self.canvas = canvas_class(
             size=size,
             title=self._title_text(0.0),
-            update_mode="continuous",
+            update_mode="manual",  # run() decides when to draw (on demand)
             max_fps=max_fps,
             vsync=vsync,
         )
@@ -224,8 +236,12 @@ class Viewer:
             raise
         self.canvas.add_event_handler(
             self._on_event, "key_down", "key_up", "pointer_down", "pointer_up", "pointer_move",
-            "wheel",
+            "wheel", "resize",
         )  # fmt: skip
+        self.max_fps = max_fps
+        self._dirty = True  # something changed since the last frame: draw one
+        self._stop = threading.Event()  # set by Ctrl-C or stop(), seen between frames
+        self._interrupted = False
 
         self.frames = 0
         self.fps = 0.0
@@ -354,6 +370,7 @@ class Viewer:
 
     def _on_event(self, event: dict) -> None:
         kind = event["event_type"]
+        self._dirty = True  # any input may change what is shown
         c = self.controller
         if kind == "key_down":
             key = normalize_key(event["key"])
@@ -475,9 +492,7 @@ class Viewer:
             dt = min(max(now - self._last_time, 0.0), 0.1)  # no leap after a stall
         self._last_time = now
         self.controller.update(dt)
-        if now - self._last_watch >= self.watch_interval:
-            self._last_watch = now
-            self.check_reload()
+        self._poll_files(now)
         width, height = self.canvas.get_physical_size()
         if (width, height) != (self.frame.width, self.frame.height):
             self._resize(width, height)
@@ -496,6 +511,13 @@ class Viewer:
                 self._report(exc, "no screenshot was written")
         self.frames += 1
         self._count_fps()
+
+    def _poll_files(self, now: float) -> bool:
+        """Check the watched files once per ``watch_interval``; True when it rebuilt."""
+        if now - self._last_watch < self.watch_interval:
+            return False
+        self._last_watch = now
+        return self.check_reload()
 
     def _resize(self, width: int, height: int) -> None:
         try:
@@ -556,12 +578,73 @@ class Viewer:
         return self.captured
 
     def run(self) -> None:
-        """Show the window until it is closed (rendercanvas's glfw event loop)."""
-        print(f"a4wgpu: viewing {self.scene_path} (press H for the keys)", file=self.out)
-        self._loop.run()
+        """Show the window until it is closed (Esc, the close button, :meth:`stop`); raises
+        ``KeyboardInterrupt`` after a clean shutdown when Ctrl-C ended it."""
+        previous = None
+        if threading.current_thread() is threading.main_thread():
+            previous = signal.signal(signal.SIGINT, self._on_sigint)
+        try:
+            print(f"a4wgpu: viewing {self.scene_path} (press H for the keys)", file=self.out,
+                  flush=True)  # fmt: skip
+            self._run_loop()
+        finally:
+            if previous is not None:
+                signal.signal(signal.SIGINT, previous)
+            self.shutdown()
+        if self._interrupted:
+            raise KeyboardInterrupt
+
+    def _on_sigint(self, _signum: int, _frame: Any) -> None:
+        # Only a flag: the loop stops at its next check, never inside a frame.
+        self._interrupted = True
+        self._stop.set()
+
+    def stop(self) -> None:
+        """Ask :meth:`run` to return after the current frame (from any thread)."""
+        self._stop.set()
+        with contextlib.suppress(Exception):
+            self._glfw.post_empty_event()  # wake the event wait
+
+    def _run_loop(self) -> None:
+        period = 1.0 / self.max_fps if self.max_fps > 0 else 0.0
+        idle_wait = max(self.watch_interval, 0.05)  # wake to poll the watched files
+        last_draw = float("-inf")
+        while not self._stop.is_set() and not self.closed:
+            animating = self.controller.moving
+            if self._dirty or animating:
+                wait = max(0.0, last_draw + period - time.perf_counter())
+            else:
+                wait = idle_wait
+            if wait > 0:
+                self._glfw.wait_events_timeout(wait)
+            self.canvas._process_events()  # glfw input → _on_event (which marks _dirty)
+            if self._stop.is_set() or self.closed:
+                break
+            if self._poll_files(self.clock()):
+                self._dirty = True
+            if self.canvas.get_physical_size() != (self.frame.width, self.frame.height):
+                self._dirty = True
+            if (self._dirty or self.controller.moving) and (
+                time.perf_counter() - last_draw >= period
+            ):
+                self._dirty = False
+                last_draw = time.perf_counter()
+                self.canvas.force_draw()
+
+    def shutdown(self) -> None:
+        """Close the window in a safe order: let the GPU finish the submitted frames, drop
+        our references to the surface's views, then destroy the surface with the window."""
+        if self.closed:
+            return
+        with contextlib.suppress(Exception):
+            self.gpu.device.queue.on_submitted_work_done_sync()
+        self._blit_source = None
+        self.canvas.close()
+        with contextlib.suppress(Exception):
+            self._glfw.poll_events()  # let glfw process the window's destruction
 
     def close(self) -> None:
-        self.canvas.close()
+        self.shutdown()
 
     @property
     def closed(self) -> bool:
