@@ -195,6 +195,10 @@ def _text(el: ET.Element) -> str:
 # --- building the scene ------------------------------------------------------------------------
 
 
+class _MissingFile(A4Error):
+    """A <file> that is not there (kept until it is known whether anything draws with it)."""
+
+
 class _SceneBuilder:
     def __init__(self, path: Path, search: list[Path], shader_dir: Path):
         self.path = path
@@ -208,6 +212,7 @@ class _SceneBuilder:
         self.raw_objects: list[tuple[ET.Element, dict[str, Any]]] = []
         self.background = (0.0, 0.0, 0.0)
         self.warnings: list[str] = []
+        self.missing_textures: dict[str, _MissingFile] = {}
 
     def error(self, message: str, el: ET.Element | None = None) -> A4Error:
         return A4Error(message, file=self.file, line=_line(el) if el is not None else None)
@@ -239,6 +244,7 @@ class _SceneBuilder:
         for material in self.materials.values():
             self.check_material_refs(material)
         objects, camera, lights, ambient = self.resolve_objects()
+        self.check_missing_textures(objects)
         return Scene(
             path=self.path,
             textures=self.textures,
@@ -291,7 +297,13 @@ class _SceneBuilder:
 
     def texture(self, el: ET.Element) -> None:
         name, data = self.resource(el, self.textures)
-        file, gen = self.file_or_generator(data, TEXTURES, f"texture {name!r}", must_be_dir=False)
+        try:
+            file, gen = self.file_or_generator(
+                data, TEXTURES, f"texture {name!r}", must_be_dir=False
+            )
+        except _MissingFile as exc:  # an error only if a drawn material uses it (build())
+            self.missing_textures[name] = exc
+            return
         self.textures[name] = TextureDecl(name, self.origin(el), file=file, generator=gen)
 
     def cubemap(self, el: ET.Element) -> None:
@@ -381,10 +393,11 @@ class _SceneBuilder:
                 return full.resolve()
         kind = "directory" if must_be_dir else "file"
         looked = ", ".join(str(b) for b in bases)
-        raise self.error(
+        raise _MissingFile(
             f"{kind} {text!r} not found (looked in: {looked}); fix the path or add its folder "
             f"to the asset path (--asset-path or {ASSET_PATH_ENV})",
-            el,
+            file=self.file,
+            line=_line(el),
         )
 
     # -- materials
@@ -471,7 +484,9 @@ class _SceneBuilder:
 
     def check_material_refs(self, material: MaterialDecl) -> None:
         for slot, inp in material.inputs().items():
-            if inp.texture is not None and inp.texture not in self.textures:
+            if inp.texture is not None and inp.texture not in {
+                **self.textures, **self.missing_textures
+            }:
                 raise A4Error(
                     f"material {material.name!r} uses texture {inp.texture!r} as its {slot} "
                     f"input, but no texture of that name is declared; declared: "
@@ -479,6 +494,17 @@ class _SceneBuilder:
                     file=material.origin.file,
                     line=material.origin.line,
                 )
+
+    def check_missing_textures(self, objects: Sequence[SceneObject]) -> None:
+        """A missing texture file fails the scene when a drawn material uses it; one that
+        nothing draws with is never decoded, so it is only a warning."""
+        drawn = {o.material or "Generic" for o in objects if o.mesh is not None}
+        for name, error in self.missing_textures.items():
+            for material in (self.materials[m] for m in drawn if m in self.materials):
+                if any(inp.texture == name for inp in material.inputs().values()):
+                    raise error
+            self.warnings.append(f"texture {name!r} is not used by any drawn material and "
+                                 f"{error.detail.split(' (looked in')[0]}; ignored")  # fmt: skip
 
     # -- objects
 
