@@ -56,3 +56,21 @@ def test_guard_constants_equal_the_wgsl_ones():
     for name, value in shading.WGSL_CONSTANTS.items():
         assert name in found, name
         assert np.float32(found[name]) == np.float32(value), name
+
+
+def test_terminal_table_is_readable_and_markdown_on_request(results, capsys):
+    from a4wgpu.probes import format_text
+
+    text = format_text(results)
+    assert max(len(line) for line in text.splitlines()) <= 100
+    for r in results:
+        assert f"{r.term.name}: ok" in text.splitlines()
+    assert text.endswith("non-finite GPU outputs: 0")
+    markdown = format_table(results)
+    assert max(len(line) for line in markdown.splitlines()) > 100  # why the text form exists
+    from a4wgpu.cli import main
+
+    assert main(["probe", "--count", "500", "--markdown"]) == 0
+    assert capsys.readouterr().out.startswith("| term | probes in region |")
+    assert main(["probe", "--count", "500"]) == 0
+    assert capsys.readouterr().out.startswith(f"{results[0].term.name}: ")

@@ -5,8 +5,10 @@ from __future__ import annotations
 
 import csv
 import importlib.util
+import re
 
 import numpy as np
+import pytest
 
 from a4wgpu.cli import main
 from a4wgpu.report import (
@@ -80,6 +82,10 @@ def test_quick_report_end_to_end(gpu, scenes_dir, tmp_path, capsys):
     measured = [r for r in rows if not r["note"].startswith("skipped")]
     assert all(float(r["rmse"]) >= 0 and float(r["steady_median_s"]) > 0 for r in measured)
     assert any(r["pareto"] == "1" for r in rows)
+    # Enough steady frames on the GPU points to rank them (2 were noise); FLIP beside RMSE.
+    gpu_rows = [r for r in measured if r["backend"] != "numpy"]
+    assert gpu_rows and all(int(r["steady_frames"]) >= 15 for r in gpu_rows)
+    assert all(0 <= float(r["flip"]) < 1 for r in measured)
     # The numpy point is measured against its own supersampled, finer twin: close, not equal.
     numpy_row = next(r for r in rows if r["backend"] == "numpy")
     assert 0 < float(numpy_row["rmse"]) < 0.05
@@ -87,3 +93,45 @@ def test_quick_report_end_to_end(gpu, scenes_dir, tmp_path, capsys):
     assert "Reference: numpy float64" in md and "TestSceneCookTorrance" in md
     if importlib.util.find_spec("matplotlib") is not None:
         assert (out / "plots" / "TestSceneCookTorrance.png").stat().st_size > 1000
+
+
+def _clustered_points():
+    """The Phong plot's crowd: the baseline, both float formats and the 160 size within a few
+    percent of each other, beside points far away."""
+
+    def point(knob, value, ms, levels):
+        return PointResult("s", knob, value, Settings(), rmse=levels / 255, steady_s=ms / 1e3)
+
+    pts = [point("baseline", "as declared", 3.0, 0.50), point("format", "rgba16float", 3.05, 0.51),
+           point("format", "rgba32float", 3.1, 0.505), point("size", "160", 3.02, 0.49),
+           point("msaa", "4", 4.0, 0.3), point("divisions", "8", 2.0, 3.0),
+           point("backend", "glsl", 3.0, 0.5), point("backend", "numpy", 300.0, 0.05)]  # fmt: skip
+    mark_pareto(pts)
+    return pts
+
+
+def test_plot_labels_do_not_overlap_and_ticks_are_plain():
+    pytest.importorskip("matplotlib")
+    pytest.importorskip("adjustText")
+    import matplotlib.pyplot as plt
+
+    from a4wgpu.report import plot_figure
+
+    pts = _clustered_points()
+    fig = plot_figure("s", pts)
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    ax, side = fig.axes
+    labels = ax.texts
+    assert [t.get_text() for t in labels] == [str(n) for n in range(1, len(pts) + 1)]
+    boxes = [t.get_window_extent(renderer) for t in labels]
+    overlapping = [(labels[i].get_text(), labels[j].get_text())
+                   for i in range(len(boxes)) for j in range(i + 1, len(boxes))
+                   if boxes[i].overlaps(boxes[j])]  # fmt: skip
+    assert overlapping == []
+    table = side.texts[0].get_text().splitlines()
+    assert table[0] == " 1  baseline: as declared" and len(table) == len(pts)
+    ticks = [t.get_text() for axis in (ax.xaxis, ax.yaxis)
+             for t in axis.get_ticklabels(which="both") if t.get_text()]  # fmt: skip
+    assert ticks and all(re.fullmatch(r"[0-9.]+", t) for t in ticks), ticks
+    plt.close(fig)
