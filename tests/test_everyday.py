@@ -406,3 +406,30 @@ def test_unused_missing_texture_is_a_warning(tmp_path):
     )
     assert "Spare" not in scene.textures
     assert a4wgpu.render(scene, (8, 8), backend="numpy").shape == (8, 8, 4)
+
+
+def test_texgen_shows_its_time_on_a_terminal_only(capsys, monkeypatch, tmp_path):
+    import io
+
+    class Terminal(io.StringIO):
+        def isatty(self) -> bool:
+            return True
+
+    for stream, shown in ((Terminal(), True), (io.StringIO(), False)):
+        monkeypatch.setattr("sys.stderr", stream)
+        code = main(["texgen", "TexGenUVGrid", "--size", "64", "-o", f"{tmp_path}/"])
+        assert code == 0
+        assert ("texgen TexGenUVGrid: 00:0" in stream.getvalue()) is shown
+        assert stream.getvalue() == "" or shown
+    assert listing(tmp_path) == ["TexGenUVGrid.png"]  # a folder: the generator's name
+
+
+def test_stress_cases_of_one_name_are_refused(capsys, tmp_path):
+    stress = SCENES / "stress" / "roughness_0.xml"
+    for folder in ("a", "b"):
+        (tmp_path / folder).mkdir()
+        (tmp_path / folder / "roughness_0.xml").write_text(stress.read_text())
+    a, b = tmp_path / "a" / "roughness_0.xml", tmp_path / "b" / "roughness_0.xml"
+    code, out, err = run_cli(capsys, "stress", str(a), str(b), "-o", str(tmp_path / "o"))
+    assert code == 2 and out == ""
+    assert err.startswith(f"a4wgpu: error: {a} and {b} would both be written to ")

@@ -20,7 +20,14 @@ import numpy as np
 
 from ..backends import BACKENDS
 from ..errors import A4Error
-from ..outputs.files import check_writable, folder_option, write_npy, write_png, write_text
+from ..outputs.files import (
+    check_writable,
+    folder_option,
+    refuse_shared,
+    write_npy,
+    write_png,
+    write_text,
+)
 from ..outputs.progress import progress, write
 from ..render import render
 from ..shaders.sources import source_dir
@@ -125,6 +132,8 @@ def run(args: argparse.Namespace) -> int:
     size = args.size
     out = folder_option("-o", args.output) if args.output else None
     if out is not None:
+        # Two cases of one name (a/x.xml b/x.xml) would write one set of files.
+        refuse_shared("-o", paths, [out / f"{p.stem}.npy" for p in paths])
         check_writable([out / "stress.txt"], "-o")
     lines = [f"{'case':24s} {'backend':7s} {'NaN':>5s} {'Inf':>5s} {'max':>10s} "
              f"{'Δnumpy':>9s} {'Δ/peak':>9s}"]  # fmt: skip

@@ -21,6 +21,7 @@ import numpy as np
 
 from ..errors import A4Error
 from ..outputs.files import check_writable, output_targets, write_png
+from ..outputs.progress import busy
 from ..resources.loader import register_all
 from ..resources.registry import CUBEMAPS, TEXTURES, Generator, Param
 
@@ -147,7 +148,7 @@ def run(args: argparse.Namespace) -> int:
         raise A4Error("give the output file with -o OUT.png")
     (out,) = output_targets("-o", args.output, [Path(args.type)], ".png")
     check_writable([out], "-o")
-    image = generate_image(args.type, args.params, args.size)
+    image = busy(f"texgen {args.type}", lambda: generate_image(args.type, args.params, args.size))
     path = write_png(out, image)
     print(f"{path}  ({image.shape[1]}x{image.shape[0]}, {args.type})")
     return 0

@@ -3,8 +3,9 @@ tqdm on stderr; silent when stderr is not a terminal, so logs and pipes stay cle
 
 from __future__ import annotations
 
+import concurrent.futures
 import sys
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from typing import TypeVar
 
 T = TypeVar("T")
@@ -30,3 +31,22 @@ def write(line: str, file=None) -> None:
     stream = file or sys.stdout
     tqdm.write(line, file=stream)
     stream.flush()  # a line at a time through pipes too
+
+
+def busy(desc: str, work: Callable[[], T]) -> T:
+    """``work()``, with a tqdm line counting the seconds on a terminal (one long step, such as
+    generating a big texture, has no steps to count)."""
+    if not enabled():
+        return work()
+    from tqdm import tqdm
+
+    pool = concurrent.futures.ThreadPoolExecutor(max_workers=1)
+    try:
+        future = pool.submit(work)
+        with tqdm(desc=desc, file=sys.stderr, leave=False, bar_format="{desc}: {elapsed}") as bar:
+            while not future.done():
+                concurrent.futures.wait([future], timeout=0.1)
+                bar.refresh()
+        return future.result()
+    finally:
+        pool.shutdown(wait=False, cancel_futures=True)  # Ctrl-C does not wait for the work

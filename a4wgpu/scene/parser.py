@@ -484,9 +484,8 @@ class _SceneBuilder:
 
     def check_material_refs(self, material: MaterialDecl) -> None:
         for slot, inp in material.inputs().items():
-            if inp.texture is not None and inp.texture not in {
-                **self.textures, **self.missing_textures
-            }:
+            known = self.textures.keys() | self.missing_textures.keys()
+            if inp.texture is not None and inp.texture not in known:
                 raise A4Error(
                     f"material {material.name!r} uses texture {inp.texture!r} as its {slot} "
                     f"input, but no texture of that name is declared; declared: "
