@@ -71,8 +71,8 @@ CASES: dict[str, tuple[str, str, str]] = {
     "blank": ("scene", "scenes/blank.xml",
               ": the scene file is empty; it must hold a <scene> element"),
     "scene is a folder": ("scene", "cubes/mixed_sizes",
-                          ": cannot read the scene file (Is a directory); check that it is a "
-                          "file you may read"),
+                          ": a folder with no scene files (*.xml) in it; name scene files or "
+                          "a folder that holds some"),
     "wrong root": ("scene", "scenes/wrong_root.xml",
                    ":2: the root element is <world>, expected <scene>"),
     "entity expansion": ("scene", "scenes/entity_expansion.xml", ":" + ENTITIES),
@@ -140,9 +140,9 @@ CASES: dict[str, tuple[str, str, str]] = {
                                 "triangles; use fewer divisions (the product of the two must "
                                 "stay under about 4 million)"),
     "file name too long": ("scene", "scenes/long_file_name.xml",
-                           f":2: file '{LONG}.png' not found (looked in: {CORPUS}/scenes, "
-                           f"{CORPUS}/scenes); fix the path or add its folder to the asset path "
-                           "(--asset-path or A4WGPU_ASSET_PATH)"),
+                           f":2: file '{LONG}.png' not found (looked in: {CORPUS}/scenes); fix "
+                           "the path or add its folder to the asset path (--asset-path or "
+                           "A4WGPU_ASSET_PATH)"),
     "shader name too long": ("scene", "scenes/long_shader_name.xml",
                              f":2: unknown shader type '{LONG}'; built-in shaders: Ambient, "
                              "Phong, CookTorrance, ReflectionMap, Environment, NormalMapped, "
@@ -371,9 +371,9 @@ def test_missing_files(capsys, tmp_path, monkeypatch):
     scene = wrap("texture", Path("earth.png"), tmp_path)
     code, err = render_case(capsys, tmp_path, scene)
     assert err == (
-        f"a4wgpu: error: {scene}:2: file 'earth.png' not found (looked in: {tmp_path}, "
-        f"{tmp_path}); fix the path or add its folder to the asset path (--asset-path or "
-        "A4WGPU_ASSET_PATH)\na4wgpu: 1 of 1 scenes failed\n"
+        f"a4wgpu: error: {scene}:2: file 'earth.png' not found (looked in: {tmp_path}); fix "
+        "the path or add its folder to the asset path (--asset-path or A4WGPU_ASSET_PATH)\n"
+        "a4wgpu: 1 of 1 scenes failed\n"
     )
     assert code == 2
 
@@ -391,7 +391,7 @@ def test_good_and_bad_together(capsys, tmp_path):
     scenes.append(wrap("cube", CORPUS / "cubes" / GOOD_CUBES[0], tmp_path))
     scenes.insert(2, CORPUS / "scenes/arity.xml")
     out = tmp_path / "out"
-    code, _, err = run_cli(capsys, "render", *map(str, scenes), "-o", str(out), "--size", "8x8")
+    code, _, err = run_cli(capsys, "render", *map(str, scenes), "-o", f"{out}/", "--size", "8x8")
     assert code == 2
     assert "Traceback" not in err
     assert err == (

@@ -322,7 +322,7 @@ def test_a_folder_renders_its_scenes(capsys, tmp_path):
     assert code == 2
     assert err == (
         f"a4wgpu: error: {empty}: a folder with no scene files (*.xml) in it; name scene files "
-        "or a folder that holds some\n"
+        "or a folder that holds some\na4wgpu: 1 of 1 scenes failed\n"
     )
 
 

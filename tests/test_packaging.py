@@ -35,7 +35,7 @@ def test_wheel_ships_shaders_and_scenes_and_works_elsewhere(tmp_path):
     elsewhere.mkdir()
     env = {**os.environ, "PYTHONPATH": str(site)}
     out = subprocess.run(
-        [sys.executable, "-m", "a4wgpu", "render", "-o", "out", "--size", "64x48"],
+        [sys.executable, "-m", "a4wgpu", "render", "-o", "out/", "--size", "64x48"],
         cwd=elsewhere, env=env, capture_output=True, text=True,
     )  # fmt: skip
     assert out.returncode == 0, out.stderr

@@ -53,7 +53,7 @@ def test_interrupt_during_png_write_leaves_nothing(capsys, tmp_path, monkeypatch
     monkeypatch.setattr(files.os, "fsync", interrupt)
     out = tmp_path / "out"
     code, _, err = run_cli(
-        capsys, "render", str(PHONG), "--backend", "numpy", "--size", "8x8", "-o", str(out)
+        capsys, "render", str(PHONG), "--backend", "numpy", "--size", "8x8", "-o", f"{out}/"
     )
     assert code == 130
     assert err == "a4wgpu: interrupted; no partial output was written\n"
@@ -103,7 +103,7 @@ def test_failed_write_is_an_error_and_leaves_no_temporary(capsys, tmp_path, monk
     monkeypatch.setattr(files.os, "replace", full)
     out = tmp_path / "out" / "x.png"
     code, _, err = run_cli(
-        capsys, "render", str(PHONG), "--backend", "numpy", "--size", "8x8", "-o", str(out)
+        capsys, "render", str(PHONG), "--backend", "numpy", "--size", "8x8", "-o", f"{out}/"
     )
     assert code == 2
     assert err == (
@@ -161,7 +161,9 @@ def test_mesh_limit_before_gpu_work(gpu, capsys, tmp_path, monkeypatch):
     monkeypatch.setattr(limits, "MAX_MESH_TRIANGLES", 1)
     made = []
     monkeypatch.setattr(gpu, "pipeline", lambda variant: made.append(variant))
-    code, _, err = run_cli(capsys, "render", str(scene), "--size", "8x8", "-o", str(tmp_path / "o"))
+    code, _, err = run_cli(
+        capsys, "render", str(scene), "--size", "8x8", "-o", f"{tmp_path / 'o'}/"
+    )
     assert code == 2
     assert err == (
         f"a4wgpu: error: {obj}: mesh 'Quad' has 2 triangles, over the limit of 1; use a coarser "
@@ -242,7 +244,7 @@ def test_no_vulkan_adapter(tmp_path):
     env = dict(os.environ, VK_ICD_FILENAMES="/nonexistent.json", VK_DRIVER_FILES="/nonexistent")
     out = tmp_path / "x.png"
     proc = subprocess.run(
-        [sys.executable, "-m", "a4wgpu", "render", str(PHONG), "--size", "8x8", "-o", str(out)],
+        [sys.executable, "-m", "a4wgpu", "render", str(PHONG), "--size", "8x8", "-o", f"{out}/"],
         env=env,
         capture_output=True,
         text=True,
@@ -303,7 +305,7 @@ def test_device_lost_mid_run(gpu, capsys, tmp_path, monkeypatch):
     scene = tmp_path / "simple.xml"
     scene.write_text(SIMPLE)
     out = tmp_path / "out"
-    code, _, err = run_cli(capsys, "render", str(scene), "--size", "8x8", "-o", str(out))
+    code, _, err = run_cli(capsys, "render", str(scene), "--size", "8x8", "-o", f"{out}/")
     assert code == 2
     assert "Traceback" not in err
     last = err.strip().splitlines()[-1]

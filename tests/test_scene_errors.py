@@ -76,9 +76,12 @@ def test_unknown_shader_type(tmp_path):
 def test_missing_file(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     monkeypatch.delenv("A4WGPU_ASSET_PATH", raising=False)
-    text = scene("<texture><name>T</name>", "<data><file>earth.png</file></data></texture>")
-    assert message(tmp_path, text) == (
-        "FILE:3: file 'earth.png' not found (looked in: DIR, DIR); fix the path or add its "
+    text = scene("<texture><name>T</name>", "<data><file>earth.png</file></data></texture>",
+                 "<material><name>M</name><data><diffuse><texture>T</texture></diffuse></data>"
+                 "</material><object><name>O</name><data><mesh>Sphere</mesh>"
+                 "<material>M</material></data></object>")  # fmt: skip
+    assert message(tmp_path, text) == (  # the scene's folder is the current one: listed once
+        "FILE:3: file 'earth.png' not found (looked in: DIR); fix the path or add its "
         "folder to the asset path (--asset-path or A4WGPU_ASSET_PATH)"
     )
 
@@ -174,7 +177,7 @@ def test_no_camera(tmp_path):
 def test_cli_exit_code_2_no_traceback(tmp_path, capsys):
     path = tmp_path / "bad.xml"
     path.write_text("<scene><oops></scene>")
-    assert main(["render", str(path), "-o", str(tmp_path / "out")]) == 2
+    assert main(["render", str(path), "-o", f"{tmp_path / 'out'}/"]) == 2
     err = capsys.readouterr().err
     assert "Traceback" not in err
     assert err.startswith(f"a4wgpu: error: {path}:1: malformed XML (mismatched tag)")

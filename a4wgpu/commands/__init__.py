@@ -62,7 +62,11 @@ def resolve_scene(name: str | Path) -> Path:
 
 
 def load(path: str | Path, args: argparse.Namespace) -> Scene:
-    return load_scene(resolve_scene(path), asset_path=args.asset_path, shader_dir=args.shader_dir)
+    path = resolve_scene(path)
+    if path.is_dir():  # scene_paths() expands folders; this one holds no scene
+        raise A4Error("a folder with no scene files (*.xml) in it; name scene files or a "
+                      "folder that holds some", file=path)  # fmt: skip
+    return load_scene(path, asset_path=args.asset_path, shader_dir=args.shader_dir)
 
 
 def scene_paths(names: list[str]) -> list[Path]:
@@ -77,11 +81,7 @@ def scene_paths(names: list[str]) -> list[Path]:
     for name in names:
         path = resolve_scene(name)
         if path.is_dir():
-            found = sorted(path.glob("*.xml"))
-            if not found:
-                raise A4Error("a folder with no scene files (*.xml) in it; name scene files "
-                              "or a folder that holds some", file=path)  # fmt: skip
-            paths.extend(found)
+            paths.extend(sorted(path.glob("*.xml")) or [path])  # an empty one fails at load
         else:
             paths.append(path)
     return paths

@@ -53,8 +53,8 @@ def write_atomic(path: str | Path, data: bytes) -> Path:
             f"cannot write the output ({exc.strerror}); choose another -o", file=path
         ) from None
     try:
+        os.fchmod(fd, _mode_for(path))
         with os.fdopen(fd, "wb") as f:
-            os.fchmod(f.fileno(), _mode_for(path))
             f.write(data)
             f.flush()
             os.fsync(f.fileno())
