@@ -21,7 +21,15 @@ import numpy as np
 from ..api import render
 from ..backends import BACKENDS
 from ..errors import A4Error
-from ..outputs.files import write_npy, write_png, write_text
+from ..outputs.files import (
+    check_writable,
+    folder_option,
+    refuse_shared,
+    write_npy,
+    write_png,
+    write_text,
+)
+from ..outputs.progress import progress, write
 from ..shaders.sources import source_dir
 from . import add_scene_options, load, parse_size
 
@@ -78,7 +86,9 @@ def available_backends(requested: list[str]) -> tuple[list[str], list[str]]:
     usable, notes = [], []
     for name in requested:
         if name not in BACKENDS:
-            raise A4Error(f"unknown backend {name!r} in --backends; choose from {BACKENDS}")
+            raise A4Error(
+                f"unknown backend {name!r} in --backends; choose from {', '.join(BACKENDS)}"
+            )
         module = {"wgsl": "a4wgpu.backends.wgsl", "glsl": "a4wgpu.backends.glsl",
                   "numpy": "a4wgpu.backends.numpy"}[name]  # fmt: skip
         if importlib.util.find_spec(module) is None:
@@ -120,7 +130,11 @@ def run(args: argparse.Namespace) -> int:
     if "numpy" not in backends:
         notes.append("no numpy reference: the Δnumpy columns are left empty")
     size = args.size
-    out = Path(args.output) if args.output else None
+    out = folder_option("-o", args.output) if args.output else None
+    if out is not None:
+        # Two cases of one name (a/x.xml b/x.xml) would write one set of files.
+        refuse_shared("-o", paths, [out / f"{p.stem}.npy" for p in paths])
+        check_writable([out / "stress.txt"], "-o")
     lines = [f"{'case':24s} {'backend':7s} {'NaN':>5s} {'Inf':>5s} {'max':>10s} "
              f"{'Δnumpy':>9s} {'Δ/peak':>9s}"]  # fmt: skip
     print(lines[0])
@@ -128,9 +142,9 @@ def run(args: argparse.Namespace) -> int:
 
     def emit(line: str) -> None:
         lines.append(line)
-        print(line, flush=True)
+        write(line)  # above the progress bar, which stays on the last line
 
-    for path in paths:
+    for path in progress(paths, desc="stress"):
         case = path.stem
         expect_reject = case.startswith(REJECT_PREFIX)
         try:

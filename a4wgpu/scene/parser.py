@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import os
+import warnings
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
@@ -19,7 +20,7 @@ import defusedxml
 import defusedxml.ElementTree as DET
 
 from .. import limits
-from ..errors import A4Error
+from ..errors import A4Error, A4Warning
 from ..resources.loader import register_all
 from ..resources.registry import CUBEMAPS, MESHES, TEXTURES, Registry, short_type_name
 from . import transforms
@@ -87,8 +88,13 @@ def load_scene(
     search = [path.parent.resolve(), *map(Path, asset_path)]
     search += [Path(p) for p in os.environ.get(ASSET_PATH_ENV, "").split(os.pathsep) if p]
     search.append(Path.cwd())
+    # One folder once (the scene's folder is often the current one): the message lists each.
+    search = list(dict.fromkeys(p.resolve() for p in search))
     builder = _SceneBuilder(path, search, Path(shader_dir or path.parent).resolve())
-    return builder.build(root)
+    scene = builder.build(root)
+    for warning in scene.warnings:  # API users see them too, not only in scene.warnings
+        warnings.warn(A4Warning(f"{path}: {warning}"), stacklevel=2)
+    return scene
 
 
 # --- XML reading -------------------------------------------------------------------------------
@@ -189,6 +195,10 @@ def _text(el: ET.Element) -> str:
 # --- building the scene ------------------------------------------------------------------------
 
 
+class _MissingFile(A4Error):
+    """A <file> that is not there (kept until it is known whether anything draws with it)."""
+
+
 class _SceneBuilder:
     def __init__(self, path: Path, search: list[Path], shader_dir: Path):
         self.path = path
@@ -202,6 +212,7 @@ class _SceneBuilder:
         self.raw_objects: list[tuple[ET.Element, dict[str, Any]]] = []
         self.background = (0.0, 0.0, 0.0)
         self.warnings: list[str] = []
+        self.missing_textures: dict[str, _MissingFile] = {}
 
     def error(self, message: str, el: ET.Element | None = None) -> A4Error:
         return A4Error(message, file=self.file, line=_line(el) if el is not None else None)
@@ -233,6 +244,7 @@ class _SceneBuilder:
         for material in self.materials.values():
             self.check_material_refs(material)
         objects, camera, lights, ambient = self.resolve_objects()
+        self.check_missing_textures(objects)
         return Scene(
             path=self.path,
             textures=self.textures,
@@ -285,7 +297,13 @@ class _SceneBuilder:
 
     def texture(self, el: ET.Element) -> None:
         name, data = self.resource(el, self.textures)
-        file, gen = self.file_or_generator(data, TEXTURES, f"texture {name!r}", must_be_dir=False)
+        try:
+            file, gen = self.file_or_generator(
+                data, TEXTURES, f"texture {name!r}", must_be_dir=False
+            )
+        except _MissingFile as exc:  # an error only if a drawn material uses it (build())
+            self.missing_textures[name] = exc
+            return
         self.textures[name] = TextureDecl(name, self.origin(el), file=file, generator=gen)
 
     def cubemap(self, el: ET.Element) -> None:
@@ -375,10 +393,11 @@ class _SceneBuilder:
                 return full.resolve()
         kind = "directory" if must_be_dir else "file"
         looked = ", ".join(str(b) for b in bases)
-        raise self.error(
+        raise _MissingFile(
             f"{kind} {text!r} not found (looked in: {looked}); fix the path or add its folder "
             f"to the asset path (--asset-path or {ASSET_PATH_ENV})",
-            el,
+            file=self.file,
+            line=_line(el),
         )
 
     # -- materials
@@ -465,7 +484,8 @@ class _SceneBuilder:
 
     def check_material_refs(self, material: MaterialDecl) -> None:
         for slot, inp in material.inputs().items():
-            if inp.texture is not None and inp.texture not in self.textures:
+            known = self.textures.keys() | self.missing_textures.keys()
+            if inp.texture is not None and inp.texture not in known:
                 raise A4Error(
                     f"material {material.name!r} uses texture {inp.texture!r} as its {slot} "
                     f"input, but no texture of that name is declared; declared: "
@@ -473,6 +493,17 @@ class _SceneBuilder:
                     file=material.origin.file,
                     line=material.origin.line,
                 )
+
+    def check_missing_textures(self, objects: Sequence[SceneObject]) -> None:
+        """A missing texture file fails the scene when a drawn material uses it; one that
+        nothing draws with is never decoded, so it is only a warning."""
+        drawn = {o.material or "Generic" for o in objects if o.mesh is not None}
+        for name, error in self.missing_textures.items():
+            for material in (self.materials[m] for m in drawn if m in self.materials):
+                if any(inp.texture == name for inp in material.inputs().values()):
+                    raise error
+            self.warnings.append(f"texture {name!r} is not used by any drawn material and "
+                                 f"{error.detail.split(' (looked in')[0]}; ignored")  # fmt: skip
 
     # -- objects
 
