@@ -1,0 +1,48 @@
+"""``a4wgpu export SCENE -o DIR [--size WxH]``: a static WebGPU page of a scene."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from . import add_scene_options, load, parse_size
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser(
+        "export", help="write a static web page that draws SCENE with WebGPU",
+        description="Write a self-contained static page that draws SCENE in any WebGPU "
+        "browser with the offscreen renderer's WGSL modules, uniform layout, meshes, textures "
+        "and cube maps, and the viewer's camera and exposure keys. -o DIR writes "
+        "DIR/index.html, DIR/a4wgpu.js and DIR/scene.js; -o FILE.html writes one file. Open it "
+        "from disk or any static server; no build step. Needs no GPU or browser to export.",
+    )  # fmt: skip
+    p.add_argument("scene", metavar="SCENE", help="scene XML file")
+    p.add_argument("-o", "--output", required=True, metavar="DIR",
+                   help="output folder, or a .html file for a single-file page")  # fmt: skip
+    p.add_argument("--size", type=parse_size, default=(800, 600), metavar="WxH",
+                   help="canvas size in pixels (default 800x600)")  # fmt: skip
+    add_scene_options(p)
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..web.export import export_page
+
+    scene = load(args.scene, args)
+    for warning in scene.warnings:
+        print(f"a4wgpu: warning: {args.scene}: {warning}", file=sys.stderr)
+    page = export_page(scene, args.output, args.size)
+    folder = page.parent
+    size = sum(f.stat().st_size for f in _written(page)) / 1e6
+    width, height = args.size
+    print(f"{page}  ({width}x{height}, {size:.1f} MB); open it in a WebGPU browser, or serve "
+          f"it: python3 -m http.server -d {folder}")  # fmt: skip
+    return 0
+
+
+def _written(page: Path) -> list[Path]:
+    if page.name != "index.html":
+        return [page]
+    return [page.parent / name for name in ("index.html", "a4wgpu.js", "scene.js")]

@@ -1,0 +1,431 @@
+// a4wgpu's exported page: draws the scene of window.A4WGPU_SCENE (written by `a4wgpu export`)
+// with WebGPU, as the offscreen renderer does (a4wgpu/backends/gpu.py): the same assembled WGSL
+// modules, bind groups 0 (frame) / 1 (object) / 2 (material: uniform, sampler, textures), one
+// vertex buffer per attribute, depth32float with less-equal and depth write, back faces culled,
+// counter-clockwise fronts, an rgba8unorm target cleared to the background.  The target is then
+// copied texel for texel into an rgba8unorm canvas, so the page shows the PNG's linear values.
+//
+// The camera and exposure keys are those of `a4wgpu view` (a4wgpu/outputs/camera_control.py,
+// whose constants arrive in scene.controls).  For tools: window.a4wgpu.ready (resolved once the
+// first frame is drawn, rejected with the reason when the page cannot draw) and
+// window.a4wgpu.readPixels() -> {width, height, data: base64 RGBA, row 0 at the top}.
+"use strict";
+
+(() => {
+  const api = {};
+  let resolveReady, rejectReady, settled = false;
+  api.ready = new Promise((resolve, reject) => { resolveReady = resolve; rejectReady = reject; });
+  api.ready.catch(() => {});  // the message is on the page; awaiting callers still see it
+  window.a4wgpu = api;
+
+  const NO_WEBGPU =
+    "This browser has no WebGPU (navigator.gpu is missing), so the scene cannot be drawn. " +
+    "Use a browser with WebGPU: Chrome or Edge 113+ (on Linux start it with " +
+    "--enable-unsafe-webgpu, or enable chrome://flags/#enable-unsafe-webgpu), Safari 26+, or " +
+    "Firefox 141+ on Windows; the page must come from https://, http://localhost or a file.";
+  const NO_ADAPTER =
+    "This browser has WebGPU, but it offered no adapter (requestAdapter() returned null): the " +
+    "GPU is blocklisted or WebGPU is disabled. In Chrome or Chromium start it with " +
+    "--enable-unsafe-webgpu (needed for software adapters such as SwiftShader), or enable " +
+    "chrome://flags/#enable-unsafe-webgpu, then reload.";
+
+  function show(text, isError) {
+    const box = document.getElementById("message");
+    box.textContent = text;
+    box.className = isError ? "error" : "";
+    box.hidden = !text;
+  }
+
+  function fail(message) {
+    show(message, true);
+    console.error("a4wgpu: " + message);
+    if (!settled) { settled = true; rejectReady(new Error(message)); }
+  }
+
+  // ---- 4x4 matrices: row-major arrays of 16 float64 numbers, column vectors (p' = M p) ----
+
+  const mat = {
+    identity() { return [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]; },
+    mul(a, b) {
+      const out = new Array(16).fill(0);
+      for (let r = 0; r < 4; r++) {
+        for (let c = 0; c < 4; c++) {
+          let s = 0;
+          for (let k = 0; k < 4; k++) s += a[r * 4 + k] * b[k * 4 + c];
+          out[r * 4 + c] = s;
+        }
+      }
+      return out;
+    },
+    // Gauss-Jordan with partial pivoting (as LAPACK's getrf/getri, up to rounding).
+    inverse(m) {
+      const a = m.slice(), inv = mat.identity();
+      for (let c = 0; c < 4; c++) {
+        let p = c;
+        for (let r = c + 1; r < 4; r++) if (Math.abs(a[r * 4 + c]) > Math.abs(a[p * 4 + c])) p = r;
+        if (a[p * 4 + c] === 0) throw new Error("singular camera matrix");
+        for (let k = 0; k < 4; k++) {
+          [a[c * 4 + k], a[p * 4 + k]] = [a[p * 4 + k], a[c * 4 + k]];
+          [inv[c * 4 + k], inv[p * 4 + k]] = [inv[p * 4 + k], inv[c * 4 + k]];
+        }
+        const d = a[c * 4 + c];
+        for (let k = 0; k < 4; k++) { a[c * 4 + k] /= d; inv[c * 4 + k] /= d; }
+        for (let r = 0; r < 4; r++) {
+          if (r === c) continue;
+          const f = a[r * 4 + c];
+          if (f === 0) continue;
+          for (let k = 0; k < 4; k++) {
+            a[r * 4 + k] -= f * a[c * 4 + k];
+            inv[r * 4 + k] -= f * inv[c * 4 + k];
+          }
+        }
+      }
+      return inv;
+    },
+    translation(v) { const m = mat.identity(); m[3] = v[0]; m[7] = v[1]; m[11] = v[2]; return m; },
+    // Rotation by `degrees` about the unit `axis` (Rodrigues), as camera_control.rotation.
+    rotation(axis, degrees) {
+      const [x, y, z] = axis, t = degrees * Math.PI / 180;
+      const c = Math.cos(t), s = Math.sin(t), k = 1 - Math.cos(t);
+      return [
+        c + x * x * k, x * y * k - z * s, x * z * k + y * s, 0,
+        y * x * k + z * s, c + y * y * k, y * z * k - x * s, 0,
+        z * x * k - y * s, z * y * k + x * s, c + z * z * k, 0,
+        0, 0, 0, 1,
+      ];
+    },
+  };
+
+  // ---- the viewer's camera controller (a port of camera_control.CameraController) ----
+
+  class Controller {
+    constructor(world, exposure, controls) {
+      this.homeWorld = world.slice();
+      this.homeExposure = exposure;
+      this.k = controls;
+      this.orbit = false;
+      this.held = new Set();
+      this.dragFrom = null;
+      this.reset();
+    }
+    reset() { this.world = this.homeWorld.slice(); this.exposure = this.homeExposure; }
+    get atHome() {
+      return this.exposure === this.homeExposure &&
+        this.world.every((v, i) => v === this.homeWorld[i]);
+    }
+    get moving() {
+      for (const key of this.held) if (key in this.k.moveKeys || key in this.k.turnKeys) return true;
+      return false;
+    }
+    // Press `key`; returns the one-shot action it did, else null.
+    keyDown(key) {
+      key = key.toLowerCase();
+      this.held.add(key);
+      if (key === "o") { this.orbit = true; return "orbit"; }
+      if (key === "f") { this.orbit = false; return "fly"; }
+      if (key === "r") { this.reset(); return "reset"; }
+      if (this.k.exposureUpKeys.includes(key)) { this.exposure *= this.k.exposureStep; return "exposure"; }
+      if (this.k.exposureDownKeys.includes(key)) { this.exposure /= this.k.exposureStep; return "exposure"; }
+      return null;
+    }
+    keyUp(key) { this.held.delete(key.toLowerCase()); }
+    pointerDown(x, y) { this.dragFrom = [x, y]; }
+    pointerUp() { this.dragFrom = null; }
+    pointerMove(x, y) {
+      if (this.dragFrom === null) return;
+      const dx = x - this.dragFrom[0], dy = y - this.dragFrom[1];
+      this.dragFrom = [x, y];
+      const d = this.k.dragDegreesPerPixel;
+      this.rotate([-dy * d, -dx * d, 0]);
+    }
+    // dy as the viewer's wheel: negative = scroll up = forward, wheelNotch per notch.
+    wheel(dy) {
+      const notches = -dy / this.k.wheelNotch;
+      this.translate([0, 0, -this.k.zoomStep * notches]);
+    }
+    update(dt) {
+      if (dt <= 0) return;
+      const move = [0, 0, 0], turn = [0, 0, 0];
+      let moved = false, turned = false;
+      for (const key of this.held) {
+        const m = this.k.moveKeys[key], t = this.k.turnKeys[key];
+        if (m) { for (let i = 0; i < 3; i++) move[i] += m[i]; moved = true; }
+        if (t) { for (let i = 0; i < 3; i++) turn[i] += t[i]; turned = true; }
+      }
+      if (moved && move.some((v) => v !== 0)) this.translate(move.map((v) => v * (this.k.moveSpeed * dt)));
+      if (turned && turn.some((v) => v !== 0)) this.rotate(turn.map((v) => v * (this.k.turnSpeed * dt)));
+    }
+    // Move by camera-space `local` in world units (the axes normalised), orientation kept.
+    translate(local) {
+      const w = this.world, offset = [0, 0, 0];
+      for (let c = 0; c < 3; c++) {
+        const n = Math.hypot(w[c], w[4 + c], w[8 + c]);
+        for (let r = 0; r < 3; r++) offset[r] += (w[r * 4 + c] / n) * local[c];
+      }
+      this.world = mat.mul(mat.translation(offset), this.world);
+    }
+    // Rotate by the camera-space rotation vector `deg`: about the eye (fly) or the origin (orbit).
+    rotate(deg) {
+      const angle = Math.hypot(deg[0], deg[1], deg[2]);
+      if (angle === 0) return;
+      const local = mat.rotation(deg.map((v) => v / angle), angle);
+      if (!this.orbit) { this.world = mat.mul(this.world, local); return; }
+      const frame = mat.identity();
+      for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) frame[r * 4 + c] = this.world[r * 4 + c];
+      this.world = mat.mul(mat.mul(mat.mul(frame, local), mat.inverse(frame)), this.world);
+    }
+  }
+
+  // ---- data ----
+
+  async function decodeData(text) {
+    if (Uint8Array.fromBase64) return Uint8Array.fromBase64(text);
+    const response = await fetch("data:application/octet-stream;base64," + text);
+    return new Uint8Array(await response.arrayBuffer());
+  }
+
+  function toBase64(bytes) {
+    if (bytes.toBase64) return bytes.toBase64();
+    let s = "";
+    for (let i = 0; i < bytes.length; i += 0x8000) {
+      s += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
+    }
+    return btoa(s);
+  }
+
+  // ---- the renderer ----
+
+  async function start() {
+    const scene = window.A4WGPU_SCENE;
+    if (!scene || typeof window.A4WGPU_DATA !== "string") {
+      return fail("scene.js did not load: keep index.html, a4wgpu.js and scene.js together.");
+    }
+    if (!navigator.gpu) return fail(NO_WEBGPU);
+    const adapter = await navigator.gpu.requestAdapter();
+    if (!adapter) return fail(NO_ADAPTER);
+    const device = await adapter.requestDevice();
+    device.addEventListener("uncapturederror", (e) => fail("WebGPU error: " + e.error.message));
+    device.lost.then((info) => { if (info.reason !== "destroyed") fail("the WebGPU device was lost: " + info.message); });
+    const data = await decodeData(window.A4WGPU_DATA);
+    const bytes = ([offset, length]) => data.subarray(offset, offset + length);
+    const { width, height } = scene;
+    const U = GPUBufferUsage, T = GPUTextureUsage, S = GPUShaderStage;
+
+    const buffer = (range, usage) => {
+      const src = bytes(range);
+      const b = device.createBuffer({ size: Math.max(4, Math.ceil(src.length / 4) * 4), usage: usage | U.COPY_DST });
+      device.queue.writeBuffer(b, 0, src);
+      return b;
+    };
+    const uniformLayout = device.createBindGroupLayout({
+      entries: [{ binding: 0, visibility: S.VERTEX | S.FRAGMENT, buffer: { type: "uniform" } }],
+    });
+    const sampler = device.createSampler({
+      magFilter: "linear", minFilter: "linear", mipmapFilter: "nearest",
+      addressModeU: "clamp-to-edge", addressModeV: "clamp-to-edge", addressModeW: "clamp-to-edge",
+    });
+
+    // Pipelines: a compile error or warning is shown, not swallowed.
+    const pipelines = await Promise.all(scene.pipelines.map(async (p) => {
+      const module = device.createShaderModule({ label: p.key, code: p.code });
+      const info = await module.getCompilationInfo();
+      const bad = info.messages.filter((m) => m.type !== "info");
+      if (bad.length) {
+        throw new Error(`WGSL of ${p.key}: ` + bad.map((m) => `${m.type} at ${m.lineNum}:${m.linePos}: ${m.message}`).join("; "));
+      }
+      const materialLayout = device.createBindGroupLayout({
+        entries: p.material.map((e) => {
+          const entry = { binding: e.binding, visibility: S.VERTEX | S.FRAGMENT };
+          if (e.type === "uniform") entry.buffer = { type: "uniform" };
+          else if (e.type === "sampler") entry.sampler = { type: "filtering" };
+          else entry.texture = { sampleType: "float", viewDimension: e.type };
+          return entry;
+        }),
+      });
+      const pipeline = await device.createRenderPipelineAsync({
+        label: p.key,
+        layout: device.createPipelineLayout({ bindGroupLayouts: [uniformLayout, uniformLayout, materialLayout] }),
+        vertex: {
+          module, entryPoint: "vs_main",
+          buffers: p.attributes.map((a, i) => ({
+            arrayStride: a.stride, stepMode: "vertex",
+            attributes: [{ format: a.format, offset: 0, shaderLocation: i }],
+          })),
+        },
+        primitive: { topology: "triangle-list", frontFace: "ccw", cullMode: "back" },
+        depthStencil: { format: "depth32float", depthWriteEnabled: true, depthCompare: "less-equal" },
+        multisample: { count: 1 },
+        fragment: { module, entryPoint: "fs_main", targets: [{ format: "rgba8unorm" }] },
+      });
+      return { pipeline, materialLayout };
+    }));
+
+    const textures = scene.textures.map((t) => {
+      const texture = device.createTexture({
+        label: t.name, size: [t.width, t.height, t.layers], format: "rgba8unorm",
+        usage: T.TEXTURE_BINDING | T.COPY_DST,
+      });
+      device.queue.writeTexture({ texture }, bytes(t.data),
+        { offset: 0, bytesPerRow: t.width * 4, rowsPerImage: t.height }, [t.width, t.height, t.layers]);
+      return texture.createView({ dimension: t.cube ? "cube" : "2d" });
+    });
+
+    const vertexBuffers = new Map();  // shared ranges (a mesh drawn twice) upload once
+    const vertexBuffer = (range, usage) => {
+      const key = range.join(":");
+      if (!vertexBuffers.has(key)) vertexBuffers.set(key, buffer(range, usage));
+      return vertexBuffers.get(key);
+    };
+    const draws = scene.draws.map((d) => {
+      const { pipeline, materialLayout } = pipelines[d.pipeline];
+      const material = [{ binding: 0, resource: { buffer: buffer(d.material, U.UNIFORM) } }];
+      if (d.textures.length) material.push({ binding: 1, resource: sampler });
+      for (const [binding, index] of d.textures) material.push({ binding, resource: textures[index] });
+      return {
+        pipeline,
+        vertex: d.vertex.map((r) => vertexBuffer(r, U.VERTEX)),
+        index: vertexBuffer(d.index, U.INDEX),
+        count: d.count,
+        object: device.createBindGroup({ layout: uniformLayout, entries: [{ binding: 0, resource: { buffer: buffer(d.object, U.UNIFORM) } }] }),
+        material: device.createBindGroup({ layout: materialLayout, entries: material }),
+      };
+    });
+
+    const homeFrame = new Float32Array(bytes(scene.frame.data).slice().buffer);
+    const frameBuffer = buffer(scene.frame.data, U.UNIFORM);
+    const frameGroup = device.createBindGroup({ layout: uniformLayout, entries: [{ binding: 0, resource: { buffer: frameBuffer } }] });
+    const target = device.createTexture({ size: [width, height], format: "rgba8unorm", usage: T.RENDER_ATTACHMENT | T.COPY_SRC });
+    const depth = device.createTexture({ size: [width, height], format: "depth32float", usage: T.RENDER_ATTACHMENT });
+    const canvas = document.getElementById("view");
+    canvas.width = width;
+    canvas.height = height;
+    const context = canvas.getContext("webgpu");
+    context.configure({ device, format: "rgba8unorm", usage: T.RENDER_ATTACHMENT | T.COPY_DST, alphaMode: "opaque" });
+    const controller = new Controller(scene.frame.world, scene.frame.exposure, scene.controls);
+
+    // The frame block for the controller's camera: the exported bytes at the scene's own
+    // camera, else those bytes with view, projection·view, eye and exposure recomputed.
+    function frameFloats() {
+      const f = homeFrame.slice();
+      if (controller.atHome) return f;
+      const at = scene.frame.floats;
+      const view = mat.inverse(controller.world);
+      const vp = mat.mul(scene.frame.proj, view);
+      for (let c = 0; c < 4; c++) {
+        for (let r = 0; r < 4; r++) {  // WGSL matrices are column-major
+          f[at.mView + c * 4 + r] = view[r * 4 + c];
+          f[at.mViewProjection + c * 4 + r] = vp[r * 4 + c];
+        }
+      }
+      for (let r = 0; r < 3; r++) f[at.worldCam + r] = controller.world[r * 4 + 3];
+      f[at.exposure] = controller.exposure;
+      return f;
+    }
+
+    const [br, bg, bb] = scene.background;
+    function draw() {
+      device.queue.writeBuffer(frameBuffer, 0, frameFloats());
+      const encoder = device.createCommandEncoder();
+      const pass = encoder.beginRenderPass({
+        colorAttachments: [{ view: target.createView(), clearValue: [br, bg, bb, 1], loadOp: "clear", storeOp: "store" }],
+        depthStencilAttachment: { view: depth.createView(), depthClearValue: 1, depthLoadOp: "clear", depthStoreOp: "store" },
+      });
+      pass.setBindGroup(0, frameGroup);
+      for (const d of draws) {
+        pass.setPipeline(d.pipeline);
+        pass.setBindGroup(1, d.object);
+        pass.setBindGroup(2, d.material);
+        d.vertex.forEach((b, slot) => pass.setVertexBuffer(slot, b));
+        pass.setIndexBuffer(d.index, "uint32");
+        pass.drawIndexed(d.count);
+      }
+      pass.end();
+      encoder.copyTextureToTexture({ texture: target }, { texture: context.getCurrentTexture() }, [width, height]);
+      device.queue.submit([encoder.finish()]);
+      status();
+    }
+
+    function status() {
+      const mode = controller.orbit ? "orbit" : "fly";
+      document.getElementById("status").textContent =
+        `${scene.scene} — ${width}×${height} — exposure ${controller.exposure.toFixed(2)} — ${mode}`;
+    }
+
+    // Held keys animate: draw every animation frame while one is down, else only on change.
+    let animating = false, last = 0;
+    function tick(time) {
+      const dt = Math.min((time - last) / 1000, 0.1);
+      last = time;
+      controller.update(dt);
+      draw();
+      if (controller.moving) requestAnimationFrame(tick); else animating = false;
+    }
+    function animate() {
+      if (animating || !controller.moving) return;
+      animating = true;
+      last = performance.now();
+      requestAnimationFrame(tick);
+    }
+    const handled = (key) => key in scene.controls.moveKeys || key in scene.controls.turnKeys ||
+      ["o", "f", "r", "h"].includes(key) || scene.controls.exposureUpKeys.includes(key) ||
+      scene.controls.exposureDownKeys.includes(key);
+    window.addEventListener("keydown", (e) => {
+      const key = e.key.toLowerCase();
+      if (!handled(key) || e.ctrlKey || e.metaKey || e.altKey) return;
+      e.preventDefault();
+      if (e.repeat) return;
+      if (key === "h") { document.getElementById("keys").hidden ^= true; return; }
+      if (controller.keyDown(key)) draw();
+      animate();
+    });
+    window.addEventListener("keyup", (e) => controller.keyUp(e.key));
+    window.addEventListener("blur", () => controller.held.clear());
+    canvas.addEventListener("pointerdown", (e) => {
+      if (e.button !== 0) return;
+      canvas.setPointerCapture(e.pointerId);
+      controller.pointerDown(e.clientX, e.clientY);
+    });
+    canvas.addEventListener("pointerup", () => controller.pointerUp());
+    canvas.addEventListener("pointermove", (e) => {
+      if (controller.dragFrom === null) return;
+      controller.pointerMove(e.clientX, e.clientY);
+      draw();
+    });
+    canvas.addEventListener("wheel", (e) => {
+      e.preventDefault();
+      const lines = e.deltaMode === 1 ? 100 / 3 : e.deltaMode === 2 ? 100 * 10 : 1;
+      controller.wheel(e.deltaY * lines);
+      draw();
+    }, { passive: false });
+
+    api.controller = controller;
+    api.info = { vendor: adapter.info.vendor, architecture: adapter.info.architecture,
+      device: adapter.info.device, description: adapter.info.description,
+      fallback: adapter.info.isFallbackAdapter ?? adapter.isFallbackAdapter };
+    api.frameUniforms = () => Array.from(frameFloats());
+    // Draw now (after changing api.controller) and wait until the GPU has finished.
+    api.draw = async () => { draw(); await device.queue.onSubmittedWorkDone(); };
+    api.readPixels = async () => {
+      const bytesPerRow = Math.ceil(width * 4 / 256) * 256;
+      const staging = device.createBuffer({ size: bytesPerRow * height, usage: U.COPY_DST | U.MAP_READ });
+      const encoder = device.createCommandEncoder();
+      encoder.copyTextureToBuffer({ texture: target }, { buffer: staging, bytesPerRow }, [width, height]);
+      device.queue.submit([encoder.finish()]);
+      await staging.mapAsync(GPUMapMode.READ);
+      const padded = new Uint8Array(staging.getMappedRange());
+      const rgba = new Uint8Array(width * height * 4);
+      for (let y = 0; y < height; y++) {
+        rgba.set(padded.subarray(y * bytesPerRow, y * bytesPerRow + width * 4), y * width * 4);
+      }
+      staging.destroy();
+      return { width, height, data: toBase64(rgba) };
+    };
+
+    draw();
+    await device.queue.onSubmittedWorkDone();
+    if (!settled) { settled = true; show("", false); resolveReady(); }
+  }
+
+  api.mat = mat;
+  start().catch((e) => fail(e && e.message ? e.message : String(e)));
+})();
