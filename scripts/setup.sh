@@ -1,7 +1,8 @@
 #!/bin/sh
 # Installs what a4wgpu needs on a fresh Debian/Ubuntu machine, only what is missing:
 #   - Mesa's lavapipe Vulkan driver (mesa-vulkan-drivers) when no Vulkan ICD is found,
-#   - with --test also Xvfb (window tests) and glslang-tools (glslangValidator),
+#   - with --test also Xvfb (window tests), glslang-tools (glslangValidator) and Chromium
+#     (the browser tests: the exported page and the Tint gate),
 #   - a .venv with the package (editable) and its test dependencies.
 # As root it installs system packages itself; otherwise it prints the exact command to run.
 set -eu
@@ -20,6 +21,7 @@ done
 if [ "$want_test" = 1 ]; then
     command -v Xvfb >/dev/null 2>&1 || need xvfb xauth
     command -v glslangValidator >/dev/null 2>&1 || need glslang-tools
+    command -v chromium >/dev/null 2>&1 || need chromium
 fi
 if [ -n "$missing" ]; then
     if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then

@@ -24,6 +24,7 @@ def test_wheel_ships_shaders_and_scenes_and_works_elsewhere(tmp_path):
         assert f"a4wgpu/glsl_ref/{shader}.vert" in names
     assert "a4wgpu/wgsl/chunks/lighting.wgsl" in names
     assert "a4wgpu/scenes/TestScenePhong.xml" in names
+    assert {"a4wgpu/web/page/a4wgpu.js", "a4wgpu/web/page/index.html"} <= names  # export's page
 
     site = tmp_path / "site"
     subprocess.run(

@@ -1,0 +1,424 @@
+"""The WGSL port in a real browser: headless Chromium (Tint + Dawn on SwiftShader) draws the
+exported page of every bundled scene, and compiles every WGSL module the package assembles.
+
+One browser serves the whole session (``browser`` below); the Tint gate compiles all modules,
+with its control cases, in one batch on one page.  Chromium is required here (``make test``
+installs it); the package itself runs without it.
+
+**The bound, and why.**  SwiftShader and lavapipe draw the same geometry with the same
+modules, but differ in two measured ways, which the numpy float64 backend reproduces:
+
+1. SwiftShader interpolates varyings (and depth) from vertex positions snapped to 1/16 pixel —
+   4 sub-pixel bits, Vulkan's minimum — while lavapipe sets its interpolation up from the
+   unsnapped floats.  Every varying is shifted by up to 1/32 pixel times its screen gradient;
+   measured on TestScenePhong, the uv of the page and of the numpy model with 4-bit snapped
+   positions agree to 7.6e-6 (the 16-bit read-back step), while page and lavapipe differ by up
+   to 6.5e-4 (a third of a texel of the 512-wide planet map).  Through texture detail that is
+   up to 19 levels on the planet.
+2. lavapipe filters unorm8 textures in 8 bits (weights rounded to 1/256, each lerp rounded),
+   SwiftShader in float.  In TestSceneDispMapped the height lookup of the vertex stage moves
+   the displaced terrain by up to 0.5/255 · dispMagnitude 0.5 · scale 20 = 0.02 units, and the
+   terrain's colour and shading move with it: this is the 20–33-level difference; with a
+   constant diffuse colour it stays (25 levels), with dispMagnitude 0 it goes (8, the
+   snapping alone).
+
+So the page's pixels are compared with the offscreen render against a per-pixel prediction:
+with S the numpy render with 4-bit snapped interpolation and float filtering (SwiftShader's
+rules) and L the one with unsnapped interpolation and the 8-bit filter (lavapipe's), both to
+rgba8, ``|page − offscreen| ≤ |S − L| + 2 levels`` on every pixel away from silhouettes.  The
+2 levels cover float32 arithmetic that neither model has (measured: at most 1).  Away from
+silhouettes means: the pixel's 3×3 neighbourhood shows one draw in both models, and the normals
+in it are within 25° of the pixel's own — where the surface turns faster than that within a
+pixel (the sky box's cube edges, the teapot's spout and rim in front of its body) a 1/32-pixel
+shift changes which surface is seen, and both models place that edge only to the sub-pixel
+grid.  Measured: page vs S and lavapipe vs L agree to 1 level almost everywhere.
+"""
+
+from __future__ import annotations
+
+import base64
+import dataclasses
+import re
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from a4wgpu.backends import numpy as numpy_backend
+from a4wgpu.backends.numpy import raster
+from a4wgpu.cli import main
+from a4wgpu.outputs.camera_control import CameraController
+from a4wgpu.render import render
+from a4wgpu.scene.parser import load_scene
+from a4wgpu.shaders import interface
+from a4wgpu.web import chromium
+from a4wgpu.web.export import export_page
+from a4wgpu.web.tint import WgslModule, compile_modules, package_modules, user_modules
+
+ROOT = Path(__file__).resolve().parents[1]
+SCENES = sorted((ROOT / "scenes").glob("*.xml"))
+W, H = 200, 150
+SLACK = 2  # levels beyond the model's prediction (see the module docstring)
+CREASE_DEGREES = 25.0
+SWIFTSHADER_SUBPIXEL = 16  # 4 sub-pixel bits
+
+
+@pytest.fixture(scope="module")
+def browser():
+    """The session's one headless Chromium."""
+    start = time.perf_counter()
+    with chromium.Browser() as b:
+        b.started_in = time.perf_counter() - start
+        yield b
+
+
+def page_pixels(browser, html: Path, init: str | None = None):
+    """(page, pixels) of the page at ``html`` once ``window.a4wgpu.ready`` resolved."""
+    page = browser.new_page()
+    if init:
+        page.add_init_script(init)
+    page.goto(html.as_uri())
+    try:
+        page.evaluate("window.a4wgpu.ready")
+    except chromium.BrowserError as exc:
+        raise AssertionError(f"{exc}; console: {page.console()}") from None
+    return page, read_pixels(page)
+
+
+def read_pixels(page) -> np.ndarray:
+    got = page.evaluate("window.a4wgpu.readPixels()")
+    data = np.frombuffer(base64.b64decode(got["data"]), np.uint8)
+    return data.reshape(got["height"], got["width"], 4)
+
+
+# -- the two GPUs' rules, in the numpy float64 backend -----------------------------------------
+
+
+def model_renders(scene, monkeypatch):
+    """(S, L, compared): the SwiftShader and lavapipe models as rgba8 (int) and the pixels away
+    from silhouettes (module docstring)."""
+    plain = raster.to_screen
+
+    def snapped(*args, **kwargs):
+        screen = plain(*args, **kwargs)
+        grid = SWIFTSHADER_SUBPIXEL
+        return dataclasses.replace(screen, position=np.rint(screen.position * grid) / grid)
+
+    lav_prepared = numpy_backend.prepare(scene, W, H, filtering="unorm8")
+    lav = numpy_backend.rasterize_and_shade(lav_prepared)
+    swift_prepared = numpy_backend.prepare(scene, W, H, filtering="exact")
+    with monkeypatch.context() as m:
+        m.setattr(raster, "to_screen", snapped)
+        swift = numpy_backend.rasterize_and_shade(swift_prepared)
+    to8 = lambda f: numpy_backend.to_target(f.color, "rgba8unorm").astype(int)  # noqa: E731
+
+    fragments = lav.fragments
+    normals = np.zeros((H * W, 3))
+    for index, (_draw, prims) in enumerate(lav_prepared.draws):
+        where = np.flatnonzero(fragments.draw == index)
+        screen = raster.to_screen(prims, W, H)
+        n = raster.interpolate(prims, screen, fragments.triangle[where], fragments.bary[where])
+        normals[where] = n[:, 3:6] / np.maximum(np.linalg.norm(n[:, 3:6], axis=1)[:, None], 1e-30)
+    ids = fragments.draw.reshape(H, W)
+    ids_swift = swift.fragments.draw.reshape(H, W)
+    normals = normals.reshape(H, W, 3)
+    edge = np.zeros((H, W), bool)
+    crease = np.zeros((H, W), bool)
+    cos_limit = np.cos(np.radians(CREASE_DEGREES))
+    pad = lambda a: np.pad(a, [(1, 1), (1, 1)] + [(0, 0)] * (a.ndim - 2), mode="edge")  # noqa: E731
+    p_ids, p_swift, p_n = pad(ids), pad(ids_swift), pad(normals)
+    for dy in range(3):
+        for dx in range(3):
+            win = np.s_[dy : dy + H, dx : dx + W]
+            edge |= (p_ids[win] != ids) | (p_swift[win] != ids)
+            crease |= np.sum(p_n[win] * normals, axis=-1) < cos_limit
+    compared = ~edge & ~(crease & (ids >= 0))
+    return to8(swift), to8(lav), compared
+
+
+def check_against_offscreen(scene, web, monkeypatch) -> dict[str, float]:
+    """Assert the bound of the module docstring; return what was measured."""
+    offscreen = render(scene, (W, H)).astype(int)
+    swift, lav, compared = model_renders(scene, monkeypatch)
+    web = web.astype(int)
+    assert web.shape == (H, W, 4) and (web[..., 3] == 255).all()
+    diff = np.abs(web - offscreen)[..., :3].max(-1)
+    predicted = np.abs(swift - lav)[..., :3].max(-1)
+    over = compared & (diff > predicted + SLACK)
+    worst = np.unravel_index(np.argmax(np.where(compared, diff - predicted, -999)), diff.shape)
+    assert not over.any(), (
+        f"{scene.name}: {over.sum()} pixels away from silhouettes differ from the offscreen "
+        f"render by more than the model predicts + {SLACK}; worst at (row, col) {worst}: page "
+        f"{web[worst][:3]}, offscreen {offscreen[worst][:3]}, SwiftShader model "
+        f"{swift[worst][:3]}, lavapipe model {lav[worst][:3]}"
+    )
+    # The mask leaves most of the picture compared: silhouettes are thin.
+    assert compared.mean() > 0.85, f"{scene.name}: only {compared.mean():.0%} of pixels compared"
+    return {
+        "max_abs_away": int(diff[compared].max()),
+        "max_abs_all": int(diff.max()),
+        "model_max": int(predicted[compared].max()),
+        "compared": float(compared.mean()),
+    }
+
+
+# -- the export -----------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("path", SCENES, ids=[p.stem for p in SCENES])
+def test_exported_page_matches_the_offscreen_render(browser, tmp_path, path, monkeypatch):
+    scene = load_scene(path)
+    html = export_page(scene, tmp_path / "page", (W, H))
+    assert sorted(p.name for p in html.parent.iterdir()) == ["a4wgpu.js", "index.html", "scene.js"]
+    page, web = page_pixels(browser, html)
+    try:
+        info = page.evaluate("window.a4wgpu.info")
+        assert info["vendor"] == "google" and info["architecture"] == "swiftshader"
+        assert page.console() == []  # no WebGPU error or warning
+    finally:
+        page.close()
+    stats = check_against_offscreen(scene, web, monkeypatch)
+    print(f"{scene.name}: {stats}")
+
+
+def test_flag_variants_in_the_page(browser, tmp_path, flag_scene, monkeypatch):
+    """TANGENTS (a fourth vertex attribute) and DISPLACED_NORMALS (five) draw as offscreen."""
+    flag, scene = flag_scene
+    html = export_page(scene, tmp_path / "page", (W, H))
+    assert f"+{flag}" in (tmp_path / "page" / "scene.js").read_text()
+    page, web = page_pixels(browser, html)
+    page.close()
+    check_against_offscreen(scene, web, monkeypatch)
+
+
+def test_single_file_page_draws_the_same_pixels(browser, tmp_path):
+    scene = load_scene(ROOT / "scenes" / "TestSceneReflection.xml")
+    folder = export_page(scene, tmp_path / "folder", (64, 48))
+    single = export_page(scene, tmp_path / "one.html", (64, 48))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["folder", "one.html"]
+    pages = []
+    for html in (folder, single):
+        page, pixels = page_pixels(browser, html)
+        page.close()
+        pages.append(pixels)
+    assert np.array_equal(pages[0], pages[1])
+    assert '<script src="' not in single.read_text()
+
+
+def test_export_command(tmp_path, capsys):
+    scene = ROOT / "scenes" / "TestScenePhong.xml"
+    assert main(["export", str(scene), "-o", str(tmp_path / "web"), "--size", "64x48"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith(f"{tmp_path / 'web' / 'index.html'}  (64x48, ")
+    html = (tmp_path / "web" / "index.html").read_text()
+    assert '<canvas id="view" width="64" height="48"' in html
+    assert "<title>TestScenePhong — a4wgpu</title>" in html
+    assert main(["export", str(tmp_path / "missing.xml"), "-o", str(tmp_path / "x")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"a4wgpu: error: {tmp_path / 'missing.xml'}")
+    assert not (tmp_path / "x").exists()
+
+
+@pytest.mark.parametrize(
+    ("init", "expected"),
+    [
+        (
+            "delete Navigator.prototype.gpu;",
+            "This browser has no WebGPU (navigator.gpu is missing)",
+        ),
+        (
+            "navigator.gpu.requestAdapter = async () => null;",
+            "This browser has WebGPU, but it offered no adapter",
+        ),
+    ],
+    ids=["no-navigator-gpu", "no-adapter"],
+)
+def test_page_says_clearly_when_there_is_no_webgpu(browser, tmp_path, init, expected):
+    scene = load_scene(ROOT / "scenes" / "TestScenePhong.xml")
+    html = export_page(scene, tmp_path / "page", (32, 24))
+    page = browser.new_page()
+    try:
+        page.add_init_script(init)
+        page.goto(html.as_uri())
+        with pytest.raises(chromium.BrowserError, match="Error: " + re.escape(expected)):
+            page.evaluate("window.a4wgpu.ready")
+        shown = page.evaluate("document.getElementById('message').textContent")
+        assert shown.startswith(expected)
+        assert page.evaluate("document.getElementById('message').className") == "error"
+    finally:
+        page.close()
+
+
+def test_camera_and_exposure_keys_are_the_viewers(browser, tmp_path, monkeypatch):
+    """Real key events and the controller's input in the page give the frame uniforms the
+    viewer's CameraController gives, and the moved camera draws as the offscreen renderer."""
+    scene = load_scene(ROOT / "scenes" / "TestSceneCookTorrance.xml")
+    html = export_page(scene, tmp_path / "page", (W, H))
+    page, home = page_pixels(browser, html)
+    try:
+        assert page.evaluate("window.a4wgpu.frameUniforms()") == list(
+            np.frombuffer(interface.pack_frame(interface.frame_values(scene, W, H)), np.float32)
+        )
+        viewer = CameraController(scene.camera)
+        # "+" twice and "-" once as real keyboard events.
+        for key in ("+", "+", "-"):
+            for kind in ("keyDown", "keyUp"):
+                browser.call("Input.dispatchKeyEvent", page.session, type=kind, key=key, text=key)
+            viewer.key_down(key)
+            viewer.key_up(key)
+        # Held keys, a drag, the wheel and orbit mode, through the page's controller.
+        steps = [
+            ("key_down", "w"), ("update", 0.25), ("key_up", "w"),
+            ("key_down", "arrowleft"), ("key_down", "q"), ("update", 0.1),
+            ("key_up", "arrowleft"), ("key_up", "q"),
+            ("pointer_down", 10.0, 10.0, 1), ("pointer_move", 30.0, 4.0), ("pointer_up", 1),
+            ("wheel", -100.0), ("key_down", "o"), ("key_down", "arrowup"), ("update", 0.2),
+        ]  # fmt: skip
+        js = {"key_down": "keyDown", "key_up": "keyUp", "pointer_down": "pointerDown",
+              "pointer_up": "pointerUp", "pointer_move": "pointerMove"}  # fmt: skip
+        for name, *args in steps:
+            getattr(viewer, name)(*args)
+            js_args = ", ".join(repr(a) if isinstance(a, str) else str(a) for a in args)
+            if name in ("pointer_down", "pointer_up"):
+                js_args = ", ".join(str(a) for a in args[:-1])
+            page.evaluate(f"window.a4wgpu.controller.{js.get(name, name)}({js_args})")
+        camera = viewer.camera()
+        assert camera.exposure == pytest.approx(2.0 * 2**0.25, rel=1e-15)
+        moved = dataclasses.replace(scene, camera=camera)
+        want = np.frombuffer(interface.pack_frame(interface.frame_values(moved, W, H)), np.float32)
+        got = np.array(page.evaluate("window.a4wgpu.frameUniforms()"), np.float32)
+        # float64 in both, rounded once to float32: equal up to one float32 step.
+        np.testing.assert_allclose(got, want, rtol=2.5e-7, atol=1e-7)
+        page.evaluate("window.a4wgpu.draw()")
+        web = read_pixels(page)
+    finally:
+        page.close()
+    assert not np.array_equal(web, home)
+    check_against_offscreen(moved, web, monkeypatch)
+
+
+# -- Tint, the second WGSL gate -------------------------------------------------------------------
+
+BRANCHY = """\
+@group(0) @binding(0) var t: texture_2d<f32>;
+@group(0) @binding(1) var s: sampler;
+
+@fragment
+fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
+    if (uv.x > 0.5) {
+        return textureSample(t, s, uv);
+    }
+    return vec4<f32>(0.0);
+}
+"""
+UNIFORMITY_ERROR = "'textureSample' must only be called from uniform control flow"
+
+
+def control_modules(tmp_path) -> dict[str, list[WgslModule]]:
+    """Modules the gate must fail, each for its own reason."""
+    branchy = tmp_path / "Branchy.wgsl"
+    branchy.write_text(BRANCHY)
+    warned = tmp_path / "Warned.wgsl"
+    warned.write_text("diagnostic(warning, derivative_uniformity);\n" + BRANCHY)
+    # A shader written for a4wgpu (chunks, providers) with a derivative in a branch on a varying.
+    phong = (ROOT / "wgsl" / "Phong.wgsl").read_text()
+    line = "    let kd = getDiffuseColor(v.uv).rgb;"
+    assert line in phong
+    mine = tmp_path / "MyPhong.wgsl"
+    mine.write_text(phong.replace(line, line.replace("let", "var") + "\n    if (v.uv.x > 0.5) "
+                                  "{ kd = kd * dpdx(v.uv.x); }"))  # fmt: skip
+    # Fine for the compiler, refused by pipeline validation: an input no vertex buffer feeds.
+    extra = tmp_path / "Extra.wgsl"
+    extra.write_text(phong.replace("fn vs_main(in: VertexInput)", "fn vs_main(in: VertexInput, "
+                                   "@location(7) extra: vec4<f32>)"))  # fmt: skip
+    files = {"branchy": branchy, "warned": warned, "mine": mine, "extra": extra}
+    return {name: user_modules(path) for name, path in files.items()}
+
+
+def test_tint_gate_every_package_module_and_the_controls(browser, tmp_path, gpu):
+    modules = package_modules()
+    names = [m.name for m in modules]
+    for shader in ("Ambient", "Phong", "CookTorrance", "ReflectionMap", "Environment",
+                   "NormalMapped", "DispMapped"):  # fmt: skip
+        assert any(n.startswith(f"{shader}/wgsl [") for n in names), shader
+    assert sum(n.startswith("NormalMapped/wgsl [") and "+TANGENTS" in n for n in names) == 16
+    assert sum("+DISPLACED_NORMALS" in n for n in names) == 4 * 2  # x pre-guard lighting
+    assert sum(n.startswith("Phong/wgsl [") for n in names) == 4 * 2  # 2 slots, 2 lightings
+    assert any(n.startswith("probes") for n in names)
+    assert any(n.startswith("stability probes") for n in names)
+    assert any(n.startswith("window blit") for n in names)
+    controls = control_modules(tmp_path)
+    batch = modules + [m for ms in controls.values() for m in ms]
+    start = time.perf_counter()
+    reports = compile_modules(batch, browser)
+    seconds = time.perf_counter() - start
+    print(f"Tint gate: {len(batch)} modules in {seconds:.2f} s")
+    by_module = dict(zip([m.name for m in batch], reports))
+    package = reports[: len(modules)]
+    assert [str(m) for r in package for m in r.messages] == []
+    assert all(r.ok for r in package)
+
+    # The controls fail, each at the line a person wrote.
+    (branchy,) = [by_module[m.name] for m in controls["branchy"]]
+    assert [(m.kind, m.line, m.column, m.text) for m in branchy.problems] == [
+        ("error", 7, 16, UNIFORMITY_ERROR)
+    ]
+    (warned,) = [by_module[m.name] for m in controls["warned"]]
+    assert [(m.kind, m.line) for m in warned.problems] == [("warning", 8)]
+    assert not warned.ok
+    mine = [by_module[m.name] for m in controls["mine"]]
+    assert len(mine) == 4  # diffuse × specular, texture or constant
+    row = 1 + (tmp_path / "MyPhong.wgsl").read_text().splitlines().index(
+        "    if (v.uv.x > 0.5) { kd = kd * dpdx(v.uv.x); }"
+    )
+    for report in mine:
+        assert [(m.kind, m.file, m.line) for m in report.problems] == [
+            ("error", str((tmp_path / "MyPhong.wgsl").resolve()), row)
+        ]
+        assert "'dpdx' must only be called from uniform control flow" in report.problems[0].text
+    for report in (by_module[m.name] for m in controls["extra"]):
+        assert [m.kind for m in report.problems] == ["validation"]
+        assert "Vertex attribute slot 7" in report.problems[0].text
+
+    # naga, the first gate, accepts the uniformity violations: Tint is what catches them.
+    gpu.device.create_shader_module(code=BRANCHY)
+    gpu.device.create_shader_module(code=controls["mine"][0].code)
+
+
+def test_check_wgsl_command(browser, tmp_path, capsys, monkeypatch):
+    class SharedBrowser:  # the command's browser is the session's (one Chromium per session)
+        def __init__(self):
+            self.version = browser.version
+
+        def __enter__(self):
+            return browser
+
+        def __exit__(self, *exc):
+            return None
+
+    monkeypatch.setattr(chromium, "Browser", SharedBrowser)
+    bad = tmp_path / "Branchy.wgsl"
+    bad.write_text(BRANCHY)
+    good = tmp_path / "Fine.wgsl"
+    good.write_text(BRANCHY.replace("textureSample(t, s, uv)", "textureSampleLevel(t, s, uv, 0.0)"))
+    assert main(["check-wgsl", str(good)]) == 0
+    out = capsys.readouterr().out
+    assert (
+        out == f"{good}: 1 module(s) compiled by {browser.version} (Tint): no errors, no warnings\n"
+    )
+    assert main(["check-wgsl", str(bad)]) == 1
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[1] == f"{bad}:7:16: error: {UNIFORMITY_ERROR}"
+    assert lines[2] == f"    {bad}:6:5: info: control flow depends on possibly non-uniform value"
+
+    monkeypatch.undo()  # the real Browser again, which must find no binary
+    monkeypatch.setenv(chromium.CHROMIUM_ENV, str(tmp_path / "no-such-chromium"))
+    assert main(["check-wgsl", str(good)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(
+        f"a4wgpu: error: {chromium.CHROMIUM_ENV}={tmp_path / 'no-such-chromium'} is not an "
+        "executable; install Chromium (Debian/Ubuntu: 'sudo apt-get install -y chromium'"
+    )
+    assert main(["check-wgsl", str(tmp_path / "shader.glsl")]) == 2
+    assert "check-wgsl takes a .wgsl file" in capsys.readouterr().err
