@@ -38,12 +38,16 @@ from __future__ import annotations
 
 import base64
 import dataclasses
+import functools
+import http.server
 import re
+import threading
 import time
 from pathlib import Path
 
 import numpy as np
 import pytest
+from PIL import Image
 
 from a4wgpu.backends import numpy as numpy_backend
 from a4wgpu.backends.numpy import raster
@@ -53,7 +57,7 @@ from a4wgpu.render import render
 from a4wgpu.scene.parser import load_scene
 from a4wgpu.shaders import interface
 from a4wgpu.web import chromium
-from a4wgpu.web.export import export_page
+from a4wgpu.web.export import export_page, read_page_pixels
 from a4wgpu.web.tint import WgslModule, compile_modules, package_modules, user_modules
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -73,12 +77,35 @@ def browser():
         yield b
 
 
-def page_pixels(browser, html: Path, init: str | None = None):
+@pytest.fixture
+def commands_share_the_browser(browser, monkeypatch):
+    """Commands that start a browser (check-wgsl, export --screenshot) get the session's."""
+
+    class Shared:
+        def __init__(self):
+            self.version = browser.version
+
+        def __enter__(self):
+            return browser
+
+        def __exit__(self, *exc):
+            return None
+
+        def __getattr__(self, name):
+            return getattr(browser, name)
+
+        def close(self):
+            return None
+
+    monkeypatch.setattr(chromium, "Browser", Shared)
+
+
+def page_pixels(browser, html: Path | str, init: str | None = None):
     """(page, pixels) of the page at ``html`` once ``window.a4wgpu.ready`` resolved."""
     page = browser.new_page()
     if init:
         page.add_init_script(init)
-    page.goto(html.as_uri())
+    page.goto(html if isinstance(html, str) else html.as_uri())
     try:
         page.evaluate("window.a4wgpu.ready")
     except chromium.BrowserError as exc:
@@ -192,25 +219,39 @@ def test_flag_variants_in_the_page(browser, tmp_path, flag_scene, monkeypatch):
     check_against_offscreen(scene, web, monkeypatch)
 
 
-def test_single_file_page_draws_the_same_pixels(browser, tmp_path):
+def test_page_from_a_static_server_and_as_one_file(browser, tmp_path):
+    """The folder served over HTTP and the single file opened from disk draw the same."""
     scene = load_scene(ROOT / "scenes" / "TestSceneReflection.xml")
     folder = export_page(scene, tmp_path / "folder", (64, 48))
     single = export_page(scene, tmp_path / "one.html", (64, 48))
     assert sorted(p.name for p in tmp_path.iterdir()) == ["folder", "one.html"]
-    pages = []
-    for html in (folder, single):
-        page, pixels = page_pixels(browser, html)
-        page.close()
-        pages.append(pixels)
-    assert np.array_equal(pages[0], pages[1])
     assert '<script src="' not in single.read_text()
+    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=folder.parent)
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    try:
+        served, pixels = page_pixels(browser, f"http://127.0.0.1:{server.server_port}/")
+        served.close()
+    finally:
+        server.shutdown()
+        server.server_close()
+    one, same = page_pixels(browser, single)
+    one.close()
+    assert np.array_equal(pixels, same)
+    assert np.array_equal(pixels, read_page_pixels(folder, browser))
 
 
-def test_export_command(tmp_path, capsys):
+def test_export_command(tmp_path, capsys, commands_share_the_browser):
     scene = ROOT / "scenes" / "TestScenePhong.xml"
-    assert main(["export", str(scene), "-o", str(tmp_path / "web"), "--size", "64x48"]) == 0
-    out = capsys.readouterr().out
-    assert out.startswith(f"{tmp_path / 'web' / 'index.html'}  (64x48, ")
+    shot = tmp_path / "shot.png"
+    argv = ["export", str(scene), "-o", str(tmp_path / "web"), "--size", "64x48"]
+    assert main([*argv, "--screenshot", str(shot)]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].startswith(f"{tmp_path / 'web' / 'index.html'}  (64x48, ")
+    assert out[1] == f"{shot}  (the page's first frame, drawn by headless Chromium)"
+    png = np.asarray(Image.open(shot))
+    assert png.shape == (48, 64, 4)
+    assert np.array_equal(png, read_page_pixels(tmp_path / "web" / "index.html"))
     html = (tmp_path / "web" / "index.html").read_text()
     assert '<canvas id="view" width="64" height="48"' in html
     assert "<title>TestScenePhong — a4wgpu</title>" in html
@@ -218,6 +259,10 @@ def test_export_command(tmp_path, capsys):
     err = capsys.readouterr().err
     assert err.startswith(f"a4wgpu: error: {tmp_path / 'missing.xml'}")
     assert not (tmp_path / "x").exists()
+    assert main([*argv, "--size", "9000x10"]) == 2
+    assert "render size 9000x10 is outside what the device allows (1..8192 per side)" in (
+        capsys.readouterr().err
+    )
 
 
 @pytest.mark.parametrize(
@@ -386,18 +431,7 @@ def test_tint_gate_every_package_module_and_the_controls(browser, tmp_path, gpu)
     gpu.device.create_shader_module(code=controls["mine"][0].code)
 
 
-def test_check_wgsl_command(browser, tmp_path, capsys, monkeypatch):
-    class SharedBrowser:  # the command's browser is the session's (one Chromium per session)
-        def __init__(self):
-            self.version = browser.version
-
-        def __enter__(self):
-            return browser
-
-        def __exit__(self, *exc):
-            return None
-
-    monkeypatch.setattr(chromium, "Browser", SharedBrowser)
+def test_check_wgsl_command(browser, tmp_path, capsys, monkeypatch, commands_share_the_browser):
     bad = tmp_path / "Branchy.wgsl"
     bad.write_text(BRANCHY)
     good = tmp_path / "Fine.wgsl"

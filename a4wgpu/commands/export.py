@@ -23,6 +23,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="output folder, or a .html file for a single-file page")  # fmt: skip
     p.add_argument("--size", type=parse_size, default=(800, 600), metavar="WxH",
                    help="canvas size in pixels (default 800x600)")  # fmt: skip
+    p.add_argument(
+        "--screenshot", metavar="FILE.png",
+        help="also open the page in headless Chromium and save its first frame as a PNG "
+        "(needs Chromium; proves the page draws)",
+    )  # fmt: skip
     add_scene_options(p)
     p.set_defaults(run=run)
 
@@ -39,6 +44,12 @@ def run(args: argparse.Namespace) -> int:
     width, height = args.size
     print(f"{page}  ({width}x{height}, {size:.1f} MB); open it in a WebGPU browser, or serve "
           f"it: python3 -m http.server -d {folder}")  # fmt: skip
+    if args.screenshot:
+        from ..outputs.files import write_png
+        from ..web.export import read_page_pixels
+
+        png = write_png(args.screenshot, read_page_pixels(page))
+        print(f"{png}  (the page's first frame, drawn by headless Chromium)")
     return 0
 
 

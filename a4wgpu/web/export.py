@@ -9,9 +9,13 @@ fetched at run time: browsers refuse ``fetch()`` of ``file://`` URLs.
 
 from __future__ import annotations
 
+import base64
 import json
 from pathlib import Path
 from string import Template
+from typing import Any
+
+import numpy as np
 
 from ..outputs.files import write_text
 from ..scene.model import Scene
@@ -66,6 +70,22 @@ def export_page(scene: Scene, output: str | Path, size: tuple[int, int] = (800, 
         title=_escape(scene.name), width=width, height=height, scripts=scripts
     )
     return write_text(page, html)
+
+
+def read_page_pixels(html: Path, browser: Any | None = None) -> np.ndarray:
+    """Open the exported page in headless Chromium and return its first frame: (H, W, 4)
+    uint8, row 0 at the top, read back by ``window.a4wgpu.readPixels()`` (a screenshot of the
+    window would not show a WebGPU canvas in headless mode)."""
+    from .chromium import BrowserError, page_at
+
+    with page_at(html, browser) as page:
+        try:
+            page.evaluate("window.a4wgpu.ready")
+        except BrowserError as exc:
+            raise BrowserError(f"the page did not draw ({exc.detail})", file=html) from None
+        got = page.evaluate("window.a4wgpu.readPixels()")
+    pixels = np.frombuffer(base64.b64decode(got["data"]), np.uint8)
+    return pixels.reshape(got["height"], got["width"], 4).copy()
 
 
 def _escape(text: str) -> str:
