@@ -22,6 +22,7 @@ import numpy as np
 
 from .. import limits
 from ..backends.gpu import ATTRIBUTE_FORMATS, _located
+from ..backends.wgsl import WGSL
 from ..outputs import camera_control as cc
 from ..resources.loader import ResourceCache, decl_key
 from ..resources.mesh import Mesh
@@ -30,7 +31,7 @@ from ..scene.model import Scene
 from ..shaders import interface
 from ..shaders.providers import MATERIAL_UNIFORM_BINDING, SAMPLER_BINDING, TEXTURE_BINDINGS
 from ..shaders.variants import Variant, derive_variant
-from ..shaders.wgsl import assemble_wgsl, scan_wgsl
+from ..shaders.wgsl import assemble_wgsl
 
 # WebGPU's default limits: what every browser grants a page that asks for nothing more.
 WEBGPU_MAX_TEXTURE_2D = 8192
@@ -163,7 +164,7 @@ def build_bundle(
 
     for obj in scene.drawables():
         material = scene.material_of(obj)
-        variant = derive_variant(scene, material, "wgsl", scan_wgsl)
+        variant = derive_variant(scene, material, "wgsl", WGSL.scan_source)
         if variant not in pipelines:
             pipelines[variant] = len(pipeline_list)
             pipeline_list.append(
