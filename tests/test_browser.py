@@ -454,5 +454,48 @@ def test_check_wgsl_command(browser, tmp_path, capsys, monkeypatch, commands_sha
         f"a4wgpu: error: {chromium.CHROMIUM_ENV}={tmp_path / 'no-such-chromium'} is not an "
         "executable; install Chromium (Debian/Ubuntu: 'sudo apt-get install -y chromium'"
     )
+    monkeypatch.setenv(chromium.CHROMIUM_ENV, "false")  # starts, and exits at once
+    assert main(["check-wgsl", str(good)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("a4wgpu: error: Chromium (") and "exited while" in err, err
     assert main(["check-wgsl", str(tmp_path / "shader.glsl")]) == 2
     assert "check-wgsl takes a .wgsl file" in capsys.readouterr().err
+
+
+def test_mouse_drag_and_wheel_in_the_page(browser, tmp_path):
+    """Real mouse events on the canvas turn and move the camera as the viewer's do."""
+    scene = load_scene(ROOT / "scenes" / "TestScenePhong.xml")
+    html = export_page(scene, tmp_path / "page", (W, H))
+    page, _ = page_pixels(browser, html)
+    try:
+        mouse = [
+            ("mousePressed", 60, 50, "left"), ("mouseMoved", 80, 44, "left"),
+            ("mouseReleased", 80, 44, "left"), ("mouseMoved", 90, 60, "none"),
+        ]  # fmt: skip
+        for kind, x, y, button in mouse:
+            buttons = 1 if button == "left" and kind != "mouseReleased" else 0
+            browser.call("Input.dispatchMouseEvent", page.session, type=kind, x=x, y=y,
+                         button=button, buttons=buttons, clickCount=1)  # fmt: skip
+        browser.call("Input.dispatchMouseEvent", page.session, type="mouseWheel", x=90, y=60,
+                     deltaX=0, deltaY=-100)  # fmt: skip
+        page.evaluate("new Promise((done) => requestAnimationFrame(() => done()))")
+        viewer = CameraController(scene.camera)
+        viewer.pointer_down(60, 50, 1)
+        viewer.pointer_move(80, 44)
+        viewer.pointer_up(1)
+        viewer.pointer_move(90, 60)  # no button: no turn
+        viewer.wheel(-100.0)
+        moved = dataclasses.replace(scene, camera=viewer.camera())
+        want = np.frombuffer(interface.pack_frame(interface.frame_values(moved, W, H)), np.float32)
+        got = np.array(page.evaluate("window.a4wgpu.frameUniforms()"), np.float32)
+        np.testing.assert_allclose(got, want, rtol=2.5e-7, atol=1e-7)
+        assert not np.allclose(got[:16], np.frombuffer(interface.pack_frame(
+            interface.frame_values(scene, W, H)), np.float32)[:16])  # fmt: skip
+        # H hides the key list, and shows it again.
+        for _ in range(2):
+            for kind in ("keyDown", "keyUp"):
+                browser.call("Input.dispatchKeyEvent", page.session, type=kind, key="h", text="h")
+            hidden = page.evaluate("document.getElementById('keys').hidden")
+            assert hidden is (_ == 0)
+    finally:
+        page.close()

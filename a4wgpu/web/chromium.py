@@ -113,7 +113,11 @@ class Browser:
         self._buffer = b""
         self._next_id = 0
         self.events: list[dict[str, Any]] = []
-        self.version = self.call("Browser.getVersion", timeout=30.0)["product"]
+        try:
+            self.version = self.call("Browser.getVersion", timeout=30.0)["product"]
+        except BaseException:
+            self.close()
+            raise
 
     # -- the protocol
 
