@@ -31,13 +31,27 @@ def page_file(name: str) -> str:
 
 def scene_script(bundle: Bundle, source: str) -> str:
     """``scene.js``: the description and the blob of ``bundle`` as two globals."""
-    description = json.dumps(bundle.description, indent=1, ensure_ascii=False)
+    description = _readable_json(bundle.description)
     return (
         f"// Written by `a4wgpu export` from {source}: the scene's pipelines (assembled WGSL),\n"
         "// meshes, uniform blocks and textures, described in a4wgpu/web/bundle.py.\n"
         f"window.A4WGPU_SCENE = {description};\n"
         f'window.A4WGPU_DATA = "{bundle.data_base64}";\n'
     )
+
+
+def _readable_json(value: dict[str, Any]) -> str:
+    """JSON with a line per top-level key and per element of a list of objects (pipelines,
+    textures, draws), each compact: readable in a diff, and short."""
+    lines = []
+    for key, item in value.items():
+        if isinstance(item, list) and item and isinstance(item[0], dict):
+            body = ",\n".join(f"  {json.dumps(x, ensure_ascii=False)}" for x in item)
+            text = f"[\n{body}\n ]"
+        else:
+            text = json.dumps(item, ensure_ascii=False)
+        lines.append(f" {json.dumps(key)}: {text}")
+    return "{\n" + ",\n".join(lines) + "\n}"
 
 
 def _inline(script: str) -> str:

@@ -36,7 +36,16 @@
     box.hidden = !text;
   }
 
+  // Headless Chromium with its default GL compositor cannot present a WebGPU canvas: the
+  // device is lost at the first getCurrentTexture() with this text.
+  const HEADLESS_HINT =
+    " (In headless Chromium a WebGPU canvas needs ANGLE on Vulkan: add " +
+    "--use-angle=vulkan --enable-features=Vulkan,VulkanFromANGLE.)";
+
   function fail(message) {
+    if (/external Instance reference/.test(message) && navigator.userAgent.includes("Headless")) {
+      message += HEADLESS_HINT;
+    }
     show(message, true);
     console.error("a4wgpu: " + message);
     if (!settled) { settled = true; rejectReady(new Error(message)); }
