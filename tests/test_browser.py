@@ -238,6 +238,12 @@ def test_page_from_a_static_server_and_as_one_file(browser, tmp_path):
     one, same = page_pixels(browser, single)
     one.close()
     assert np.array_equal(pixels, same)
+    # Browsers without Uint8Array.fromBase64/toBase64 (new in 2025) take the fallback paths.
+    old = "delete Uint8Array.fromBase64; delete Uint8Array.prototype.toBase64;"
+    legacy, also = page_pixels(browser, single, init=old)
+    assert legacy.evaluate("typeof Uint8Array.fromBase64") == "undefined"
+    legacy.close()
+    assert np.array_equal(pixels, also)
     assert np.array_equal(pixels, read_page_pixels(folder, browser))
 
 
