@@ -238,6 +238,11 @@ def test_page_from_a_static_server_and_as_one_file(browser, tmp_path):
     one, same = page_pixels(browser, single)
     one.close()
     assert np.array_equal(pixels, same)
+    # readPixels() called at once (before ready) waits for the first frame.
+    early = browser.new_page()
+    early.goto(single.as_uri())
+    assert np.array_equal(read_pixels(early), pixels)
+    early.close()
     # Browsers without Uint8Array.fromBase64/toBase64 (new in 2025) take the fallback paths.
     old = "delete Uint8Array.fromBase64; delete Uint8Array.prototype.toBase64;"
     legacy, also = page_pixels(browser, single, init=old)

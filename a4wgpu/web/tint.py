@@ -47,6 +47,7 @@ class WgslModule:
     compute: tuple[str, ...] = ()  # compute entry points
 
     def payload(self) -> dict[str, Any]:
+        """What ``page/tint.js`` takes for this module (JSON-able)."""
         render = None
         if self.attributes is not None:
             render = [
@@ -70,6 +71,8 @@ class WgslModule:
 
 @dataclass(frozen=True)
 class Message:
+    """One compiler or validation message, at the file and line a person wrote."""
+
     kind: str  # "error" | "warning" | "info" | "validation"
     file: str
     line: int

@@ -16,6 +16,10 @@
   let resolveReady, rejectReady, settled = false;
   api.ready = new Promise((resolve, reject) => { resolveReady = resolve; rejectReady = reject; });
   api.ready.catch(() => {});  // the message is on the page; awaiting callers still see it
+  // Callable at once: they wait for the first frame (and fail as ready does).
+  let readPixels = null, redraw = null;
+  api.readPixels = async () => { await api.ready; return readPixels(); };
+  api.draw = async () => { await api.ready; return redraw(); };
   window.a4wgpu = api;
 
   const NO_WEBGPU =
@@ -413,8 +417,8 @@
       fallback: adapter.info.isFallbackAdapter ?? adapter.isFallbackAdapter };
     api.frameUniforms = () => Array.from(frameFloats());
     // Draw now (after changing api.controller) and wait until the GPU has finished.
-    api.draw = async () => { draw(); await device.queue.onSubmittedWorkDone(); };
-    api.readPixels = async () => {
+    redraw = async () => { draw(); await device.queue.onSubmittedWorkDone(); };
+    readPixels = async () => {
       const bytesPerRow = Math.ceil(width * 4 / 256) * 256;
       const staging = device.createBuffer({ size: bytesPerRow * height, usage: U.COPY_DST | U.MAP_READ });
       const encoder = device.createCommandEncoder();
@@ -435,6 +439,5 @@
     if (!settled) { settled = true; show("", false); resolveReady(); }
   }
 
-  api.mat = mat;
   start().catch((e) => fail(e && e.message ? e.message : String(e)));
 })();
