@@ -17,7 +17,10 @@ from . import __version__
 from .errors import A4Error, A4Warning
 
 # Subcommand modules under a4wgpu/commands, in the order ``--help`` lists them.
-COMMANDS = ("render", "plan", "view", "compare", "translate", "stress", "texgen", "probe", "report")
+COMMANDS = (
+    "render", "plan", "view", "compare", "translate", "stress", "texgen", "probe", "report",
+    "export", "check_wgsl",
+)  # fmt: skip
 
 EXIT_USER_ERROR = 2
 EXIT_INTERNAL_ERROR = 3
