@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import re
 import sys
+from pathlib import Path
 
 from ..backends import BACKENDS
 from ..errors import A4Error
@@ -16,24 +18,65 @@ from ..outputs.compare import (
     render_backend,
 )
 from ..outputs.files import write_png
+from ..scene.parser import load_scene
 from . import add_scene_options, load, parse_size, scene_paths
 
 EXIT_OVER_TOLERANCE = 1
 
 
 def parse_backends(text: str) -> list[str]:
-    """``wgsl,glsl,numpy`` → the names, each a known backend, at least two, no repeats."""
+    """``wgsl,glsl,numpy`` or ``glsl:DIR,wgsl`` → the specs, each a known backend (the glsl one
+    optionally with a shader folder), at least two, no repeats."""
     names = [n.strip() for n in text.split(",") if n.strip()]
-    unknown = [n for n in names if n not in BACKENDS]
-    if unknown:
-        raise argparse.ArgumentTypeError(
-            f"unknown backend {unknown[0]!r}; choose from {', '.join(BACKENDS)}"
-        )
+    for spec in names:
+        name, shader_dir = split_backend_spec(spec)
+        if name not in BACKENDS:
+            raise argparse.ArgumentTypeError(
+                f"unknown backend {name!r}; choose from {', '.join(BACKENDS)}"
+            )
+        if shader_dir is not None and name != "glsl":
+            raise argparse.ArgumentTypeError(
+                f"{spec!r}: only the glsl backend takes a shader folder (glsl:DIR)"
+            )
+        if shader_dir is not None and not Path(shader_dir).is_dir():
+            raise argparse.ArgumentTypeError(
+                f"{spec!r}: {shader_dir} is not a folder; give glsl:DIR with DIR holding "
+                "NAME.vert + NAME.frag"
+            )
     if len(names) < 2 or len(set(names)) != len(names):
         raise argparse.ArgumentTypeError(
             f"give two or more different backends separated by commas, got {text!r}"
         )
     return names
+
+
+def split_backend_spec(spec: str) -> tuple[str, str | None]:
+    """``glsl:DIR`` → ("glsl", "DIR"); ``wgsl`` → ("wgsl", None)."""
+    name, sep, shader_dir = spec.partition(":")
+    return name, (shader_dir if sep else None)
+
+
+def render_specs(path: Path, args: argparse.Namespace) -> list:
+    """The renders of scene ``path`` through each backend spec of ``args.backends``.
+
+    A ``glsl:DIR`` spec loads the scene with DIR as its shader folder, so DIR's NAME.vert +
+    NAME.frag replace the built-in shader NAME (a student's against the package's own); its
+    renders are labelled with the spec."""
+    renders = []
+    for spec in args.backends:
+        name, shader_dir = split_backend_spec(spec)
+        if shader_dir is None:
+            scene = load(path, args)
+        else:
+            scene = load_scene(path, asset_path=args.asset_path, shader_dir=shader_dir)
+            if not any(m.shader_file for m in scene.materials.values()):
+                print(
+                    f"a4wgpu: note: {spec} replaces no shader of {path.name} (no NAME.vert + "
+                    "NAME.frag there for its material types)",
+                    file=sys.stderr,
+                )
+        renders.append(dataclasses.replace(render_backend(scene, args.size, name), backend=spec))
+    return renders
 
 
 def parse_tolerance(text: str) -> float:
@@ -63,7 +106,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--backends", type=parse_backends, default=["wgsl", "glsl"], metavar="A,B[,C]",
         help=f"backends to compare, comma-separated, from {', '.join(BACKENDS)} "
-        "(default: wgsl,glsl)",
+        "(default: wgsl,glsl); glsl:DIR runs DIR's NAME.vert + NAME.frag for materials of type "
+        "NAME (e.g. a student's CookTorrance against the package's own: glsl:DIR,wgsl)",
     )  # fmt: skip
     p.add_argument(
         "--diff", metavar="DIR",
@@ -87,8 +131,7 @@ def run(args: argparse.Namespace) -> int:
     timings = []
     for path in paths:
         try:
-            scene = load(path, args)
-            renders = [render_backend(scene, args.size, b) for b in args.backends]
+            renders = render_specs(path, args)
         except A4Error as exc:
             failures += 1
             print(f"a4wgpu: error: {exc}", file=sys.stderr)
@@ -99,8 +142,8 @@ def run(args: argparse.Namespace) -> int:
             if args.diff:
                 a = next(r for r in renders if r.backend == metrics.a)
                 b = next(r for r in renders if r.backend == metrics.b)
-                write_png(f"{args.diff}/{path.stem}_{a.backend}_vs_{b.backend}.png",
-                          diff_image(a, b))  # fmt: skip
+                label = re.sub(r"[^\w.-]+", "-", f"{a.backend}_vs_{b.backend}")
+                write_png(f"{args.diff}/{path.stem}_{label}.png", diff_image(a, b))
     width, height = args.size
     print(f"{width}x{height}, tolerance {args.tolerance * 255:g}/255 on rgba8")
     print(format_table(rows, args.tolerance))

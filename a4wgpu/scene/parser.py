@@ -78,7 +78,9 @@ def load_scene(
     Relative file paths resolve against the scene's folder, then ``asset_path`` and the
     ``A4WGPU_ASSET_PATH`` environment variable (``os.pathsep``-separated), then the working
     directory.  A material type that is not a built-in shader is looked up as ``NAME.wgsl`` or
-    ``NAME.vert``/``NAME.frag`` in ``shader_dir`` (default: the scene's folder).
+    ``NAME.vert``/``NAME.frag`` in ``shader_dir`` (default: the scene's folder).  A built-in
+    type is replaced by the same files in an explicitly given ``shader_dir``, as the course
+    framework loads every material by type name from its shader folder.
     Raises ``A4Error`` (file, line, what is wrong, how to fix it) on any bad input.
     """
     register_all()
@@ -88,6 +90,8 @@ def load_scene(
     search += [Path(p) for p in os.environ.get(ASSET_PATH_ENV, "").split(os.pathsep) if p]
     search.append(Path.cwd())
     builder = _SceneBuilder(path, search, Path(shader_dir or path.parent).resolve())
+    # only a folder the user names replaces built-ins: a scene's own folder never silently does
+    builder.override_builtins = shader_dir is not None
     return builder.build(root)
 
 
@@ -195,6 +199,7 @@ class _SceneBuilder:
         self.file = str(path)
         self.search = search
         self.shader_dir = shader_dir
+        self.override_builtins = False
         self.textures: dict[str, TextureDecl] = {}
         self.cubemaps: dict[str, CubeMapDecl] = {}
         self.meshes: dict[str, MeshDecl] = {}
@@ -419,7 +424,7 @@ class _SceneBuilder:
 
     def shader_type(self, text: str, el: ET.Element) -> tuple[str, Path | None]:
         name = short_type_name(text)
-        if name in SHADERS:
+        if name in SHADERS and not self.override_builtins:
             return name, None
         if name and name.isidentifier():
             for suffix in (".wgsl", ".vert"):
@@ -432,6 +437,8 @@ class _SceneBuilder:
                             el,
                         )
                     return name, candidate.resolve()
+        if name in SHADERS:  # --shader-dir has no replacement for this built-in
+            return name, None
         raise self.error(
             f"unknown shader type {text!r}; built-in shaders: {', '.join(SHADERS)}; "
             f"or put {name}.wgsl or {name}.vert + {name}.frag in the shader directory "
