@@ -13,7 +13,10 @@ from collections.abc import Sequence
 from .errors import A4Error
 
 # Subcommand modules under a4wgpu/commands, in the order ``--help`` lists them.
-COMMANDS = ("render", "plan", "view", "compare", "translate", "stress", "texgen", "probe", "report")
+COMMANDS = (
+    "render", "plan", "view", "compare", "translate", "stress", "texgen", "probe", "report",
+    "grade",
+)  # fmt: skip
 
 EXIT_USER_ERROR = 2
 EXIT_INTERNAL_ERROR = 3

@@ -1,0 +1,80 @@
+"""``a4wgpu grade SUBMISSIONS/ -o REPORT/ [--scenes …] [--size WxH] [--workers N]
+[--scheduler tcp://HOST:PORT] [--resume]``."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+
+from . import parse_size
+from .compare import parse_tolerance
+
+
+def _positive(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = -1.0
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"expected a positive number, got {text!r}")
+    return value
+
+
+def _workers(text: str) -> int:
+    if not text.isdigit() or int(text) < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number ≥ 1, got {text!r}")
+    return int(text)
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser(
+        "grade", help="grade a class: every submission's shaders against the package's own",
+        description="Every sub-folder of SUBMISSIONS is one submission. Each course shader pair "
+        "in it (CookTorrance, ReflectionMap, Environment, NormalMapped, DispMapped, Phong: "
+        "NAME.vert + NAME.frag) is translated, compiled and rendered on every scene whose "
+        "materials use that type, in place of the built-in shader, and compared with the "
+        "package's own shader on the same scene. REPORT/ gets index.html, results.csv and "
+        "results.json, written as results arrive.",
+    )  # fmt: skip
+    p.add_argument("submissions", metavar="SUBMISSIONS", help="folder of submission folders")
+    p.add_argument("-o", "--output", required=True, metavar="REPORT", help="report folder")
+    p.add_argument("--scenes", nargs="+", metavar="SCENE",
+                   help="scene XML files (default: the bundled scenes)")  # fmt: skip
+    p.add_argument("--size", type=parse_size, default=(160, 120), metavar="WxH",
+                   help="render size (default 160x120)")  # fmt: skip
+    p.add_argument("--workers", type=_workers, metavar="N",
+                   help="local worker processes (default: the core count)")  # fmt: skip
+    p.add_argument(
+        "--scheduler", metavar="tcp://HOST:PORT",
+        help="run the renders on this Dask distributed scheduler's workers instead (needs "
+        "pip install 'a4wgpu[cluster]' here and on every worker)",
+    )  # fmt: skip
+    p.add_argument("--resume", action="store_true",
+                   help="continue an interrupted run into the same REPORT")  # fmt: skip
+    p.add_argument("--time-limit", type=_positive, default=60.0, metavar="SECONDS",
+                   help="per render; a render past it is 'timed out' (default 60)")  # fmt: skip
+    p.add_argument("--tolerance", type=parse_tolerance, default=4 / 255, metavar="T",
+                   help="largest max abs difference graded 'ok' (default 4/255)")  # fmt: skip
+    p.add_argument("-q", "--quiet", action="store_true", help="no line per result")
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..grading import grade
+
+    def progress(line: str) -> None:
+        if not args.quiet:
+            print(line, flush=True)
+
+    summary = grade(
+        args.submissions, args.output, scenes=args.scenes, size=args.size,
+        workers=args.workers, scheduler=args.scheduler, resume=args.resume,
+        time_limit=args.time_limit, tolerance=args.tolerance, progress=progress,
+    )  # fmt: skip
+    counts = ", ".join(f"{n} {v}" for v, n in sorted(summary["verdicts"].items()))
+    rate = summary["ran"] / summary["seconds"] if summary["seconds"] > 0 else 0.0
+    print(f"graded: {counts}; {summary['ran']} renders in {summary['seconds']:.1f} s "
+          f"({rate:.2f}/s); report: {os.path.join(args.output, 'index.html')}")  # fmt: skip
+    sys.stdout.flush()
+    return 0

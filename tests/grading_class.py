@@ -1,0 +1,91 @@
+"""A synthetic class for ``a4wgpu grade``: one submission per behaviour a grader meets, with the
+verdict each must get on TestSceneCookTorrance (which draws CookTorrance and Phong)."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+REF = ROOT / "glsl_ref"
+STUDENT = ROOT / "tests" / "students" / "ambient_per_light"
+MAIN_CALL = "gl_FragColor = vec4(exposure * color, 1.0);"
+
+
+def _ref(shader: str, ext: str) -> str:
+    return (REF / f"{shader}.{ext}").read_text()
+
+
+def _put(folder: Path, name: str, text: str | bytes) -> Path:
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / name
+    path.write_bytes(text if isinstance(text, bytes) else text.encode())
+    return path
+
+
+def _ct_with(body: str) -> str:
+    frag = _ref("CookTorrance", "frag")
+    assert MAIN_CALL in frag
+    return frag.replace(MAIN_CALL, body + "\n    " + MAIN_CALL)
+
+
+# The line of carol's error: the last line of the fragment shader's main, a vec4 * vec3.
+CAROL_FRAG = _ref("CookTorrance", "frag").replace(
+    MAIN_CALL, "gl_FragColor = vec4(exposure * color, 1.0) * color;"
+)
+CAROL_LINE = CAROL_FRAG.splitlines().index(
+    "    gl_FragColor = vec4(exposure * color, 1.0) * color;"
+) + 1  # fmt: skip
+
+EXPECTED = {  # (submission, shader) → verdict on TestSceneCookTorrance
+    ("alice_correct", "CookTorrance"): "ok",
+    ("alice_correct", "Phong"): "ok",
+    ("bob_ambient_per_light", "CookTorrance"): "differs",
+    ("carol_type_error", "CookTorrance"): "does not compile",
+    # a loop that never ends: lavapipe stops every loop after 65535 iterations, so it renders,
+    # 65535 times too bright
+    ("dave_endless_loop", "CookTorrance"): "differs",
+    ("erin_huge_array", "CookTorrance"): "timed out",  # a 10⁶-element array: lavapipe spins
+    ("frank_crash", "CookTorrance"): "crashed",  # 20 000 nested parentheses overflow naga
+    ("heidi_links", "CookTorrance"): "does not compile",  # .vert links outside
+    ("ivan_latin1", "CookTorrance"): "does not compile",  # not UTF-8
+    ("kate_100mb", "Phong"): "does not compile",  # a 100 MB .frag is never read
+}
+
+
+def build_class(root: Path, outside: Path) -> Path:
+    """Write the class under ``root`` (files a hostile submission points at under ``outside``)."""
+    for shader in ("CookTorrance", "Phong", "Environment"):
+        for ext in ("vert", "frag"):
+            _put(root / "alice_correct", f"{shader}.{ext}", _ref(shader, ext))
+    for ext in ("vert", "frag"):
+        _put(root / "bob_ambient_per_light" / "src", f"CookTorrance.{ext}",
+             (STUDENT / f"CookTorrance.{ext}").read_text())  # fmt: skip
+    _put(root / "carol_type_error", "CookTorrance.vert", _ref("CookTorrance", "vert"))
+    _put(root / "carol_type_error", "CookTorrance.frag", CAROL_FRAG)
+    # the classic slip: the loop counter never incremented
+    loop = "for (int i = 0; i < numLights; ) { color += kd * 0.001; }"
+    _put(root / "dave_endless_loop", "CookTorrance.vert", _ref("CookTorrance", "vert"))
+    _put(root / "dave_endless_loop", "CookTorrance.frag", _ct_with(loop))
+    huge = "float big[1000000];\n    big[numLights] = 1.0;\n    color += vec3(big[0]);"
+    _put(root / "erin_huge_array", "CookTorrance.vert", _ref("CookTorrance", "vert"))
+    _put(root / "erin_huge_array", "CookTorrance.frag", _ct_with(huge))
+    nest = f"color *= {'(' * 20000}1.0{')' * 20000};"
+    _put(root / "frank_crash", "CookTorrance.vert", _ref("CookTorrance", "vert"))
+    _put(root / "frank_crash", "CookTorrance.frag", _ct_with(nest))
+    _put(root / "grace_missing", "README.txt", "I could not get it to work, sorry\n")
+    # links leading outside: a shader file, and a folder of shaders (never entered)
+    secret = _put(outside, "secret.vert", _ref("CookTorrance", "vert"))
+    for ext in ("vert", "frag"):
+        _put(outside / "elsewhere", f"Environment.{ext}", _ref("Environment", ext))
+    _put(root / "heidi_links", "CookTorrance.frag", _ref("CookTorrance", "frag"))
+    os.symlink(secret, root / "heidi_links" / "CookTorrance.vert")
+    os.symlink(outside / "elsewhere", root / "heidi_links" / "shaders")
+    _put(root / "ivan_latin1", "CookTorrance.vert", _ref("CookTorrance", "vert"))
+    latin1 = b"#version 120\n// r\xe9flexion sp\xe9culaire\n"
+    _put(root / "ivan_latin1", "CookTorrance.frag", latin1 + _ref("CookTorrance", "frag").encode())
+    _put(root / "kate_100mb", "Phong.vert", _ref("Phong", "vert"))
+    with open(_put(root / "kate_100mb", "Phong.frag", b""), "wb") as f:
+        f.truncate(100 * 1024 * 1024)  # 100 MB (sparse: cheap to make, as big to stat)
+    os.symlink(outside, root / "mallory_folder_link")  # a whole submission that is a link
+    return root
