@@ -1,0 +1,145 @@
+"""``a4wgpu grade``: a synthetic class graded end to end (tests/grading_class.py), on local
+sandbox processes and on a Dask LocalCluster of two workers, and resumed after an interruption."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+from pathlib import Path
+
+import pytest
+from grading_class import CAROL_LINE, EXPECTED, build_class
+
+from a4wgpu.cli import main
+from a4wgpu.grading.submissions import COURSE_SHADERS, read_limited
+
+ROOT = Path(__file__).resolve().parents[1]
+SCENE = ROOT / "scenes" / "TestSceneCookTorrance.xml"
+ARGS = ["--scenes", str(SCENE), "--size", "40x30", "--time-limit", "8", "-q"]
+
+
+@pytest.fixture(scope="module")
+def graded(tmp_path_factory):
+    """(class folder, report folder, results.json) of the class graded on 2 local workers."""
+    base = tmp_path_factory.mktemp("grade")
+    klass = build_class(base / "class", base / "outside")
+    report = base / "report"
+    assert main(["grade", str(klass), "-o", str(report), "--workers", "2", *ARGS]) == 0
+    return klass, report, json.loads((report / "results.json").read_text())
+
+
+def _by_key(results: dict) -> dict:
+    return {(e["submission"], e["shader"], e["scene"]): e for e in results["results"]}
+
+
+def test_every_submission_gets_its_verdict(graded):
+    results = graded[2]
+    got = _by_key(results)
+    for (sub, shader), verdict in EXPECTED.items():
+        assert got[sub, shader, "TestSceneCookTorrance"]["verdict"] == verdict, (sub, shader)
+    graded_cells = {(s, sh) for s, sh, scene in got if scene}
+    assert graded_cells == set(EXPECTED)  # nothing else was rendered or refused
+    # what is not there, or only behind a link, is "missing" — never read through the link
+    for sub in ("grace_missing", "mallory_folder_link"):
+        assert all(got[sub, s, ""]["verdict"] == "missing" for s in COURSE_SHADERS)
+    assert (
+        "mallory_folder_link is a symbolic link" in got["mallory_folder_link", "Phong", ""]["error"]
+    )
+    assert got["heidi_links", "Environment", ""]["verdict"] == "missing"  # shaders/ is a link
+    assert ("alice_correct", "Environment", "") not in got  # present, but no scene given uses it
+    rows = {e["submission"] for e in results["results"]}
+    assert len(rows) == 11
+
+
+def test_metrics_and_messages(graded):
+    _, report, results = graded
+    got = {(e["submission"], e["shader"]): e for e in results["results"] if e["scene"]}
+    alice = got["alice_correct", "CookTorrance"]  # the reference GLSL: bit-identical to WGSL
+    assert (alice["max_abs"], alice["rmse"], alice["share_over_4"], alice["flip_mean"]) == (
+        0,
+        0,
+        0,
+        0,
+    )
+    bob = got["bob_ambient_per_light", "CookTorrance"]
+    # one extra exposure·Ia·kd = 2 · 0.05 · 1.0 = 0.1 in blue: 25.5 levels, rounded either way
+    assert round(bob["max_abs"] * 255) in (25, 26)
+    assert 0 < bob["share_over_4"] < 0.5 and bob["flip_mean"] > 0
+    assert got["dave_endless_loop", "CookTorrance"]["max_abs"] > 0.5
+    carol = got["carol_type_error", "CookTorrance"]["error"]
+    m = re.search(r"carol_type_error/CookTorrance\.frag:(\d+):(\d+): ", carol)
+    assert m and int(m.group(1)) <= CAROL_LINE, carol  # at the faulty line (or main's)
+    messages = {
+        ("heidi_links", "CookTorrance"): "heidi_links/CookTorrance.vert is a symbolic link; "
+        "grading never follows one",
+        ("ivan_latin1", "CookTorrance"): "ivan_latin1/CookTorrance.frag:2: not UTF-8 text "
+        "(byte 0xe9); save the file as UTF-8 or plain ASCII",
+        ("kate_100mb", "Phong"): "kate_100mb/Phong.frag is 104,857,600 bytes; shaders over "
+        "262,144 bytes are not graded",
+        ("erin_huge_array", "CookTorrance"): "the render ran past the time limit of 8 s (an "
+        "endless or very long loop?); the worker was killed and replaced",
+    }
+    for key, text in messages.items():
+        assert got[key]["error"] == text
+    assert got["frank_crash", "CookTorrance"]["error"].startswith(
+        "the render process died (killed by signal SIGSEGV)"
+    )
+    # the report: a row per submission, thumbnails that exist, errors escaped, csv = json
+    page = (report / "index.html").read_text()
+    assert page.count("<tr><td data-k=") == 11
+    for e in results["results"]:
+        for rel in e["images"].values():
+            assert (report / rel).is_file() and f"src='{rel}'" in page
+    assert "&lt;submission&gt;" not in page and "<submission>" not in page
+    csv_rows = (report / "results.csv").read_text().count("\n")
+    assert csv_rows > len(results["results"])  # header + rows (errors span lines)
+
+
+def test_dask_local_cluster_gives_the_same_report(graded, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    klass, report, results = graded
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        code = main(["grade", str(klass), "-o", str(tmp_path / "r"), "--scheduler",
+                     cluster.scheduler_address, *ARGS])  # fmt: skip
+    assert code == 0
+    assert json.loads((tmp_path / "r" / "results.json").read_text()) == results
+    for e in results["results"]:
+        for rel in e["images"].values():
+            assert (tmp_path / "r" / rel).read_bytes() == (report / rel).read_bytes()
+
+
+def test_resume_after_an_interruption(graded, tmp_path, capsys):
+    klass, report, results = graded
+    copy = shutil.copytree(report, tmp_path / "r")
+    for name in ("results.json", "results.csv", "index.html"):
+        (copy / name).unlink()
+    # the run was killed after all but two renders, in the middle of writing a line
+    lines = (copy / "results.jsonl").read_text().splitlines()
+    lost = [ln for ln in lines if '"submission": "alice_correct"' in ln and '"scene": "Test' in ln]
+    assert len(lost) == 2
+    kept = [ln for ln in lines if ln not in lost]
+    (copy / "results.jsonl").write_text("\n".join(kept) + "\n" + lost[0][:40])
+    capsys.readouterr()
+    # without --resume the finished results are never overwritten
+    assert main(["grade", str(klass), "-o", str(copy), *ARGS]) == 2
+    assert "pass --resume to continue it" in capsys.readouterr().err
+    assert main(["grade", str(klass), "-o", str(copy), "--resume", *ARGS[:-1]]) == 0
+    out = capsys.readouterr().out
+    assert "5 renders kept from the interrupted run" in out and "; 2 renders in" in out
+    assert json.loads((copy / "results.json").read_text()) == results
+
+
+def test_read_limited_refuses_what_is_not_a_plain_file(tmp_path):
+    os.mkfifo(tmp_path / "Phong.frag")  # would block a plain open() forever
+    assert read_limited(tmp_path / "Phong.frag", "s/Phong.frag") == (
+        "",
+        "s/Phong.frag is not a regular file",
+    )
+    (tmp_path / "big.frag").write_bytes(b"x" * 11)
+    assert read_limited(tmp_path / "big.frag", "b", limit=10)[1] == (
+        "b is 11 bytes; shaders over 10 bytes are not graded"
+    )
