@@ -70,6 +70,9 @@ def grade(
     if not root.is_dir():
         raise A4Error("not a folder of submissions (one sub-folder each)", file=root)
     table = scene_table(scenes)
+    from .runner import connect, run_dask, run_local
+
+    client = connect(scheduler) if scheduler else None  # before REPORT/ is touched
     subs = find_submissions(root)
     meta = {"size": list(size), "tolerance": tolerance, "scenes": [n for n, _, _ in table]}
     report = Report(Path(report_dir), meta, resume=resume)
@@ -93,8 +96,6 @@ def grade(
                     tasks.append(task)
     resumed = f" ({kept} renders kept from the interrupted run)" if resume else ""
     progress(f"{len(subs)} submissions, {len(tasks)} renders to do{resumed}")
-    from .runner import run_dask, run_local
-
     done = [0]
 
     def arrived(result: dict[str, Any]) -> None:
@@ -105,8 +106,8 @@ def grade(
 
     start = time.perf_counter()
     try:
-        if scheduler:
-            replaced = run_dask(tasks, scheduler, time_limit, arrived)
+        if client is not None:
+            replaced = run_dask(tasks, client, time_limit, arrived)
         else:
             n = workers or os.cpu_count() or 1
             replaced = run_local(tasks, n, time_limit, arrived)

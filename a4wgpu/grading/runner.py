@@ -68,17 +68,11 @@ def run_local(
     return sum(b.replaced for b in boxes)
 
 
-def run_dask(
-    tasks: Sequence[dict[str, Any]],
-    address: str,
-    time_limit: float,
-    on_result: Callable[[dict[str, Any]], None],
-) -> int:
-    """Submit ``tasks`` to the Dask scheduler at ``address`` (``tcp://HOST:PORT``); each Dask
-    worker thread keeps its own sandbox process.  Returns -1: replacements happen on the
-    workers and are not counted here."""
+def connect(address: str) -> Any:
+    """A Dask ``Client`` of the scheduler at ``address`` (``tcp://HOST:PORT``), or a clear
+    error: Dask is not installed, or nothing answers there."""
     try:
-        from distributed import Client, as_completed
+        from distributed import Client
     except ImportError:
         from ..errors import A4Error
 
@@ -89,12 +83,24 @@ def run_dask(
     from ..errors import A4Error
 
     try:
-        client = Client(address, timeout=30)
-    except (OSError, TimeoutError) as exc:
+        return Client(address, timeout=15)
+    except (OSError, TimeoutError, ValueError) as exc:
         raise A4Error(
             f"cannot reach the Dask scheduler at {address} ({exc}); start it with "
-            "'dask scheduler' and give its tcp://HOST:PORT"
+            "'dask scheduler' and give the tcp://HOST:PORT it prints"
         ) from None
+
+
+def run_dask(
+    tasks: Sequence[dict[str, Any]],
+    client: Any,
+    time_limit: float,
+    on_result: Callable[[dict[str, Any]], None],
+) -> int:
+    """Submit ``tasks`` through ``client`` (``connect``); each Dask worker thread keeps its
+    own sandbox process.  Returns -1: replacements happen on the workers, uncounted here."""
+    from distributed import as_completed
+
     try:
         futures = {
             client.submit(run_in_thread_sandbox, task, time_limit, pure=False,
