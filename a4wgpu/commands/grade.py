@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import sys
 
 from . import parse_size
@@ -67,11 +68,22 @@ def run(args: argparse.Namespace) -> int:
         if not args.quiet:
             print(line, flush=True)
 
-    summary = grade(
-        args.submissions, args.output, scenes=args.scenes, size=args.size,
-        workers=args.workers, scheduler=args.scheduler, resume=args.resume,
-        time_limit=args.time_limit, tolerance=args.tolerance, progress=progress,
-    )  # fmt: skip
+    def terminate(signum: int, frame: object) -> None:
+        raise KeyboardInterrupt  # SIGTERM as Ctrl-C: the sandboxes are killed, REPORT/ kept
+
+    previous = signal.signal(signal.SIGTERM, terminate)
+    try:
+        summary = grade(
+            args.submissions, args.output, scenes=args.scenes, size=args.size,
+            workers=args.workers, scheduler=args.scheduler, resume=args.resume,
+            time_limit=args.time_limit, tolerance=args.tolerance, progress=progress,
+        )  # fmt: skip
+    except KeyboardInterrupt:
+        print(f"a4wgpu: interrupted; the results that arrived are in {args.output} — run the "
+              "same command with --resume to go on", file=sys.stderr)  # fmt: skip
+        return 130
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     counts = ", ".join(f"{n} {v}" for v, n in sorted(summary["verdicts"].items()))
     rate = summary["ran"] / summary["seconds"] if summary["seconds"] > 0 else 0.0
     print(f"graded: {counts}; {summary['ran']} renders in {summary['seconds']:.1f} s "

@@ -156,6 +156,9 @@ def run_in_thread_sandbox(task: dict[str, Any], time_limit: float) -> dict[str, 
 
 def _child() -> None:
     """The sandbox process: read tasks on stdin, answer on the private copy of stdout."""
+    # Ctrl-C reaches the whole process group: only the parent acts on it (it kills us), so an
+    # interrupted render is never recorded as a crash
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     out = os.fdopen(os.dup(1), "wb")
     os.dup2(2, 1)  # whatever else writes to stdout lands in the log
     sys.stdout = sys.stderr

@@ -85,7 +85,7 @@ def _reference(scene_ref: str, size: tuple[int, int]) -> np.ndarray:
 def execute(task: dict[str, Any], started: Callable[[], None] = lambda: None) -> dict[str, Any]:
     """Run ``task``: the reference render (cached), then ``started()`` — from there on the time
     limit counts — then the submission's render and the metrics."""
-    from ..errors import A4Error
+    from ..errors import A4Error, DeviceError
     from ..outputs.files import png_bytes
     from ..render import render
     from ..scene.parser import load_scene
@@ -105,6 +105,8 @@ def execute(task: dict[str, Any], started: Callable[[], None] = lambda: None) ->
         try:
             scene = load_scene(path, shader_dir=folder)
             image = render(scene, size, backend="glsl")
+        except DeviceError as exc:  # the shader took the device down (lost, out of memory)
+            return empty_result(task, CRASHED, f"the GPU device failed: {exc}")
         except A4Error as exc:
             text = str(exc)
             for ext in ("vert", "frag"):
