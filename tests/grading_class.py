@@ -88,4 +88,5 @@ def build_class(root: Path, outside: Path) -> Path:
     with open(_put(root / "kate_100mb", "Phong.frag", b""), "wb") as f:
         f.truncate(100 * 1024 * 1024)  # 100 MB (sparse: cheap to make, as big to stat)
     os.symlink(outside, root / "mallory_folder_link")  # a whole submission that is a link
+    os.mkdir(os.fsencode(root) + b"/nadia_latin1_\xe9")  # a folder name that is not UTF-8
     return root

@@ -42,7 +42,7 @@ def test_every_submission_gets_its_verdict(graded):
     graded_cells = {(s, sh) for s, sh, scene in got if scene}
     assert graded_cells == set(EXPECTED)  # nothing else was rendered or refused
     # what is not there, or only behind a link, is "missing" — never read through the link
-    for sub in ("grace_missing", "mallory_folder_link"):
+    for sub in ("grace_missing", "mallory_folder_link", "nadia_latin1_\ufffd"):
         assert all(got[sub, s, ""]["verdict"] == "missing" for s in COURSE_SHADERS)
     assert (
         "mallory_folder_link is a symbolic link" in got["mallory_folder_link", "Phong", ""]["error"]
@@ -50,7 +50,7 @@ def test_every_submission_gets_its_verdict(graded):
     assert got["heidi_links", "Environment", ""]["verdict"] == "missing"  # shaders/ is a link
     assert ("alice_correct", "Environment", "") not in got  # present, but no scene given uses it
     rows = {e["submission"] for e in results["results"]}
-    assert len(rows) == 11
+    assert len(rows) == 12
 
 
 def test_metrics_and_messages(graded):
@@ -88,7 +88,7 @@ def test_metrics_and_messages(graded):
     )
     # the report: a row per submission, thumbnails that exist, errors escaped, csv = json
     page = (report / "index.html").read_text()
-    assert page.count("<tr><td data-k=") == 11
+    assert page.count("<tr><td data-k=") == 12 and "nadia_latin1_\ufffd" in page
     for e in results["results"]:
         for rel in e["images"].values():
             assert (report / rel).is_file() and f"src='{rel}'" in page

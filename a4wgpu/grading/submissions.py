@@ -39,29 +39,43 @@ class Submission:
     pairs: tuple[ShaderPair, ...]
 
 
+def display_name(name: str) -> str:
+    """A file name as text: bytes that are not UTF-8 (decoded by Python as surrogates) shown as
+    U+FFFD, so reports and messages can always be written."""
+    return name.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
+
+
 def find_submissions(root: Path) -> list[Submission]:
     """Every sub-folder of ``root`` (sorted by name) with its course shader pairs."""
-    subs = []
+    subs: list[Submission] = []
+    names: set[str] = set()
     for entry in sorted(os.scandir(root), key=lambda e: e.name):
         if entry.name.startswith("."):
             continue
+        name = display_name(entry.name)
+        while name in names:  # two names that differ only in their non-UTF-8 bytes
+            name += "_"
         if entry.is_symlink():
-            why = f"{entry.name} is a symbolic link; grading never follows one"
+            why = f"{name} is a symbolic link; grading never follows one"
             pairs = tuple(ShaderPair(s, missing=True, error=why) for s in COURSE_SHADERS)
-            subs.append(Submission(entry.name, Path(entry.path), pairs))
+            subs.append(Submission(name, Path(entry.path), pairs))
         elif entry.is_dir(follow_symlinks=False):
-            subs.append(read_submission(Path(entry.path)))
+            subs.append(read_submission(Path(entry.path), name))
+        else:
+            continue
+        names.add(name)
     return subs
 
 
-def read_submission(folder: Path) -> Submission:
-    """The course shader pairs of one submission folder."""
+def read_submission(folder: Path, name: str | None = None) -> Submission:
+    """The course shader pairs of one submission folder (``name``: as shown in the report)."""
+    name = name or display_name(folder.name)
     found = _course_files(folder)
     pairs = []
     for shader in COURSE_SHADERS:
         vert, frag = found.get(f"{shader}.vert"), found.get(f"{shader}.frag")
-        pairs.append(_pair(folder, shader, vert, frag))
-    return Submission(folder.name, folder, tuple(pairs))
+        pairs.append(_pair(folder, name, shader, vert, frag))
+    return Submission(name, folder, tuple(pairs))
 
 
 def _course_files(folder: Path) -> dict[str, Path]:
@@ -91,11 +105,10 @@ def _course_files(folder: Path) -> dict[str, Path]:
     return {k: v[-1] for k, v in found.items()}  # type: ignore[misc]
 
 
-def _pair(folder: Path, shader: str, vert: Path | None, frag: Path | None) -> ShaderPair:
+def _pair(folder: Path, name: str, shader: str, vert: Path | None, frag: Path | None) -> ShaderPair:
     if vert is None and frag is None:
         return ShaderPair(shader, missing=True)
-    base = folder.parent
-    names = [str(p.relative_to(base)) if p else "" for p in (vert, frag)]
+    names = [display_name(f"{name}/{p.relative_to(folder)}") if p else "" for p in (vert, frag)]
     if vert is None or frag is None:
         have, lack = (names[0], f"{shader}.frag") if frag is None else (names[1], f"{shader}.vert")
         return ShaderPair(shader, *names, error=f"{lack} is missing (found {have}); a GLSL "
