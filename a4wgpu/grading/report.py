@@ -128,7 +128,7 @@ _STYLE = """body{font:14px system-ui,sans-serif;margin:1em}table{border-collapse
 td,th{border:1px solid #ccc;padding:4px;vertical-align:top}th{cursor:pointer;background:#eee}
 .v{color:#fff;padding:1px 5px;border-radius:3px;font-weight:600}.m{font:12px monospace}
 pre{max-width:28em;white-space:pre-wrap;font-size:11px;margin:2px 0}img{image-rendering:pixelated;
-width:96px;border:1px solid #999}.s{margin-bottom:6px}"""
+width:96px;border:1px solid #999}.s{margin-bottom:6px}.n{color:#999;font-size:12px}"""
 
 _SCRIPT = """function sortBy(c){const t=document.getElementById('g'),b=t.tBodies[0],
 r=[...b.rows],k=x=>x.cells[c].dataset.k,n=r.every(x=>!isNaN(parseFloat(k(x))));
@@ -166,7 +166,8 @@ def render_html(meta: dict[str, Any], rows: list[str], entries: list[dict[str, A
             flips = [e["flip_mean"] for e in cell if e.get("flip_mean") is not None]
             key = worst + (max(flips) if flips else 0.99)
             out.append(f"<td data-k={key:.6f}>")
-            out += [_scene_html(e) for e in cell]
+            out += [_scene_html(e) for e in cell] or ["<span class=n>not graded: no scene of "
+                                                      "this run uses it</span>"]  # fmt: skip
             out.append("</td>")
         out.append("</tr>")
     out.append("</tbody></table>")
