@@ -53,6 +53,7 @@ def main() -> int:
     p.add_argument("--project", type=int, default=300, help="class size to project")
     p.add_argument("--workers-for-projection", type=int, nargs="+", default=[8, 32])
     args = p.parse_args()
+    load_before = os.getloadavg()[0]
     with tempfile.TemporaryDirectory() as tmp:
         klass = Path(tmp) / "class"
         make_class(klass, args.submissions)
@@ -72,7 +73,8 @@ def main() -> int:
     base = rates["local 1"]
     w, h = args.size
     print(f"{args.submissions} submissions x 7 renders = {renders} renders at {w}x{h}, "
-          f"{os.cpu_count()} cores")  # fmt: skip
+          f"{os.cpu_count()} cores, load average {load_before:.1f} before, "
+          f"{os.getloadavg()[0]:.1f} after (other work skews the ratios)")  # fmt: skip
     print(f"{'runner':<16} {'renders/s':>10} {'vs 1 worker':>12}")
     for name, rate in rates.items():
         print(f"{name:<16} {rate:>10.2f} {rate / base:>11.2f}x")
