@@ -131,6 +131,11 @@ def test_resume_after_an_interruption(graded, tmp_path, capsys):
     out = capsys.readouterr().out
     assert "5 renders kept from the interrupted run" in out and "; 2 renders in" in out
     assert json.loads((copy / "results.json").read_text()) == results
+    # the journal now holds everything once: a second resume renders nothing, adds no line
+    lines = (copy / "results.jsonl").read_text().count("\n")
+    assert main(["grade", str(klass), "-o", str(copy), "--resume", *ARGS[:-1]]) == 0
+    assert "0 renders to do (7 renders kept" in capsys.readouterr().out
+    assert (copy / "results.jsonl").read_text().count("\n") == lines
 
 
 def test_read_limited_refuses_what_is_not_a_plain_file(tmp_path):

@@ -84,12 +84,12 @@ def grade(
             used = [(name, ref) for name, ref, types in table if pair.shader in types]
             if pair.missing:
                 stub = {"submission": sub.name, "shader": pair.shader, "scene": ""}
-                report.add(empty_result(stub, MISSING, pair.error))
+                report.add_unless_same(empty_result(stub, MISSING, pair.error))
                 continue
             for name, ref in used:
                 task = make_task(sub.name, pair, name, ref, size, tolerance)
                 if pair.error:
-                    report.add(empty_result(task, NO_COMPILE, pair.error))
+                    report.add_unless_same(empty_result(task, NO_COMPILE, pair.error))
                 elif report.done(task_key(task), task["digest"]):
                     kept += 1
                 else:

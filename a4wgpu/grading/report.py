@@ -59,7 +59,11 @@ class Report:
         if resume and journal.exists():
             self._read_journal(journal)
         folder.mkdir(parents=True, exist_ok=True)
+        tail = journal.read_bytes()[-1:] if journal.exists() else b""
+        torn = tail not in (b"", b"\n")
         self._journal = open(journal, "a", encoding="utf-8")  # noqa: SIM115 (open for the run)
+        if torn:  # end the half-written line, or the next result would be glued to it
+            self._journal.write("\n")
 
     def _read_journal(self, journal: Path) -> None:
         for line in journal.read_text(encoding="utf-8", errors="replace").splitlines():
@@ -94,6 +98,13 @@ class Report:
         os.fsync(self._journal.fileno())
         if time.monotonic() - self._last_refresh > REFRESH_SECONDS:
             self.refresh()
+
+    def add_unless_same(self, result: dict[str, Any]) -> None:
+        """``add`` a result decided without rendering, unless the journal already has it."""
+        old = self.results.get(result_key(result))
+        same = ("digest", "verdict", "error")
+        if old is None or any(old.get(k) != result.get(k) for k in same):
+            self.add(result)
 
     def refresh(self) -> None:
         """Rewrite results.json, results.csv and index.html from what has arrived."""

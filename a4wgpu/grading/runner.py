@@ -103,10 +103,9 @@ def run_dask(
 
     try:
         futures = {
-            client.submit(run_in_thread_sandbox, task, time_limit, pure=False,
-                          key=f"grade-{i}-{task['digest']}"): task
-            for i, task in enumerate(tasks)
-        }  # fmt: skip
+            client.submit(run_in_thread_sandbox, task, time_limit, pure=False): task
+            for task in tasks
+        }
         for future in as_completed(futures):
             try:
                 result = future.result()
