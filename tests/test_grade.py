@@ -148,3 +148,38 @@ def test_read_limited_refuses_what_is_not_a_plain_file(tmp_path):
     assert read_limited(tmp_path / "big.frag", "b", limit=10)[1] == (
         "b is 11 bytes; shaders over 10 bytes are not graded"
     )
+
+
+def test_ctrl_c_keeps_the_results_and_resume_finishes(tmp_path):
+    """A real interruption: SIGINT to a running ``a4wgpu grade`` once a result has arrived."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    klass = tmp_path / "class"
+    for i in range(6):  # the signal lands after the first of six: five still to do
+        for ext in ("vert", "frag"):
+            text = (ROOT / "glsl_ref" / f"CookTorrance.{ext}").read_text() + f"// {i}\n"
+            (klass / f"s{i}").mkdir(parents=True, exist_ok=True)
+            (klass / f"s{i}" / f"CookTorrance.{ext}").write_text(text)
+    report = tmp_path / "report"
+    cmd = [sys.executable, "-m", "a4wgpu", "grade", str(klass), "-o", str(report),
+           "--workers", "1", *ARGS]  # fmt: skip
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    journal = report / "results.jsonl"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and proc.poll() is None:
+        if journal.exists() and '"verdict": "ok"' in journal.read_text():
+            break
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    kept = journal.read_text().count('"verdict": "ok"')
+    assert proc.returncode == 130 and "run the same command with --resume to go on" in err
+    assert 1 <= kept < 6
+    done = subprocess.run([*cmd, "--resume"], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert f"6 ok; {6 - kept} renders in" in done.stdout  # only the ones not done
+    results = json.loads((report / "results.json").read_text())["results"]
+    assert [e["verdict"] for e in results if e["scene"]] == ["ok"] * 6
