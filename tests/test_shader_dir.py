@@ -89,3 +89,11 @@ def test_compare_bad_backend_spec(capsys, spec, message):
 def test_wgsl_backend_refuses_a_glsl_override(gpu):
     with pytest.raises(A4Error, match=r"is GLSL 1\.20 .* which the wgsl backend cannot run"):
         render(load_scene(SCENE, shader_dir=STUDENT), (8, 8), backend="wgsl")
+
+
+def test_wgsl_twin_replaces_the_builtin_on_the_wgsl_backend(gpu, tmp_path):
+    shutil.copy(ROOT / "wgsl" / "CookTorrance.wgsl", tmp_path)  # its chunks still resolve
+    scene = load_scene(SCENE, shader_dir=tmp_path)
+    assert scene.materials["CookTorranceMaterial"].shader_file == tmp_path / "CookTorrance.wgsl"
+    ours = render(load_scene(SCENE), (40, 30), backend="wgsl")
+    assert np.array_equal(render(scene, (40, 30), backend="wgsl"), ours)
