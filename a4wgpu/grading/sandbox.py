@@ -87,7 +87,12 @@ class Sandbox:
         is replaced on the next task."""
         proc = self._start()
         try:
-            _send(proc.stdin, task)
+            try:
+                _send(proc.stdin, task)
+            except (BrokenPipeError, OSError):  # it died while idle: not this task's doing
+                self._kill()
+                proc = self._start()
+                _send(proc.stdin, task)
             fd = proc.stdout.fileno()  # type: ignore[union-attr]
             if _receive(fd, SETUP_LIMIT) != "started":
                 self._kill()
