@@ -19,7 +19,7 @@ from .errors import A4Error, A4Warning
 # Subcommand modules under a4wgpu/commands, in the order ``--help`` lists them.
 COMMANDS = (
     "render", "plan", "view", "compare", "translate", "stress", "texgen", "probe", "report",
-    "export", "check_wgsl",
+    "export", "check_wgsl", "grade",
 )  # fmt: skip
 
 EXIT_USER_ERROR = 2

@@ -313,13 +313,9 @@ def errors(image: np.ndarray, reference: np.ndarray) -> tuple[float, float, floa
 
 def flip_of(shown: np.ndarray, reference: np.ndarray) -> float:
     """Mean LDR FLIP of two (H, W, ≥3) images of display values in [0, 1]."""
-    import flip_evaluator
+    from .outputs.compare import flip_error
 
-    if np.array_equal(shown[..., :3], reference[..., :3]):
-        return 0.0
-    ref = np.ascontiguousarray(np.clip(reference[..., :3], 0, 1), dtype=np.float32)
-    tst = np.ascontiguousarray(np.clip(shown[..., :3], 0, 1), dtype=np.float32)
-    return float(flip_evaluator.evaluate(ref, tst, "LDR", applyMagma=False)[1])
+    return flip_error(reference, shown)[1]
 
 
 def _time_gpu(scene: Scene, s: Settings, frames: int) -> tuple[np.ndarray, float, list[float]]:

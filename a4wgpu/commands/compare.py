@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import itertools
 import re
 import sys
@@ -21,24 +22,66 @@ from ..outputs.compare import (
 )
 from ..outputs.files import check_writable, folder_option, refuse_shared, write_png
 from ..outputs.progress import progress
+from ..scene.parser import load_scene
 from . import add_scene_options, load, parse_size, scene_paths
 
 EXIT_OVER_TOLERANCE = 1
 
 
 def parse_backends(text: str) -> list[str]:
-    """``wgsl,glsl,numpy`` → the names, each a known backend, at least two, no repeats."""
+    """``wgsl,glsl,numpy`` or ``glsl:DIR,wgsl`` → the specs, each a known backend (the glsl one
+    optionally with a shader folder), at least two, no repeats."""
     names = [n.strip() for n in text.split(",") if n.strip()]
-    unknown = [n for n in names if n not in BACKENDS]
-    if unknown:
-        raise argparse.ArgumentTypeError(
-            f"unknown backend {unknown[0]!r}; choose from {', '.join(BACKENDS)}"
-        )
+    for spec in names:
+        name, shader_dir = split_backend_spec(spec)
+        if name not in BACKENDS:
+            raise argparse.ArgumentTypeError(
+                f"unknown backend {name!r}; choose from {', '.join(BACKENDS)}"
+            )
+        if shader_dir is not None and name != "glsl":
+            raise argparse.ArgumentTypeError(
+                f"{spec!r}: only the glsl backend takes a shader folder (glsl:DIR)"
+            )
+        if shader_dir is not None and not Path(shader_dir).is_dir():
+            raise argparse.ArgumentTypeError(
+                f"{spec!r}: {shader_dir} is not a folder; give glsl:DIR with DIR holding "
+                "NAME.vert + NAME.frag"
+            )
     if len(names) < 2 or len(set(names)) != len(names):
         raise argparse.ArgumentTypeError(
             f"give two or more different backends separated by commas, got {text!r}"
         )
     return names
+
+
+def split_backend_spec(spec: str) -> tuple[str, str | None]:
+    """``glsl:DIR`` → ("glsl", "DIR"); ``wgsl`` → ("wgsl", None)."""
+    name, sep, shader_dir = spec.partition(":")
+    return name, (shader_dir if sep else None)
+
+
+def render_specs(path: Path, args: argparse.Namespace, render_fn) -> list:
+    """The renders of scene ``path`` through each backend spec of ``args.backends``.
+
+    A ``glsl:DIR`` spec loads the scene with DIR as its shader folder, so DIR's NAME.vert +
+    NAME.frag replace the built-in shader NAME (a student's against the package's own); its
+    renders are labelled with the spec."""
+    renders = []
+    for spec in args.backends:
+        name, shader_dir = split_backend_spec(spec)
+        if shader_dir is None:
+            scene = load(path, args)
+        else:
+            scene = load_scene(path, asset_path=args.asset_path, shader_dir=shader_dir)
+            if not any(m.shader_file for m in scene.materials.values()):
+                print(
+                    f"a4wgpu: note: {spec} replaces no shader of {path.name} (no NAME.vert + "
+                    "NAME.frag there for its material types)",
+                    file=sys.stderr,
+                )
+        render = render_backend(scene, args.size, name, render_fn)
+        renders.append(dataclasses.replace(render, backend=spec))
+    return renders
 
 
 def parse_tolerance(text: str) -> float:
@@ -70,7 +113,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--backends", type=parse_backends, default=["wgsl", "glsl"], metavar="A,B[,C]",
         help=f"backends to compare, comma-separated, from {', '.join(BACKENDS)} "
-        "(default: wgsl,glsl)",
+        "(default: wgsl,glsl); glsl:DIR runs DIR's NAME.vert + NAME.frag for materials of type "
+        "NAME (e.g. a student's CookTorrance against the package's own: glsl:DIR,wgsl)",
     )  # fmt: skip
     p.add_argument(
         "--diff", metavar="DIR",
@@ -99,7 +143,8 @@ def numpy_filter(args: argparse.Namespace) -> str:
     so that a default run measures the shaders, not the filter; else the exact reference."""
     if args.numpy_filter:
         return args.numpy_filter
-    return "unorm8" if any(b in GPU_BACKENDS for b in args.backends) else "exact"
+    gpu = any(split_backend_spec(b)[0] in GPU_BACKENDS for b in args.backends)
+    return "unorm8" if gpu else "exact"
 
 
 def _render_fn(filtering: str):
@@ -121,8 +166,9 @@ def diff_paths(args: argparse.Namespace, paths: list[Path]) -> dict[Path, list[P
         return {p: [] for p in paths}
     folder = folder_option("--diff", args.diff)
     pairs = list(itertools.combinations(args.backends, 2))
+    labels = [re.sub(r"[^\w.-]+", "-", f"{a}_vs_{b}") for a, b in pairs]  # glsl:DIR has a /
     planned = {
-        p: [folder / f"{p.stem}_{a}_vs_{b}{kind}.png" for a, b in pairs for kind in ("", ".flip")]
+        p: [folder / f"{p.stem}_{label}{kind}.png" for label in labels for kind in ("", ".flip")]
         for p in paths
     }
     sources = [p for p in paths for _ in planned[p]]
@@ -142,8 +188,7 @@ def run(args: argparse.Namespace) -> int:
     timings = []
     for path in progress(paths, desc="compare"):
         try:
-            scene = load(path, args)
-            renders = [render_backend(scene, args.size, b, render_fn) for b in args.backends]
+            renders = render_specs(path, args, render_fn)
         except A4Error as exc:
             failures += 1
             print(f"a4wgpu: error: {exc}", file=sys.stderr)

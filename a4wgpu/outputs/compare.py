@@ -119,17 +119,23 @@ def compare_pair(a: Renders, b: Renders) -> PairMetrics:
     )
 
 
-def flip_map(reference: np.ndarray, test: np.ndarray) -> tuple[np.ndarray, float]:
-    """(H, W) FLIP error in [0, 1] and its mean, of two (H, W, ≥3) uint8 images (LDR FLIP,
-    default viewing conditions of 67 pixels per degree)."""
+def flip_error(reference: np.ndarray, test: np.ndarray) -> tuple[np.ndarray, float]:
+    """(H, W) NVIDIA FLIP error in [0, 1] and its mean, of two (H, W, ≥3) images of display
+    values in [0, 1] (LDR FLIP, default viewing conditions of 67 pixels per degree). The one
+    place the package calls FLIP (pip ``flip-evaluator``): compare, report and grade use it."""
     import flip_evaluator
 
-    if np.array_equal(reference[..., :3], test[..., :3]):  # FLIP of identical images is 0
-        return np.zeros(reference.shape[:2], np.float32), 0.0
-    ref = reference[..., :3].astype(np.float32) / 255.0
-    tst = test[..., :3].astype(np.float32) / 255.0
+    ref = np.ascontiguousarray(np.clip(reference[..., :3], 0.0, 1.0), dtype=np.float32)
+    tst = np.ascontiguousarray(np.clip(test[..., :3], 0.0, 1.0), dtype=np.float32)
+    if np.array_equal(ref, tst):  # FLIP of identical images is 0
+        return np.zeros(ref.shape[:2], np.float32), 0.0
     error, mean, _ = flip_evaluator.evaluate(ref, tst, "LDR", applyMagma=False)
     return np.asarray(error)[..., 0], float(mean)
+
+
+def flip_map(reference: np.ndarray, test: np.ndarray) -> tuple[np.ndarray, float]:
+    """:func:`flip_error` of two (H, W, ≥3) uint8 images."""
+    return flip_error(reference[..., :3] / 255.0, test[..., :3] / 255.0)
 
 
 def flip_mean(reference: np.ndarray, test: np.ndarray) -> float:
