@@ -1,90 +1,102 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The course's Cook-Torrance scene (Figure 1): left sphere Cook-Torrance, right Blinn-Phong. It
-     declares EarthTexture, as the course did, but no material uses it: it is never decoded. -->
+<!-- The course's Cook-Torrance scene: left Cook-Torrance, right Blinn-Phong, both red.
+     EarthTexture is declared, as the course did, but no material uses it: it is never decoded.
+     Where a file named in <file> is not found (scene folder, asset path, working
+     directory), the <generator> beside it stands in for it (README: The scenes). -->
 <scene>
   <texture>
     <name>EarthTexture</name>
-    <data><generator type="TexGenPlanetColor"/></data>
+    <data>
+      <file>data/textures/Earth.png</file>
+      <generator type="TexGenPlanetColor"/>
+    </data>
   </texture>
-
   <material>
-    <name>CookTorranceMaterial</name>
-    <data>
-      <type>CookTorrance</type>
-      <diffuse><color>30 130 255 255</color></diffuse>
-      <specular><color>255 255 255 255</color></specular>
-      <roughness>0.3</roughness>
-    </data>
-  </material>
-  <material>
-    <name>RedPhong</name>
-    <data>
-      <type>Phong</type>
-      <diffuse><color>255 0 20 255</color></diffuse>
-      <specular><color>255 255 255 255</color></specular>
-      <shininess>50</shininess>
-    </data>
-  </material>
-  <material>
-    <name>LightMarker</name>
+    <name>Ambient</name>
     <data>
       <type>Ambient</type>
       <diffuse><color>255 255 255 255</color></diffuse>
     </data>
   </material>
-
+  <material>
+    <name>CookTorranceMaterial</name>
+    <data>
+      <type>CookTorrance</type>
+      <diffuse><color>255 0 20 255</color></diffuse>
+      <roughness>0.2</roughness>
+    </data>
+  </material>
+  <material>
+    <name>PhongMaterial</name>
+    <data>
+      <type>Phong</type>
+      <diffuse><color>255 0 20 255</color></diffuse>
+      <shininess>50</shininess>
+    </data>
+  </material>
   <object>
-    <name>CookTorranceSphere</name>
+    <name>Earth</name>
     <data>
       <mesh>Sphere</mesh>
       <material>CookTorranceMaterial</material>
-      <translation>-1.2 0 0</translation>
+      <scale>0.5 0.5 0.5</scale>
+      <translation>-0.5 0 0</translation>
     </data>
   </object>
   <object>
-    <name>RedSphere</name>
+    <name>Earth2</name>
     <data>
       <mesh>Sphere</mesh>
-      <material>RedPhong</material>
-      <translation>1.2 0 0</translation>
+      <material>PhongMaterial</material>
+      <scale>0.5 0.5 0.5</scale>
+      <translation>0.5 0 0</translation>
     </data>
   </object>
-
+  <object>
+    <name>LightObj1</name>
+    <data>
+      <mesh>Sphere</mesh>
+      <material>Ambient</material>
+      <scale>0.1 0.1 0.1</scale>
+      <translation>0.75 1.5 0</translation>
+    </data>
+  </object>
   <object>
     <name>Light1</name>
     <data type="SceneLight">
-      <mesh>Sphere</mesh>
-      <material>LightMarker</material>
-      <scale>0.05 0.05 0.05</scale>
-      <translation>0.75 1.5 0</translation>
+      <parent>LightObj1</parent>
       <intensity>1 1 1</intensity>
+    </data>
+  </object>
+  <object>
+    <name>LightObj2</name>
+    <data>
+      <mesh>Sphere</mesh>
+      <material>Ambient</material>
+      <scale>0.1 0.1 0.1</scale>
+      <translation>-0.75 -1.5 2</translation>
     </data>
   </object>
   <object>
     <name>Light2</name>
     <data type="SceneLight">
-      <mesh>Sphere</mesh>
-      <material>LightMarker</material>
-      <scale>0.05 0.05 0.05</scale>
-      <translation>-0.75 -1.5 2</translation>
+      <parent>LightObj2</parent>
       <intensity>1 1 1</intensity>
     </data>
   </object>
   <object>
-    <name>Ambient</name>
-    <data type="cs4620.scene.SceneLight">
+    <name>AmbientLight</name>
+    <data type="SceneLight">
       <intensity>0.05 0.05 0.05</intensity>
       <isAmbient>true</isAmbient>
     </data>
   </object>
-
   <object>
     <name>Camera</name>
     <data type="SceneCamera">
       <translation>0 0 10</translation>
       <zPlanes>0.02 1000</zPlanes>
       <perspective>0.01 0.01</perspective>
-      <exposure>2</exposure>
     </data>
   </object>
 </scene>

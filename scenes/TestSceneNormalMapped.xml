@@ -1,110 +1,110 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The course's normal-mapping scene. Left: the generated disc normal map of Problem 3
-     (TexGenSphereNormalMap, object space). Right: the course used earthmap1k.jpg and a normal
-     map made from earthbump1k.jpg; the procedural planet colour map and the object-space
-     normal map derived from the planet height map (TexGenNormalFromHeight, space sphere)
-     stand in for them. Lights and camera as TestScenePhong.xml. -->
+<!-- The course's normal-mapping scene: left red with the built-in generated disc normal map
+     (NormalMapped), right the Earth with its normal map (object space).
+     Where a file named in <file> is not found (scene folder, asset path, working
+     directory), the <generator> beside it stands in for it (README: The scenes). -->
 <scene>
-  <texture>
-    <name>DiscNormals</name>
-    <data><generator type="TexGenSphereNormalMap"/></data>
-  </texture>
+  <background>0.6 0.8 0.9</background>
   <texture>
     <name>EarthTexture</name>
-    <data><generator type="TexGenPlanetColor"/></data>
+    <data>
+      <file>data/textures/heightmaps/earthmap1k.jpg</file>
+      <generator type="TexGenPlanetColor"/>
+    </data>
   </texture>
   <texture>
-    <name>EarthNormals</name>
+    <name>SphereNormalMapTexture</name>
     <data>
-      <generator type="TexGenNormalFromHeight">
-        <height>TexGenPlanetHeight</height>
-        <space>sphere</space>
-      </generator>
+      <file>data/textures/normalmaps/earthNormalMap_1k.png</file>
+      <generator type="TexGenNormalFromHeight"/>
     </data>
   </texture>
-
   <material>
-    <name>RedBumps</name>
-    <data>
-      <type>NormalMapped</type>
-      <diffuse><color>255 0 20 255</color></diffuse>
-      <normal><texture>DiscNormals</texture></normal>
-      <specular><color>255 255 255 255</color></specular>
-      <shininess>50</shininess>
-    </data>
-  </material>
-  <material>
-    <name>EarthBumps</name>
-    <data>
-      <type>NormalMapped</type>
-      <diffuse><texture>EarthTexture</texture></diffuse>
-      <normal><texture>EarthNormals</texture></normal>
-      <specular><color>128 128 128 255</color></specular>
-      <shininess>50</shininess>
-    </data>
-  </material>
-  <material>
-    <name>LightMarker</name>
+    <name>Ambient</name>
     <data>
       <type>Ambient</type>
       <diffuse><color>255 255 255 255</color></diffuse>
     </data>
   </material>
-
+  <material>
+    <name>NormalMappedMaterial</name>
+    <data>
+      <type>NormalMapped</type>
+      <diffuse><color>255 0 20 255</color></diffuse>
+      <normal><texture>NormalMapped</texture></normal>
+    </data>
+  </material>
+  <material>
+    <name>EarthNormalMappedMaterial</name>
+    <data>
+      <type>NormalMapped</type>
+      <diffuse><texture>EarthTexture</texture></diffuse>
+      <normal><texture>SphereNormalMapTexture</texture></normal>
+    </data>
+  </material>
   <object>
-    <name>RedSphere</name>
+    <name>Sphere</name>
     <data>
       <mesh>Sphere</mesh>
-      <material>RedBumps</material>
-      <translation>-1.2 0 0</translation>
+      <material>NormalMappedMaterial</material>
+      <scale>0.5 0.5 0.5</scale>
+      <translation>-0.5 0 0</translation>
     </data>
   </object>
   <object>
     <name>Earth</name>
     <data>
       <mesh>Sphere</mesh>
-      <material>EarthBumps</material>
-      <translation>1.2 0 0</translation>
+      <material>EarthNormalMappedMaterial</material>
+      <scale>0.5 0.5 0.5</scale>
+      <translation>0.5 0 0</translation>
     </data>
   </object>
-
+  <object>
+    <name>LightObj1</name>
+    <data>
+      <mesh>Sphere</mesh>
+      <material>Ambient</material>
+      <scale>0.1 0.1 0.1</scale>
+      <translation>0.75 1.5 0</translation>
+    </data>
+  </object>
   <object>
     <name>Light1</name>
     <data type="SceneLight">
-      <mesh>Sphere</mesh>
-      <material>LightMarker</material>
-      <scale>0.05 0.05 0.05</scale>
-      <translation>0.75 1.5 0</translation>
+      <parent>LightObj1</parent>
       <intensity>1 1 1</intensity>
+    </data>
+  </object>
+  <object>
+    <name>LightObj2</name>
+    <data>
+      <mesh>Sphere</mesh>
+      <material>Ambient</material>
+      <scale>0.1 0.1 0.1</scale>
+      <translation>-0.75 -1.5 2</translation>
     </data>
   </object>
   <object>
     <name>Light2</name>
     <data type="SceneLight">
-      <mesh>Sphere</mesh>
-      <material>LightMarker</material>
-      <scale>0.05 0.05 0.05</scale>
-      <translation>-0.75 -1.5 2</translation>
+      <parent>LightObj2</parent>
       <intensity>1 1 1</intensity>
     </data>
   </object>
   <object>
-    <name>Ambient</name>
-    <data type="cs4620.scene.SceneLight">
+    <name>AmbientLight</name>
+    <data type="SceneLight">
       <intensity>0.05 0.05 0.05</intensity>
       <isAmbient>true</isAmbient>
     </data>
   </object>
-
-  <background>0.6 0.8 0.9</background>
-
   <object>
     <name>Camera</name>
     <data type="SceneCamera">
       <translation>0 0 10</translation>
       <zPlanes>0.02 1000</zPlanes>
       <perspective>0.01 0.01</perspective>
-      <exposure>2</exposure>
     </data>
   </object>
 </scene>

@@ -1,90 +1,76 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The course's Blinn-Phong reference scene. The course textured the left sphere with
-     data/textures/Earth.png; the procedural planet colour map stands in for it. -->
+<!-- The course's Blinn-Phong scene: one textured Earth at the origin, no ambient light.
+     Where a file named in <file> is not found (scene folder, asset path, working
+     directory), the <generator> beside it stands in for it (README: The scenes). -->
 <scene>
   <texture>
     <name>EarthTexture</name>
-    <data><generator type="TexGenPlanetColor"/></data>
+    <data>
+      <file>data/textures/Earth.png</file>
+      <generator type="TexGenPlanetColor"/>
+    </data>
   </texture>
-
   <material>
-    <name>EarthPhong</name>
-    <data>
-      <type>Phong</type>
-      <diffuse><texture>EarthTexture</texture></diffuse>
-      <specular><color>128 128 128 255</color></specular>
-      <shininess>50</shininess>
-    </data>
-  </material>
-  <material>
-    <name>RedPhong</name>
-    <data>
-      <type>Phong</type>
-      <diffuse><color>255 0 20 255</color></diffuse>
-      <specular><color>255 255 255 255</color></specular>
-      <shininess>50</shininess>
-    </data>
-  </material>
-  <material>
-    <name>LightMarker</name>
+    <name>Ambient</name>
     <data>
       <type>Ambient</type>
       <diffuse><color>255 255 255 255</color></diffuse>
     </data>
   </material>
-
+  <material>
+    <name>EarthMaterial</name>
+    <data>
+      <type>Phong</type>
+      <diffuse><texture>EarthTexture</texture></diffuse>
+      <shininess>50</shininess>
+    </data>
+  </material>
   <object>
     <name>Earth</name>
     <data>
       <mesh>Sphere</mesh>
-      <material>EarthPhong</material>
-      <translation>-1.2 0 0</translation>
+      <material>EarthMaterial</material>
+      <scale>0.5 0.5 0.5</scale>
     </data>
   </object>
   <object>
-    <name>RedSphere</name>
+    <name>LightObj1</name>
     <data>
       <mesh>Sphere</mesh>
-      <material>RedPhong</material>
-      <translation>1.2 0 0</translation>
+      <material>Ambient</material>
+      <scale>0.1 0.1 0.1</scale>
+      <translation>0.75 1.5 0</translation>
     </data>
   </object>
-
   <object>
     <name>Light1</name>
     <data type="SceneLight">
-      <mesh>Sphere</mesh>
-      <material>LightMarker</material>
-      <scale>0.05 0.05 0.05</scale>
-      <translation>0.75 1.5 0</translation>
+      <parent>LightObj1</parent>
       <intensity>1 1 1</intensity>
+    </data>
+  </object>
+  <object>
+    <name>LightObj2</name>
+    <data>
+      <mesh>Sphere</mesh>
+      <material>Ambient</material>
+      <scale>0.1 0.1 0.1</scale>
+      <translation>-0.75 -1.5 2</translation>
     </data>
   </object>
   <object>
     <name>Light2</name>
     <data type="SceneLight">
-      <mesh>Sphere</mesh>
-      <material>LightMarker</material>
-      <scale>0.05 0.05 0.05</scale>
-      <translation>-0.75 -1.5 2</translation>
+      <parent>LightObj2</parent>
       <intensity>1 1 1</intensity>
     </data>
   </object>
-  <object>
-    <name>Ambient</name>
-    <data type="cs4620.scene.SceneLight">
-      <intensity>0.05 0.05 0.05</intensity>
-      <isAmbient>true</isAmbient>
-    </data>
-  </object>
-
   <object>
     <name>Camera</name>
     <data type="SceneCamera">
       <translation>0 0 10</translation>
       <zPlanes>0.02 1000</zPlanes>
       <perspective>0.01 0.01</perspective>
-      <exposure>2</exposure>
     </data>
   </object>
 </scene>

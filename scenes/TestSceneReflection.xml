@@ -1,41 +1,55 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The course's environment-mapping scene: a mirror teapot inside a sky box. The course used
-     data/meshes/teapot.obj and the LancellottiChapel cube map; MeshGenTeapot (Newell's Bezier
-     patches, y-up, on y = 0) and the procedural CubeGenSky stand in for them. -->
+<!-- The course's environment-mapping scene: a mirror teapot inside a sky box.
+     Where a file named in <file> is not found (scene folder, asset path, working
+     directory), the <generator> beside it stands in for it (README: The scenes). -->
 <scene>
   <cubemap>
-    <name>Sky</name>
-    <data><generator type="CubeGenSky"/></data>
-  </cubemap>
-
-  <material>
-    <name>SkyBoxMaterial</name>
+    <name>EnvMap</name>
     <data>
-      <type>Environment</type>
+      <file>data/textures/Envir/LancellottiChapel/</file>
+      <generator type="CubeGenSky"/>
     </data>
-  </material>
+  </cubemap>
+  <mesh>
+    <name>Teapot.obj</name>
+    <data>
+      <file>data/meshes/teapot.obj</file>
+      <generator type="MeshGenTeapot"/>
+    </data>
+  </mesh>
+  <mesh>
+    <name>SkyBox.obj</name>
+    <data>
+      <file>data/meshes/skybox.obj</file>
+      <generator type="MeshGenSkyBox"/>
+    </data>
+  </mesh>
   <material>
     <name>Mirror</name>
     <data>
       <type>ReflectionMap</type>
     </data>
   </material>
-
-  <object>
-    <name>SkyBox</name>
+  <material>
+    <name>EnvironmentLight</name>
     <data>
-      <mesh>SkyBox</mesh>
-      <material>SkyBoxMaterial</material>
+      <type>Environment</type>
     </data>
-  </object>
+  </material>
   <object>
     <name>Teapot</name>
     <data>
-      <mesh>Teapot</mesh>
+      <mesh>Teapot.obj</mesh>
       <material>Mirror</material>
     </data>
   </object>
-
+  <object>
+    <name>SkyBox</name>
+    <data>
+      <mesh>SkyBox.obj</mesh>
+      <material>EnvironmentLight</material>
+    </data>
+  </object>
   <object>
     <name>Camera</name>
     <data type="SceneCamera">

@@ -58,6 +58,7 @@ class TextureDecl:
     origin: Origin
     file: Path | None = None
     generator: GeneratorRef | None = None
+    stand_in_for: str | None = None  # the <file> that was not found; generator used
 
 
 @dataclass(frozen=True)
@@ -68,6 +69,7 @@ class CubeMapDecl:
     origin: Origin
     directory: Path | None = None
     generator: GeneratorRef | None = None
+    stand_in_for: str | None = None  # the <file> that was not found; generator used
 
 
 @dataclass(frozen=True)
@@ -78,6 +80,7 @@ class MeshDecl:
     origin: Origin
     file: Path | None = None
     generator: GeneratorRef | None = None
+    stand_in_for: str | None = None  # the <file> that was not found; generator used
 
 
 @dataclass(frozen=True)

@@ -285,13 +285,21 @@ class _SceneBuilder:
 
     def texture(self, el: ET.Element) -> None:
         name, data = self.resource(el, self.textures)
-        file, gen = self.file_or_generator(data, TEXTURES, f"texture {name!r}", must_be_dir=False)
-        self.textures[name] = TextureDecl(name, self.origin(el), file=file, generator=gen)
+        file, gen, stand_in = self.file_or_generator(
+            data, TEXTURES, f"texture {name!r}", must_be_dir=False
+        )
+        self.textures[name] = TextureDecl(
+            name, self.origin(el), file=file, generator=gen, stand_in_for=stand_in
+        )
 
     def cubemap(self, el: ET.Element) -> None:
         name, data = self.resource(el, self.cubemaps)
-        file, gen = self.file_or_generator(data, CUBEMAPS, f"cubemap {name!r}", must_be_dir=True)
-        self.cubemaps[name] = CubeMapDecl(name, self.origin(el), directory=file, generator=gen)
+        file, gen, stand_in = self.file_or_generator(
+            data, CUBEMAPS, f"cubemap {name!r}", must_be_dir=True
+        )
+        self.cubemaps[name] = CubeMapDecl(
+            name, self.origin(el), directory=file, generator=gen, stand_in_for=stand_in
+        )
 
     def mesh(self, el: ET.Element) -> None:
         name, data = self.resource(el, self.meshes)
@@ -300,10 +308,12 @@ class _SceneBuilder:
         for wrapper in data:
             if wrapper.tag == "genOptions":
                 options += list(wrapper)
-        file, gen = self.file_or_generator(
+        file, gen, stand_in = self.file_or_generator(
             data, MESHES, f"mesh {name!r}", must_be_dir=False, extra_params=options
         )
-        self.meshes[name] = MeshDecl(name, self.origin(el), file=file, generator=gen)
+        self.meshes[name] = MeshDecl(
+            name, self.origin(el), file=file, generator=gen, stand_in_for=stand_in
+        )
 
     def file_or_generator(
         self,
@@ -313,7 +323,14 @@ class _SceneBuilder:
         *,
         must_be_dir: bool,
         extra_params: Iterable[ET.Element] = (),
-    ) -> tuple[Path | None, GeneratorRef | None]:
+    ) -> tuple[Path | None, GeneratorRef | None, str | None]:
+        """(file, None, None) for a <file>, (None, generator, None) for a <generator>.
+
+        Both together name a file and its stand-in: the file when it is found on the search
+        path, else the generator, returned as (None, generator, the file's text) so that
+        ``plan`` can say what stands in for what.  This is how the bundled course scenes name
+        the course's image and mesh files, which cannot ship with the package.
+        """
         file_el, gen_el = data.find("file"), data.find("generator")
         extra = list(extra_params)
         if registry is not MESHES:
@@ -324,19 +341,27 @@ class _SceneBuilder:
                         "<file> or <generator type=…>",
                         child,
                     )
-        if (file_el is None) == (gen_el is None):
+        if file_el is None and gen_el is None:
             raise self.error(
-                f"the <data> of {what} needs exactly one of <file>path</file> or "
-                '<generator type="…"/>',
+                f"the <data> of {what} needs a <file>path</file> or a "
+                '<generator type="…"/> (or both: the generator stands in for a missing file)',
                 data,
             )
+        stand_in = None
         if file_el is not None:
-            if extra:
-                raise self.error(
-                    f"<{extra[0].tag}> is a generator option, but {what} is loaded from a file",
-                    extra[0],
-                )
-            return self.resolve_path(_text(file_el), file_el, must_be_dir=must_be_dir), None
+            if gen_el is None:
+                if extra:
+                    raise self.error(
+                        f"<{extra[0].tag}> is a generator option, but {what} is loaded from a "
+                        "file",
+                        extra[0],
+                    )
+                path = self.resolve_path(_text(file_el), file_el, must_be_dir=must_be_dir)
+                return path, None, None
+            found = self.find_path(_text(file_el), must_be_dir=must_be_dir)
+            if found is not None:
+                return found, None, None
+            stand_in = _text(file_el) or self._empty(file_el)
         type_name = gen_el.get("type", "").strip()
         if not type_name:
             raise self.error(f'the <generator> of {what} has no type="…" attribute', gen_el)
@@ -362,17 +387,26 @@ class _SceneBuilder:
                 limits.check_generated_cube(gen.name, {**gen.defaults(), **params}, what)
         except A4Error as exc:
             raise self.error(exc.detail, gen_el) from None
-        return None, GeneratorRef(gen.name, tuple(sorted(params.items())))
+        return None, GeneratorRef(gen.name, tuple(sorted(params.items()))), stand_in
 
-    def resolve_path(self, text: str, el: ET.Element, *, must_be_dir: bool) -> Path:
-        if not text:
-            raise self.error("<file> is empty; give a path relative to the scene file", el)
+    def find_path(self, text: str, *, must_be_dir: bool) -> Path | None:
+        """The first existing ``text`` on the search path (absolute: as is), or None."""
         candidate = Path(text)
         bases = [Path()] if candidate.is_absolute() else self.search
         for base in bases:
             full = base / candidate
             if _exists(full, directory=must_be_dir):
                 return full.resolve()
+        return None
+
+    def resolve_path(self, text: str, el: ET.Element, *, must_be_dir: bool) -> Path:
+        if not text:
+            raise self.error("<file> is empty; give a path relative to the scene file", el)
+        found = self.find_path(text, must_be_dir=must_be_dir)
+        if found is not None:
+            return found
+        candidate = Path(text)
+        bases = [Path()] if candidate.is_absolute() else self.search
         kind = "directory" if must_be_dir else "file"
         looked = ", ".join(str(b) for b in bases)
         raise self.error(
