@@ -14,7 +14,7 @@ varying vec3 worldPos;
 varying vec3 worldNormal;
 varying vec2 uv;
 
-// The lighting terms of SPEC §4 with the guards of the numerical policy, copied from
+// The Cook-Torrance terms of docs/design.md §4 with the guards of the numerical policy, copied from
 // wgsl/chunks/math.wgsl and lighting.wgsl: same constants, same order of operations.
 // (GLSL 1.20 has no #include, so each file is self-contained like a student's;
 // tests/test_glsl.py checks that every copy of a function is the same text.)
@@ -33,7 +33,6 @@ const float MIN_N_DOT_V = 1e-4;     // Cook-Torrance denominator floor (silhouet
 const float MIN_V_DOT_H = 1e-4;     // G denominator floor
 const float MIN_N_DOT_H = 1e-4;     // D's cos^4 stays a normal float
 const float MIN_R2 = 1e-12;         // a light on the surface: finite I/r²
-const float MIN_POW_BASE = 1e-30;   // pow(0, s) is undefined in SPIR-V: clamp the base
 
 struct LightSample {
     vec3 L;             // unit direction to the light

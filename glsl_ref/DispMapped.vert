@@ -3,14 +3,19 @@
 // along the object-space normal by height · dispMagnitude, before the world transform.
 //
 // DISPLACED_NORMALS (<displacedNormals>true</displacedNormals>, with a height texture): the
-// normal is rebuilt from the height map's gradient, exactly as wgsl/DispMapped.wgsl explains
-// and computes (same steps, same order).  It reads exact texels with texelFetch and
-// textureSize — GLSL 1.30 built-ins that the translator accepts on the framework's textures.
+// normal is rebuilt from the height map's gradient, as wgsl/DispMapped.wgsl explains and
+// computes (same steps, same order).  WGSL reads texels with textureLoad and the size with
+// textureDimensions; GLSL 1.20 has neither, so this file samples at texel centres and reads
+// the size from normalTextureSize, the one uniform the course framework never had (set by
+// a4wgpu for every material: the normal-slot texture's width and height in texels).
 
 uniform mat4 mViewProjection;
 uniform mat4 mWorld;
 uniform mat3 mWorldIT;
 uniform float dispMagnitude;
+#ifdef DISPLACED_NORMALS
+uniform vec2 normalTextureSize;
+#endif
 
 attribute vec4 vPosition;
 attribute vec3 vNormal;
@@ -30,36 +35,39 @@ float height_at(vec2 uv) {
 }
 
 #ifdef DISPLACED_NORMALS
-float texel_height(ivec2 texel) {
-    return dot(texelFetch(tNormal, texel, 0).rgb, vec3(1.0 / 3.0));
+// The height of one texel (column, row): the filtered lookup at a texel centre returns that
+// texel exactly.  Texel coordinates are whole numbers held in floats (exact below 2^24), since
+// GLSL 1.20 has neither texelFetch nor integer min/max.
+float texel_height(vec2 texel) {
+    return height_at((texel + 0.5) / normalTextureSize);
 }
 
 // ∂h/∂u (axis (1, 0)) or ∂h/∂v (axis (0, 1)) at a texel centre, per unit of uv: the central
 // difference over two texels, one-sided at an edge, 0 along a side one texel long.
-// (GLSL has no integer dot(): the products are written out, exact in integers.)
-float texel_slope(ivec2 texel, ivec2 axis, ivec2 size) {
-    ivec2 hi = min(texel + axis, size - 1);
-    ivec2 lo = max(texel - axis, ivec2(0));
-    int span = (hi - lo).x * axis.x + (hi - lo).y * axis.y;
-    float per_uv = float(size.x * axis.x + size.y * axis.y) / float(max(span, 1));
-    return span > 0 ? (texel_height(hi) - texel_height(lo)) * per_uv : 0.0;
+float texel_slope(vec2 texel, vec2 axis) {
+    vec2 size = normalTextureSize;
+    vec2 hi = min(texel + axis, size - 1.0);
+    vec2 lo = max(texel - axis, vec2(0.0));
+    float span = dot(hi - lo, axis);
+    float per_uv = dot(size, axis) / max(span, 1.0);
+    return span > 0.0 ? (texel_height(hi) - texel_height(lo)) * per_uv : 0.0;
 }
 
 // (h_u, h_v) at uv: texel slopes interpolated with the bilinear weights of clamp-to-edge
 // linear filtering (texel coordinate uv·size − ½, clamped to the texel-centre range).
 vec2 height_gradient(vec2 uv) {
-    ivec2 size = ivec2(textureSize(tNormal, 0));
-    vec2 x = clamp(uv * vec2(size) - 0.5, vec2(0.0), vec2(size - 1));
-    ivec2 t00 = ivec2(floor(x));
-    ivec2 t11 = min(t00 + 1, size - 1);
-    ivec2 t10 = ivec2(t11.x, t00.y);
-    ivec2 t01 = ivec2(t00.x, t11.y);
+    vec2 size = normalTextureSize;
+    vec2 x = clamp(uv * size - 0.5, vec2(0.0), size - 1.0);
+    vec2 t00 = floor(x);
+    vec2 t11 = min(t00 + 1.0, size - 1.0);
+    vec2 t10 = vec2(t11.x, t00.y);
+    vec2 t01 = vec2(t00.x, t11.y);
     vec2 f = x - floor(x);
     vec2 g = vec2(0.0);
     for (int k = 0; k < 2; k++) {
-        ivec2 axis = ivec2(1 - k, k);
-        float s0 = mix(texel_slope(t00, axis, size), texel_slope(t10, axis, size), f.x);
-        float s1 = mix(texel_slope(t01, axis, size), texel_slope(t11, axis, size), f.x);
+        vec2 axis = vec2(1 - k, k);
+        float s0 = mix(texel_slope(t00, axis), texel_slope(t10, axis), f.x);
+        float s1 = mix(texel_slope(t01, axis), texel_slope(t11, axis), f.x);
         g[k] = mix(s0, s1, f.y);
     }
     return g;

@@ -14,7 +14,7 @@ varying vec3 worldPos;
 varying vec3 worldNormal;
 varying vec2 uv;
 
-// The lighting terms of SPEC §4 with the guards of the numerical policy, copied from
+// The Blinn-Phong terms of docs/design.md §4 with the guards of the numerical policy, copied from
 // wgsl/chunks/math.wgsl and lighting.wgsl: same constants, same order of operations.
 // (GLSL 1.20 has no #include, so each file is self-contained like a student's;
 // tests/test_glsl.py checks that every copy of a function is the same text.)
@@ -26,12 +26,6 @@ vec3 safe_normalize(vec3 v) {
     return len2 > MIN_LEN2 ? v * inversesqrt(len2) : vec3(0.0);
 }
 
-const float PI = 3.141592653589793;
-const float F0 = 0.04;              // Schlick's normal-incidence reflectance
-const float MIN_ROUGHNESS = 1e-3;   // Beckmann m is clamped here: D stays finite in float32
-const float MIN_N_DOT_V = 1e-4;     // Cook-Torrance denominator floor (silhouettes)
-const float MIN_V_DOT_H = 1e-4;     // G denominator floor
-const float MIN_N_DOT_H = 1e-4;     // D's cos^4 stays a normal float
 const float MIN_R2 = 1e-12;         // a light on the surface: finite I/r²
 const float MIN_POW_BASE = 1e-30;   // pow(0, s) is undefined in SPIR-V: clamp the base
 

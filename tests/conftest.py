@@ -29,7 +29,7 @@ def scenes_dir() -> Path:
 
 # The bundled scenes with an optional feature switched on: (file, element to insert before, it).
 FLAG_VARIANTS = {
-    "TANGENTS": ("TestSceneNormalMapped.xml", "<shininess>", "<normalSpace>tangent</normalSpace>"),
+    "TANGENTS": ("TestSceneNormalMapped.xml", "<normal>", "<normalSpace>tangent</normalSpace>"),
     "DISPLACED_NORMALS": (
         "TestSceneDispMapped.xml", "<dispMagnitude>", "<displacedNormals>true</displacedNormals>"
     ),

@@ -79,14 +79,26 @@ TABLE = {
             "PhongMaterial": mat("Phong", RED),
         },
         "objects": (
-            obj("Earth", "Sphere", "CookTorranceMaterial", None, ("scale", 0.5, 0.5, 0.5),
-                ("translation", -0.5, 0, 0)),
-            obj("Earth2", "Sphere", "PhongMaterial", None, ("scale", 0.5, 0.5, 0.5),
-                ("translation", 0.5, 0, 0)),
+            obj(
+                "Earth",
+                "Sphere",
+                "CookTorranceMaterial",
+                None,
+                ("scale", 0.5, 0.5, 0.5),
+                ("translation", -0.5, 0, 0),
+            ),
+            obj(
+                "Earth2",
+                "Sphere",
+                "PhongMaterial",
+                None,
+                ("scale", 0.5, 0.5, 0.5),
+                ("translation", 0.5, 0, 0),
+            ),
             *COURSE_LIGHTS,
             AMBIENT_LIGHT,
             CAMERA,
-        ),  # fmt: skip
+        ),
         "lights": COURSE_POINT_LIGHTS,
         "ambient": (0.05, 0.05, 0.05),
         "camera": COURSE_CAMERA,
@@ -96,7 +108,9 @@ TABLE = {
         "textures": {
             "EarthTexture": ("data/textures/heightmaps/earthmap1k.jpg", "TexGenPlanetColor", ()),
             "SphereNormalMapTexture": (
-                "data/textures/normalmaps/earthNormalMap_1k.png", "TexGenNormalFromHeight", ()
+                "data/textures/normalmaps/earthNormalMap_1k.png",
+                "TexGenNormalFromHeight",
+                (),
             ),
         },
         "materials": {
@@ -107,14 +121,26 @@ TABLE = {
             ),
         },
         "objects": (
-            obj("Sphere", "Sphere", "NormalMappedMaterial", None, ("scale", 0.5, 0.5, 0.5),
-                ("translation", -0.5, 0, 0)),
-            obj("Earth", "Sphere", "EarthNormalMappedMaterial", None, ("scale", 0.5, 0.5, 0.5),
-                ("translation", 0.5, 0, 0)),
+            obj(
+                "Sphere",
+                "Sphere",
+                "NormalMappedMaterial",
+                None,
+                ("scale", 0.5, 0.5, 0.5),
+                ("translation", -0.5, 0, 0),
+            ),
+            obj(
+                "Earth",
+                "Sphere",
+                "EarthNormalMappedMaterial",
+                None,
+                ("scale", 0.5, 0.5, 0.5),
+                ("translation", 0.5, 0, 0),
+            ),
             *COURSE_LIGHTS,
             AMBIENT_LIGHT,
             CAMERA,
-        ),  # fmt: skip
+        ),
         "lights": COURSE_POINT_LIGHTS,
         "ambient": (0.05, 0.05, 0.05),
         "camera": COURSE_CAMERA,
@@ -124,13 +150,19 @@ TABLE = {
         "textures": {
             "EarthTexture": ("data/textures/heightmaps/earthmap1k.jpg", "TexGenPlanetColor", ()),
             "SphereHeightMapTexture": (
-                "data/textures/heightmaps/earthbump1k.jpg", "TexGenPlanetHeight", ()
+                "data/textures/heightmaps/earthbump1k.jpg",
+                "TexGenPlanetHeight",
+                (),
             ),
             "TerrainHeightMapTexture": (
-                "data/textures/heightmaps/terrain-heightmap.jpg", "TexGenTerrainHeight", ()
+                "data/textures/heightmaps/terrain-heightmap.jpg",
+                "TexGenTerrainHeight",
+                (),
             ),
             "TerrainTexture": (
-                "data/textures/heightmaps/terrain-texture.jpg", "TexGenTerrainColor", ()
+                "data/textures/heightmaps/terrain-texture.jpg",
+                "TexGenTerrainColor",
+                (),
             ),
         },
         "materials": {
@@ -143,19 +175,43 @@ TABLE = {
             ),
         },
         "objects": (
-            obj("Ground", "Plane", "DispMappedTerrainMaterial", None, ("scale", 20, 20, 20),
-                ("translation", 0, -2, 0)),
-            obj("Earth", "Sphere", "DispMappedSphereMaterial", None, ("scale", 2, 2, 2),
-                ("translation", 0, 6, 0)),
-            obj("LightObj1", "Sphere", "Ambient", None, ("scale", 0.1, 0.1, 0.1),
-                ("translation", 3, 10, -5)),
+            obj(
+                "Ground",
+                "Plane",
+                "DispMappedTerrainMaterial",
+                None,
+                ("scale", 20, 20, 20),
+                ("translation", 0, -2, 0),
+            ),
+            obj(
+                "Earth",
+                "Sphere",
+                "DispMappedSphereMaterial",
+                None,
+                ("scale", 2, 2, 2),
+                ("translation", 0, 6, 0),
+            ),
+            obj(
+                "LightObj1",
+                "Sphere",
+                "Ambient",
+                None,
+                ("scale", 0.1, 0.1, 0.1),
+                ("translation", 3, 10, -5),
+            ),
             obj("Light1", None, None, "LightObj1"),
-            obj("LightObj2", "Sphere", "Ambient", None, ("scale", 0.1, 0.1, 0.1),
-                ("translation", -3, 10, 2)),
+            obj(
+                "LightObj2",
+                "Sphere",
+                "Ambient",
+                None,
+                ("scale", 0.1, 0.1, 0.1),
+                ("translation", -3, 10, 2),
+            ),
             obj("Light2", None, None, "LightObj2"),
             AMBIENT_LIGHT,
             obj("Camera", None, None, None, ("rotation", -30, 10, 0), ("translation", 0, 20, 20)),
-        ),  # fmt: skip
+        ),
         "lights": (((3, 10, -5), (10, 10, 10)), ((-3, 10, 2), (6, 6, 6))),
         "ambient": (0.05, 0.05, 0.05),
         "camera": COURSE_CAMERA,
@@ -205,12 +261,17 @@ TABLE = {
             "RedPhong": mat("Phong", RED),
         },
         "objects": (
-            obj("CookTorranceSphere", "Sphere", "CookTorranceMaterial", None,
-                ("translation", -1.2, 0, 0)),
+            obj(
+                "CookTorranceSphere",
+                "Sphere",
+                "CookTorranceMaterial",
+                None,
+                ("translation", -1.2, 0, 0),
+            ),
             obj("RedSphere", "Sphere", "RedPhong", None, ("translation", 1.2, 0, 0)),
             *OWN_LIGHTS,
             CAMERA,
-        ),  # fmt: skip
+        ),
         "lights": COURSE_POINT_LIGHTS,
         "ambient": (0.05, 0.05, 0.05),
         "camera": COURSE_CAMERA,
@@ -221,10 +282,11 @@ TABLE = {
             "DiscNormals": (None, "TexGenSphereNormalMap", ()),
             "EarthTexture": (None, "TexGenPlanetColor", ()),
             "EarthNormals": (
-                None, "TexGenNormalFromHeight", (("height", "TexGenPlanetHeight"),
-                                                 ("space", "sphere")),
+                None,
+                "TexGenNormalFromHeight",
+                (("height", "TexGenPlanetHeight"), ("space", "sphere")),
             ),
-        },  # fmt: skip
+        },
         "materials": {
             **OWN_MARKER,
             "RedBumps": mat("NormalMapped", RED, "DiscNormals"),

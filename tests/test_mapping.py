@@ -530,12 +530,12 @@ def test_reflection_scene_uploads_its_cube_map_once(gpu, scenes_dir):
     scene = load_scene(scenes_dir / "TestSceneReflection.xml")
     fresh = GpuRenderer(gpu.device, ResourceCache())
     frame = fresh.prepare(scene, 32, 24)
-    assert sorted(fresh.resources.log) == ["cubemap Sky", "mesh SkyBox", "mesh Teapot"]
+    assert sorted(fresh.resources.log) == ["cubemap EnvMap", "mesh SkyBox.obj", "mesh Teapot.obj"]
     assert len(fresh._textures) == 1  # one cube texture shared by the sky box and the teapot
     image = frame.render()
     assert image[..., :3].max() > 0
     plan = make_plan(scene)
-    assert plan.cubemap() == "Sky"
+    assert plan.cubemap() == "EnvMap"
     assert {v.shader: v.providers for v in plan.pipelines} == {
         "Environment": (("environment", "cube"),),
         "ReflectionMap": (("environment", "cube"),),

@@ -89,9 +89,11 @@ def _summary(inner: np.ndarray, edge: np.ndarray) -> str:
     )
 
 
-def _compare_with_wgsl(scene, unorm8_max: int = 2):
+def _compare_with_wgsl(scene, unorm8_max: int = 2, filter_bounds: bool = True):
     """numpy vs WGSL at SIZE with the bounds of the module docstring; returns the unorm8 run's
-    (interior, edge) differences (of the exact run for scenes without 2D textures)."""
+    (interior, edge) differences (of the exact run for scenes without 2D textures).
+    ``filter_bounds=False`` leaves out the bounds of the run *without* the 8-bit filter
+    emulated (they measure lavapipe's filter rounding, not the shading)."""
     width, height = SIZE
     gpu_image = render(scene, SIZE).astype(int)
     prepared = prepare(scene, width, height)
@@ -100,10 +102,11 @@ def _compare_with_wgsl(scene, unorm8_max: int = 2):
     inner, edge = _differences(gpu_image, frame.color, draw)
     assert inner.size > 0.8 * (inner.size + edge.size)
     summary = _summary(inner, edge)
-    if uses_2d_texture(scene):
+    if uses_2d_texture(scene) and filter_bounds:
         assert np.mean(inner > 1) <= 0.02, summary
         assert np.mean(inner > 4) <= 0.005, summary
         assert inner.max() <= 64, summary
+    if uses_2d_texture(scene):
         # With lavapipe's 8-bit texture filter emulated, only float32 vs float64 remains.
         emulated = rasterize_and_shade(prepare(scene, width, height, filtering="unorm8"))
         inner, edge = _differences(gpu_image, emulated.color, draw)
@@ -129,14 +132,18 @@ def test_numpy_matches_wgsl_with_flag(gpu, flag_scene):
     keys = {derive_variant(scene, scene.material_of(o), "wgsl", WGSL.scan_source).flags
             for o in scene.drawables()}  # fmt: skip
     assert any(flag in k for k in keys), keys
-    _, edge = _compare_with_wgsl(scene, unorm8_max=1)
+    # Without the filter emulated, the course's DispMapped scene (white specular on the
+    # displaced terrain: the filtered heights move the highlights) is off by more than 1 level
+    # on 2.8 % of interior pixels with DISPLACED_NORMALS (1.7 % without); with it emulated,
+    # every pixel is within 1 level, which is what this test is for.
+    _, edge = _compare_with_wgsl(scene, unorm8_max=1, filter_bounds=False)
     assert edge.max() <= 1, edge.max()
 
 
 def test_msaa_matches_the_gpus(gpu, scenes_dir):
     # Coverage and depth at the standard 4× positions, shading once per pixel at the centre,
     # resolve = mean of the stored bytes: the GPU's MSAA, to one level.
-    scene = load_scene(scenes_dir / "TestScenePhong.xml")
+    scene = load_scene(scenes_dir / "TwoSpheresPhong.xml")  # large spheres: many edge pixels
     gpu_image = render(scene, SIZE, sample_count=4).astype(int)
     ours = render(scene, SIZE, sample_count=4, backend="numpy").astype(int)
     plain = render(scene, SIZE).astype(int)

@@ -32,7 +32,7 @@ def test_constant_and_texture_providers():
 
 
 def test_uncalled_providers_are_absent(scenes_dir):
-    scene = load_scene(scenes_dir / "TestScenePhong.xml")
+    scene = load_scene(scenes_dir / "TwoSpheresPhong.xml")
     plan = make_plan(scene)
     marker = next(m for m in plan.materials if m.name == "LightMarker")
     assert marker.variant.providers == (("diffuse", "constant"),)
@@ -45,7 +45,7 @@ def test_uncalled_providers_are_absent(scenes_dir):
 
 
 def test_pipelines_cached_by_variant_key(gpu, scenes_dir):
-    scene = load_scene(scenes_dir / "TestScenePhong.xml")
+    scene = load_scene(scenes_dir / "TwoSpheresPhong.xml")
     gpu.prepare(scene, 32, 24)
     count = len(gpu.pipelines)
     gpu.prepare(scene, 32, 24)

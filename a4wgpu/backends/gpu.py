@@ -330,11 +330,16 @@ class GpuRenderer:
                 }
             ],
         )
+        normal_size = (0, 0)
+        if "normal" in variant.texture_slots:  # the GLSL DispMapped's normalTextureSize
+            texture = material.normal.texture
+            assert texture is not None
+            h, w = self.resources.texture(scene.textures[texture]).shape[:2]
+            normal_size = (w, h)
+        packed = interface.pack_material(material, normal_size)
+        material_buffer = {"buffer": self.uniform_buffer(packed)}
         entries: list[dict[str, Any]] = [
-            {
-                "binding": MATERIAL_UNIFORM_BINDING,
-                "resource": {"buffer": self.uniform_buffer(interface.pack_material(material))},
-            },
+            {"binding": MATERIAL_UNIFORM_BINDING, "resource": material_buffer},
         ]
         if variant.texture_slots:
             entries.append({"binding": SAMPLER_BINDING, "resource": self._sampler})

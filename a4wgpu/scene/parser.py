@@ -352,8 +352,7 @@ class _SceneBuilder:
             if gen_el is None:
                 if extra:
                     raise self.error(
-                        f"<{extra[0].tag}> is a generator option, but {what} is loaded from a "
-                        "file",
+                        f"<{extra[0].tag}> is a generator option, but {what} is loaded from a file",
                         extra[0],
                     )
                 path = self.resolve_path(_text(file_el), file_el, must_be_dir=must_be_dir)

@@ -15,7 +15,7 @@ from ..scene.transforms import normal_matrix
 
 FRAME_SIZE = 3 * 64 + 2 * 16 + 2 * MAX_POINT_LIGHTS * 16  # 736 bytes
 OBJECT_SIZE = 64 + 48
-MATERIAL_SIZE = 64
+MATERIAL_SIZE = 80  # 3 vec4, 3 floats, then normalTextureSize (vec2, 8-aligned) at 64
 
 
 @dataclass(frozen=True, eq=False)
@@ -92,9 +92,11 @@ def material_colors(material: MaterialDecl) -> dict[str, np.ndarray]:
     return colors
 
 
-def pack_material(material: MaterialDecl) -> bytes:
+def pack_material(material: MaterialDecl, normal_size: tuple[int, int] = (0, 0)) -> bytes:
+    """The Material block; ``normal_size`` = (width, height) of the normal-slot texture."""
     buf = np.zeros(MATERIAL_SIZE // 4, dtype=np.float32)
     colors = material_colors(material)
     buf[0:4], buf[4:8], buf[8:12] = colors["diffuse"], colors["specular"], colors["normal"]
     buf[12:15] = (material.shininess, material.roughness, material.disp_magnitude)
+    buf[16:18] = normal_size
     return buf.tobytes()
