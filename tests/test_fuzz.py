@@ -31,13 +31,17 @@ from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 from hypothesis.errors import InvalidArgument
 
-from a4wgpu.errors import A4Error
+from a4wgpu.backends.glsl import naga_error
+from a4wgpu.errors import A4Error, ShaderError
 from a4wgpu.resources.loader import register_all
 from a4wgpu.resources.obj import load_obj
 from a4wgpu.resources.registry import CUBEMAPS, MESHES, TEXTURES
 from a4wgpu.scene.model import SHADERS
 from a4wgpu.scene.parser import load_scene
 from a4wgpu.shaders import interface
+from a4wgpu.shaders.glsl import Source, translate_program, translate_stage
+from a4wgpu.shaders.providers import called_providers
+from a4wgpu.shaders.variants import BASE_ATTRIBUTES, Variant
 
 register_all()  # every generator module imported: the registries below are complete
 ROOT = Path(__file__).resolve().parents[1]
@@ -433,12 +437,6 @@ def test_obj_loader_mutated_bytes(workdir, data):
 
 # --- GLSL translator ----------------------------------------------------------------------------
 
-try:
-    from a4wgpu.shaders.glsl import Source, translate_program, translate_stage
-    from a4wgpu.shaders.providers import called_providers
-    from a4wgpu.shaders.variants import BASE_ATTRIBUTES, Variant
-except ImportError:  # pragma: no cover - the translator is not there yet
-    translate_program = None
 
 SHADER_NAMES = [p.stem for p in sorted(ROOT.glob("glsl_ref/*.vert"))]
 GLSL_PAIRS = [
@@ -491,10 +489,26 @@ def mutated_glsl(draw) -> tuple[str, str, frozenset[str]]:
     return stages[0], stages[1], flags
 
 
-@pytest.mark.skipif(translate_program is None, reason="no GLSL translator (a4wgpu/shaders/glsl.py)")
+def compiles_in_naga_or_mapped_error(device, translation) -> bool:
+    """Hand each translated stage to naga: it compiles, or naga's refusal becomes a located
+    ShaderError in the user's file (never another exception, never a crash)."""
+    compiled = True
+    for tr in translation:
+        assert tr.text.startswith("#version 450")
+        try:
+            device.create_shader_module(label=f"glsl {tr.stage[:4]}", code=tr.text)
+        except Exception as exc:  # wgpu's GPUValidationError: mapped back to the 1.20 file
+            err = naga_error(tr, str(exc))
+            assert isinstance(err, ShaderError) and err.file in ("fuzz.vert", "fuzz.frag")
+            assert "naga rejected the translated" in str(err), str(err)
+            compiled = False
+    _event("naga: compiled" if compiled else "naga: refused, mapped")
+    return compiled
+
+
 @fuzz(examples=120)
 @given(mutated_glsl(), st.data())
-def test_glsl_translator_mutated(shaders, data):
+def test_glsl_translator_mutated(gpu, shaders, data):
     vert, frag, flags = shaders
     slots = called_providers(vert + "\n" + frag)
     kind = st.sampled_from(["texture", "constant"])
@@ -508,8 +522,7 @@ def test_glsl_translator_mutated(shaders, data):
         translate_program, Source("fuzz.vert", vert), Source("fuzz.frag", frag), **opts
     )
     if result is not None:
-        for tr in result:
-            assert tr.text.startswith("#version 450")
+        compiles_in_naga_or_mapped_error(gpu.device, result)
     stage = data.draw(st.sampled_from(["vertex", "fragment"]))
     src = Source("fuzz." + stage[:4], vert if stage == "vertex" else frag)
     loads_or_a4error(translate_stage, src, stage, **opts)
@@ -558,7 +571,6 @@ def test_generators_in_range(call):
         assert result.dtype == np.uint8 and result.shape[-1] == 4
 
 
-@pytest.mark.skipif(translate_program is None, reason="no GLSL translator (a4wgpu/shaders/glsl.py)")
 @pytest.mark.parametrize("size", ["016", "020", "0x10", "1.5", "09"])
 def test_glsl_array_size_literals(size):
     """Found by the long fuzz run: ``lightIntensity[016]`` (GLSL octal) raised ValueError."""

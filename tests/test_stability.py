@@ -4,7 +4,6 @@ better-conditioned Beckmann form measurably reduces float32 error (measured on t
 
 from __future__ import annotations
 
-import importlib.util
 from pathlib import Path
 
 import numpy as np
@@ -17,8 +16,6 @@ from a4wgpu.scene.parser import load_scene
 STRESS = Path(__file__).resolve().parents[1] / "scenes" / "stress"
 SIZE = (64, 48)
 CASES = sorted(p.stem for p in STRESS.glob("*.xml") if not p.stem.startswith("reject_"))
-HAS_NUMPY_BACKEND = importlib.util.find_spec("a4wgpu.backends.numpy") is not None
-HAS_GLSL_BACKEND = importlib.util.find_spec("a4wgpu.backends.glsl") is not None
 
 # |GPU − numpy| ≤ bound · max(1, numpy's peak), over rgb.  Untextured: float32 shading only
 # (measured ≤ 5e-6).  Textured: lavapipe's bilinear weights are 8-bit fixed point, numpy's are
@@ -88,13 +85,10 @@ def rgb(image: np.ndarray) -> np.ndarray:
 @pytest.mark.parametrize("case", CASES)
 def test_case_finite_and_matches_numpy(gpu, case):
     scene = load_scene(STRESS / f"{case}.xml")
-    gpu_backends = ["wgsl", "glsl"] if HAS_GLSL_BACKEND else ["wgsl"]
     images = {b: rgb(render(scene, SIZE, backend=b, target_format="rgba32float"))
-              for b in gpu_backends}  # fmt: skip
+              for b in ("wgsl", "glsl")}  # fmt: skip
     for backend, image in images.items():
         assert np.isfinite(image).all(), f"{case}/{backend}: {(~np.isfinite(image)).sum()} NaN/Inf"
-    if not HAS_NUMPY_BACKEND:
-        pytest.skip("numpy backend not installed: GPU finiteness checked only")
     reference = rgb(render(scene, SIZE, backend="numpy", target_format="rgba32float"))
     assert np.isfinite(reference).all()
     if case in NO_BOUND:
@@ -159,7 +153,6 @@ def test_beckmann_cross_product_form_reduces_float32_error(probes):
     assert rows[3e-3]["before"] / rows[3e-3]["after"] > 50
 
 
-@pytest.mark.skipif(not HAS_NUMPY_BACKEND, reason="needs the numpy float64 reference")
 def test_cross_product_form_in_a_render(gpu):
     """highlight_sharp: a pixel at θh = 1.5 m on a roughness-1e-3 plane; the pre-issue-6 chunk
     misses numpy's value by 11 %, the current one by 9e-5 (measured)."""
@@ -199,8 +192,6 @@ def test_lighting_at_the_edges_is_finite_and_matches_numpy(probes):
     # Exposure × intensity at the load limit (1e14) and a light on the surface: still 50× below
     # float32's maximum.
     assert np.abs(out).max() < 3.4e38 / 50
-    if not HAS_NUMPY_BACKEND:
-        pytest.skip("numpy backend not installed")
     from a4wgpu.backends.numpy import shading
 
     lights = (x["light_positions"], x["light_intensities"])
@@ -224,3 +215,16 @@ def test_stress_command(tmp_path, capsys):
     assert "zero_scale" in out and "<zPlanes> needs 0 < near < far, got '0 1000'" in out
     assert (tmp_path / "zero_scale.wgsl.npy").is_file()
     assert (tmp_path / "stress.txt").is_file()
+
+
+@pytest.mark.parametrize("backend", ["wgsl", "glsl", "numpy"])
+def test_roughness_0_renders_as_the_minimum_roughness(gpu, backend):
+    """docs/stability.md: roughness 0 is clamped to MIN_ROUGHNESS = 1e-3 — the same image, bit
+    for bit, in every backend (and not a black image: the diffuse sphere peaks at 0.58)."""
+    zero, minimum = (
+        render(load_scene(STRESS / f"{case}.xml"), SIZE, backend=backend,
+               target_format="rgba32float")
+        for case in ("roughness_0", "roughness_1e-3")
+    )  # fmt: skip
+    np.testing.assert_array_equal(zero, minimum)
+    assert rgb(zero).max() > 0.5

@@ -358,20 +358,35 @@ def test_backend_key_h_and_screenshot(open_viewer, tmp_path):
     key(viewer, "p")
     shown = viewer.step(0.0, capture=True)
     assert "W / S" in viewer.out.getvalue()
-    if viewer.backend == "glsl":  # the GLSL backend exists: the window draws with it
-        assert_close(shown, render(load_scene(PHONG), SIZE, backend="glsl"))
-        key(viewer, "b")
-        viewer.step(0.0)
-        assert viewer.backend == "wgsl"
-    else:  # not there (yet) or failing: said so, and still drawing with wgsl
-        assert viewer.backend == "wgsl"
-        assert "staying on wgsl" in viewer.err.getvalue()
+    # B switched to the GLSL backend, which draws the frame; B again goes back to WGSL.
+    assert viewer.backend == "glsl", viewer.err.getvalue()
+    assert "a4wgpu: backend glsl" in viewer.out.getvalue()
+    assert_close(shown, render(load_scene(PHONG), SIZE, backend="glsl"))
+    key(viewer, "b")
+    viewer.step(0.0)
+    assert viewer.backend == "wgsl" and viewer.err.getvalue() == ""
     (png,) = (tmp_path / "shots").glob("*.png")
     from PIL import Image
 
     saved = np.asarray(Image.open(png).convert("RGBA"))
     np.testing.assert_array_equal(saved, viewer.frame.read())
     assert_close(saved, shown)
+
+
+def test_a_broken_backend_is_an_error_not_a_fallback(open_viewer, monkeypatch):
+    """B onto a GLSL backend that raises (a bug, not a user's shader): the error propagates."""
+    from a4wgpu.backends.glsl import GLSL
+
+    viewer = open_viewer()
+    viewer.gpu.pipelines.clear()
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("translator exploded")
+
+    monkeypatch.setattr(GLSL, "create_modules", broken)
+    with pytest.raises(RuntimeError, match="translator exploded"):
+        viewer.cycle_backend()
+    assert viewer.backend == "wgsl"
 
 
 def test_real_event_loop_draws_and_closes(open_viewer):
@@ -458,12 +473,6 @@ def test_resized_window_renders_at_the_new_size(open_viewer):
 
 
 def test_glsl_user_shader_edit_reloads(open_viewer, tmp_path):
-    from a4wgpu.backends import shader_backend
-
-    try:
-        shader_backend("glsl")
-    except Exception as exc:
-        pytest.skip(f"the glsl backend is not available: {exc}")
     folder = tmp_path / "glsl"
     folder.mkdir()
     for suffix in (".vert", ".frag"):

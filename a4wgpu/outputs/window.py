@@ -185,14 +185,7 @@ class Viewer:
         if backend not in GPU_BACKENDS:
             raise A4Error(f"the window draws with a GPU backend: {', '.join(GPU_BACKENDS)}")
         canvas_class, self._loop = glfw_canvas()
-        try:
-            shader_backend(backend)
-        except Exception as exc:  # e.g. the glsl module is not there yet
-            if isinstance(exc, A4Error):
-                raise
-            raise A4Error(
-                f"the {backend} backend is not available ({exc}); use --backend wgsl"
-            ) from None
+        shader_backend(backend)  # both GPU backends ship; anything but an A4Error is a bug
 
         if gpu is None:
             from ..backends.gpu import renderer
@@ -318,18 +311,13 @@ class Viewer:
     # -- actions
 
     def cycle_backend(self) -> str:
-        """Switch to the next GPU backend; stays on the current one if that one fails."""
+        """Switch to the next GPU backend.  Where the scene cannot be built with it (an
+        ``A4Error``: a user shader that does not compile in that language), say so and stay;
+        any other exception is a bug and propagates."""
         new = GPU_BACKENDS[(GPU_BACKENDS.index(self.backend) + 1) % len(GPU_BACKENDS)]
         try:
-            shader_backend(new)
-        except Exception as exc:  # an A4Error, or ImportError while glsl.py does not exist
-            print(f"a4wgpu: the {new} backend is not available ({exc}); staying on "
-                  f"{self.backend}", file=self.err)  # fmt: skip
-            self.last_error = str(exc)
-            return self.backend
-        try:
             frame = self.gpu.prepare(self.scene, self.frame.width, self.frame.height, backend=new)
-        except Exception as exc:
+        except A4Error as exc:
             self._report(exc, f"the {new} backend failed on this scene; staying on {self.backend}")
             return self.backend
         self.backend, self.frame = new, frame
