@@ -1,4 +1,8 @@
-"""The parsed scene: plain, immutable dataclasses.  Renderers read them and never mutate them.
+"""The parsed scene: plain, immutable dataclasses.  Renderers read them and cannot mutate them:
+the dataclasses are frozen, their collections are tuples or read-only mappings
+(``types.MappingProxyType``) and their numpy arrays are copies marked read-only, so an attempt
+raises (``FrozenInstanceError``, ``TypeError``, ``ValueError: assignment destination is
+read-only``).  ``dataclasses.replace`` makes a changed copy.
 
 Coordinates: right-handed world, +Y up; the camera looks down its local −Z.  Matrices are 4×4
 float64 numpy arrays acting on column vectors.  Colours given as ints 0..255 in the XML are kept
@@ -7,8 +11,10 @@ as ints here; providers divide by 255.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from types import MappingProxyType
 from typing import Any
 
 import numpy as np
@@ -26,6 +32,18 @@ SHADERS = (
 )
 MAX_POINT_LIGHTS = 16
 RGBA = tuple[int, int, int, int]
+
+
+def _read_only(array: Any) -> np.ndarray:
+    """A read-only float64 copy (the caller's array stays writable and unshared)."""
+    out = np.array(array, dtype=np.float64)
+    out.setflags(write=False)
+    return out
+
+
+def _freeze_arrays(obj: Any, *names: str) -> None:
+    for name in names:
+        object.__setattr__(obj, name, _read_only(getattr(obj, name)))
 
 
 @dataclass(frozen=True)
@@ -127,6 +145,9 @@ class SceneObject:
     material: str | None = None
     parent: str | None = None
 
+    def __post_init__(self) -> None:
+        _freeze_arrays(self, "world")
+
 
 @dataclass(frozen=True, eq=False)
 class Camera:
@@ -139,6 +160,9 @@ class Camera:
     image_size: tuple[float, float] = (0.02, 0.02)
     orthographic: bool = False
     exposure: float = 2.0
+
+    def __post_init__(self) -> None:
+        _freeze_arrays(self, "world")
 
     @property
     def position(self) -> np.ndarray:
@@ -164,22 +188,31 @@ class Light:
     intensity: tuple[float, float, float] = (1.0, 1.0, 1.0)
     ambient: bool = False
 
+    def __post_init__(self) -> None:
+        _freeze_arrays(self, "position")
+
 
 @dataclass(frozen=True, eq=False)
 class Scene:
     """A loaded, validated scene."""
 
     path: Path
-    textures: dict[str, TextureDecl]
-    cubemaps: dict[str, CubeMapDecl]
-    meshes: dict[str, MeshDecl]
-    materials: dict[str, MaterialDecl]
+    textures: Mapping[str, TextureDecl]  # read-only views of private copies
+    cubemaps: Mapping[str, CubeMapDecl]
+    meshes: Mapping[str, MeshDecl]
+    materials: Mapping[str, MaterialDecl]
     objects: tuple[SceneObject, ...]
     camera: Camera
     lights: tuple[Light, ...]  # point lights that reach the shaders (at most 16)
     ambient: tuple[float, float, float] = (0.0, 0.0, 0.0)
     background: tuple[float, float, float] = (0.0, 0.0, 0.0)
     warnings: tuple[str, ...] = field(default=())
+
+    def __post_init__(self) -> None:
+        for name in ("textures", "cubemaps", "meshes", "materials"):
+            object.__setattr__(self, name, MappingProxyType(dict(getattr(self, name))))
+        for name in ("objects", "lights", "ambient", "background", "warnings"):
+            object.__setattr__(self, name, tuple(getattr(self, name)))
 
     @property
     def name(self) -> str:
