@@ -29,6 +29,10 @@ struct Material {
     shininess: f32,
     roughness: f32,
     dispMagnitude: f32,
+    // The normal-slot texture's width and height in texels (0 for a constant): the GLSL 1.20
+    // DispMapped reference needs it for DISPLACED_NORMALS (1.20 has no textureSize); WGSL has
+    // textureDimensions and does not read it.  The one uniform the course framework never had.
+    normalTextureSize: vec2<f32>,
 };
 @group(2) @binding(0) var<uniform> material: Material;
 
