@@ -360,7 +360,7 @@ def test_names_that_are_keywords_in_450_are_renamed(gpu):
             "test.frag:2:15: uniform glossiness is not part of the framework's shader interface, "
             "so nothing would ever set it; use one of mView, mProj, mViewProjection, worldCam, "
             "exposure, ambientLightIntensity, numLights, lightPosition, lightIntensity, mWorld, "
-            "mWorldIT, shininess, roughness, dispMagnitude, or make it a const",
+            "mWorldIT, shininess, roughness, dispMagnitude, normalTextureSize, or make it a const",
         ),
         (
             "uniform vec3 lightPosition[8];",

@@ -448,8 +448,9 @@ def test_scene_edit_reloads_and_a_broken_scene_keeps_the_last_frame(open_viewer,
     viewer = open_viewer(scene)
     first = viewer.step(0.0, capture=True)
     text = scene.read_text()
-    edit(scene, text.replace("<translation>1.2 0 0</translation>", "<translation>2 0 0"
-                             "</translation>"))  # fmt: skip
+    assert text.count("<scale>0.5 0.5 0.5</scale>") == 1  # the Earth
+    edit(scene, text.replace("<scale>0.5 0.5 0.5</scale>", "<scale>0.5 0.5 0.5</scale>"
+                             "<translation>1 0 0</translation>"))  # fmt: skip
     moved = viewer.step(0.0, capture=True)
     assert np.abs(moved.astype(int) - first.astype(int)).max() > 10
     edit(scene, text.replace("</scene>", ""))  # not well-formed
