@@ -66,6 +66,15 @@ class Plan:
         if unused:
             lines.append(f"textures declared but unused (never decoded): {', '.join(unused)}")
         lines.append(f"cube map: {self.cubemap() or 'none (no environment binding, no sky pass)'}")
+        stand_ins = [
+            f"{d.name}: {d.stand_in_for} → {d.generator.type}"
+            for decls in (scene.textures, scene.cubemaps, scene.meshes)
+            for d in decls.values()
+            if d.stand_in_for is not None and d.generator is not None
+        ]
+        if stand_ins:
+            lines.append("stand-ins (file not found, its generator used):")
+            lines += [f"  {row}" for row in stand_ins]
         lines.append("materials:")
         for m in self.materials:
             decl = scene.materials[m.name]

@@ -414,3 +414,18 @@ def test_a_course_file_that_exists_is_used_instead_of_its_stand_in(tmp_path):
     decl = load_scene(tmp_path / "TestScenePhong.xml").textures["EarthTexture"]
     assert decl.file == (tmp_path / "data" / "textures" / "Earth.png").resolve()
     assert (decl.generator, decl.stand_in_for) == (None, None)
+
+
+def test_plan_names_the_stand_ins(scenes_dir, capsys):
+    from a4wgpu.cli import main
+
+    assert main(["plan", str(scenes_dir / "TestSceneReflection.xml")]) == 0
+    out = capsys.readouterr().out
+    assert (
+        "stand-ins (file not found, its generator used):\n"
+        "  EnvMap: data/textures/Envir/LancellottiChapel/ → CubeGenSky\n"
+        "  Teapot.obj: data/meshes/teapot.obj → MeshGenTeapot\n"
+        "  SkyBox.obj: data/meshes/skybox.obj → MeshGenSkyBox\n"
+    ) in out
+    assert main(["plan", str(scenes_dir / "TwoSpheresPhong.xml")]) == 0
+    assert "stand-ins" not in capsys.readouterr().out
