@@ -28,7 +28,7 @@ def test_shader_dir_replaces_only_the_builtin_it_holds():
     scene = load_scene(SCENE, shader_dir=STUDENT)
     shaders = {m.name: (m.shader, m.shader_file) for m in scene.materials.values()}
     assert shaders["CookTorranceMaterial"] == ("CookTorrance", STUDENT / "CookTorrance.vert")
-    assert shaders["RedPhong"] == ("Phong", None)  # no Phong.vert there: the built-in
+    assert shaders["PhongMaterial"] == ("Phong", None)  # no Phong.vert there: the built-in
     # without --shader-dir a scene's own folder never replaces a built-in
     assert load_scene(SCENE).materials["CookTorranceMaterial"].shader_file is None
 
@@ -44,8 +44,8 @@ def test_student_cook_torrance_runs_without_renaming(gpu):
     changed = np.abs(d).max(axis=-1) > 0
     width = SIZE[0]
     assert not changed[:, width // 2 :].any()  # the right (Phong) sphere is the built-in
-    assert changed[:, : width // 2].sum() > 300  # the left sphere, ~460 pixels at 80x60
-    exposure, ambient, kd = 2.0, 0.05, np.array([30, 130, 255]) / 255.0
+    assert changed[:, : width // 2].sum() > 100  # the left sphere, ~112 pixels at 80x60
+    exposure, ambient, kd = 2.0, 0.05, np.array([255, 0, 20]) / 255.0  # the course scene
     assert np.abs(d[changed] - exposure * ambient * kd).max() < 1e-5
 
 
@@ -56,7 +56,7 @@ def test_compare_glsl_dir_against_wgsl(gpu, capsys, tmp_path):
     assert code == 1  # over tolerance: the student's shader differs
     row = next(line for line in out.splitlines() if line.startswith("TestSceneCookTorrance"))
     assert f"glsl:{STUDENT} vs wgsl" in row and "OVER" in row
-    # the blue channel's extra ambient: 2 · 0.05 · 1.0 = 0.1 (float32 column)
+    # the red channel's extra ambient: exposure 2 · 0.05 · 1.0 = 0.1 (float32 column)
     assert "1.000e-01" in row
     (diff,) = tmp_path.glob("TestSceneCookTorrance_glsl-*_vs_wgsl.png")
     img = np.asarray(Image.open(diff))

@@ -123,6 +123,10 @@ MATERIAL = UniformBlock(
         Field("shininess", "float"),
         Field("roughness", "float"),
         Field("dispMagnitude", "float"),
+        # The GLSL 1.20 DispMapped reference needs it for DISPLACED_NORMALS (1.20 has no
+        # textureSize); WGSL has textureDimensions and does not read it. The one uniform the
+        # course framework never had.
+        Field("normalTextureSize", "vec2", comment="normal-slot texture size in texels; 0: none"),
     ),
     "Per material: constant-colour providers read their colour here; textured ones ignore it.",
 )  # fmt: skip
@@ -309,7 +313,8 @@ def material_colors(material: MaterialDecl) -> dict[str, np.ndarray]:
     return colors
 
 
-def pack_material(material: MaterialDecl) -> bytes:
+def pack_material(material: MaterialDecl, normal_size: tuple[int, int] = (0, 0)) -> bytes:
+    """The Material block; ``normal_size`` = (width, height) of the normal-slot texture."""
     colors = material_colors(material)
     return pack_block(
         MATERIAL,
@@ -318,5 +323,6 @@ def pack_material(material: MaterialDecl) -> bytes:
             "shininess": material.shininess,
             "roughness": material.roughness,
             "dispMagnitude": material.disp_magnitude,
+            "normalTextureSize": normal_size,
         },
     )

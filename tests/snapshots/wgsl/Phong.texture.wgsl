@@ -32,6 +32,7 @@ struct Material {
     shininess: f32,
     roughness: f32,
     dispMagnitude: f32,
+    normalTextureSize: vec2<f32>,          // normal-slot texture size in texels; 0: none
 };
 @group(2) @binding(0) var<uniform> material: Material;
 
