@@ -137,7 +137,7 @@ def kernel_time(flags: frozenset[str], invocations: int, iterations: int):
     import wgpu
 
     from a4wgpu.backends.device import get_device
-    from a4wgpu.stability import frame_bytes
+    from a4wgpu.diagnostics.stability import frame_bytes
 
     device = get_device()
     with tempfile.TemporaryDirectory() as tmp:

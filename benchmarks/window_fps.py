@@ -18,7 +18,7 @@ import time
 from a4wgpu.backends.device import adapter_description
 from a4wgpu.backends.gpu import renderer
 from a4wgpu.commands import bundled_scenes, parse_size
-from a4wgpu.outputs.window import Viewer
+from a4wgpu.viewer.window import Viewer
 
 
 def measure(seconds: float, frame) -> tuple[float, float]:

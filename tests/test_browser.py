@@ -53,9 +53,9 @@ from a4wgpu.api import render
 from a4wgpu.backends import numpy as numpy_backend
 from a4wgpu.backends.numpy import raster
 from a4wgpu.cli import main
-from a4wgpu.outputs.camera_control import CameraController
 from a4wgpu.scene.parser import load_scene
 from a4wgpu.shaders import interface
+from a4wgpu.viewer.camera_control import CameraController
 from a4wgpu.web import chromium
 from a4wgpu.web.export import export_page, read_page_pixels
 from a4wgpu.web.tint import WgslModule, compile_modules, package_modules, user_modules

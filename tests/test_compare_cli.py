@@ -11,7 +11,7 @@ import pytest
 from PIL import Image
 
 from a4wgpu.cli import main
-from a4wgpu.outputs.compare import flip_map
+from a4wgpu.diagnostics.compare import flip_map
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENES = ROOT / "scenes"

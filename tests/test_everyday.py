@@ -19,7 +19,7 @@ import pytest
 import a4wgpu
 from a4wgpu.cli import main
 from a4wgpu.errors import A4Error, A4Warning
-from a4wgpu.outputs import files
+from a4wgpu.io import files
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENES = ROOT / "scenes"

@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 
 from a4wgpu.backends.glsl import GLSL, naga_error, translate_variant
+from a4wgpu.diagnostics.compare import ONE_LEVEL, compare_pair, coverage, render_backend
 from a4wgpu.errors import ShaderError
-from a4wgpu.outputs.compare import ONE_LEVEL, compare_pair, coverage, render_backend
 from a4wgpu.scene.parser import load_scene
 from a4wgpu.shaders.glsl import Source, translate_program, translate_stage
 from a4wgpu.shaders.providers import called_providers
@@ -515,7 +515,7 @@ def test_user_glsl_shader_renders_from_scene_folder(gpu, tmp_path):
 
 
 def test_coverage_and_metrics_on_synthetic_renders():
-    from a4wgpu.outputs.compare import Renders
+    from a4wgpu.diagnostics.compare import Renders
 
     h, w = 4, 5
     bg = np.zeros((h, w, 4), np.float32)

@@ -20,8 +20,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from a4wgpu.diagnostics.compare import render_backend
 from a4wgpu.errors import A4Error
-from a4wgpu.outputs.compare import render_backend
 from a4wgpu.scene.parser import load_scene
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -56,7 +56,7 @@ def test_a_renderer_of_its_own_takes_other_chunks_and_leaves_the_shared_one_alon
 
     from a4wgpu.backends import gpu as gpu_module
     from a4wgpu.backends import shader_backend
-    from a4wgpu.stability import render_with_lighting
+    from a4wgpu.diagnostics.stability import render_with_lighting
 
     scene = load_scene(ROOT / "scenes" / "TestSceneCookTorrance.xml")
     chunks = source_dir("wgsl") / "chunks"

@@ -1,8 +1,9 @@
 """Shading-function probes (issue 5): each WGSL lighting term on the GPU vs float64.
 
 Each term's relative error stays under its stated, conditioning-aware bound (see
-``a4wgpu.probes.TERMS``) over its well-conditioned region, i.e. away from the documented guard
-regions; no term outputs NaN or ±Inf anywhere in the sweeps, guard regions included.
+``a4wgpu.diagnostics.probes.TERMS``) over its well-conditioned region, i.e. away from the
+documented guard regions; no term outputs NaN or ±Inf anywhere in the sweeps, guard regions
+included.
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ import numpy as np
 import pytest
 
 from a4wgpu.backends.numpy import shading
-from a4wgpu.probes import TERMS, ProbeRunner, format_table, kernel_source, run_probes
+from a4wgpu.diagnostics.probes import TERMS, ProbeRunner, format_table, kernel_source, run_probes
 from a4wgpu.shaders.sources import source_dir
 
 
@@ -59,7 +60,7 @@ def test_guard_constants_equal_the_wgsl_ones():
 
 
 def test_terminal_table_is_readable_and_markdown_on_request(results, capsys):
-    from a4wgpu.probes import format_text
+    from a4wgpu.diagnostics.probes import format_text
 
     text = format_text(results)
     assert max(len(line) for line in text.splitlines()) <= 100

@@ -20,7 +20,7 @@ from a4wgpu import limits
 from a4wgpu.backends import device as device_mod
 from a4wgpu.cli import main
 from a4wgpu.errors import A4Error, DeviceError
-from a4wgpu.outputs import files
+from a4wgpu.io import files
 from a4wgpu.scene.parser import load_scene
 
 ROOT = Path(__file__).resolve().parents[1]

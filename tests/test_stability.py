@@ -132,13 +132,13 @@ def test_every_reject_scene_is_listed():
 
 @pytest.fixture(scope="module")
 def probes(gpu):
-    from a4wgpu.stability import Probes
+    from a4wgpu.diagnostics.stability import Probes
 
     return Probes(gpu.device)
 
 
 def test_beckmann_cross_product_form_reduces_float32_error(probes):
-    from a4wgpu.stability import beckmann_table
+    from a4wgpu.diagnostics.stability import beckmann_table
 
     rows = {r["m"]: r for r in beckmann_table(probes)}
     # Measured on lavapipe (docs/stability.md): m = 1e-3: 2.1e-1 → 2.9e-4; m = 1e-2: 2.3e-3 →
@@ -156,7 +156,7 @@ def test_beckmann_cross_product_form_reduces_float32_error(probes):
 def test_cross_product_form_in_a_render(gpu):
     """highlight_sharp: a pixel at θh = 1.5 m on a roughness-1e-3 plane; the pre-issue-6 chunk
     misses numpy's value by 11 %, the current one by 9e-5 (measured)."""
-    from a4wgpu.stability import legacy_lighting_chunk, render_with_lighting
+    from a4wgpu.diagnostics.stability import legacy_lighting_chunk, render_with_lighting
 
     scene = load_scene(STRESS / "highlight_sharp.xml")
     ref = rgb(render(scene, SIZE, backend="numpy", target_format="rgba32float"))
@@ -169,7 +169,7 @@ def test_cross_product_form_in_a_render(gpu):
 
 
 def test_fresnel_needs_no_other_form_and_g_over_nv_is_stable(probes):
-    from a4wgpu.stability import fresnel_table, geometry_table
+    from a4wgpu.diagnostics.stability import fresnel_table, geometry_table
 
     for r in fresnel_table(probes):
         # F ≈ F0 where 1 − V·H cancels: F's error stays at float32 rounding either way, though
@@ -185,7 +185,7 @@ def test_fresnel_needs_no_other_form_and_g_over_nv_is_stable(probes):
 
 
 def test_lighting_at_the_edges_is_finite_and_matches_numpy(probes):
-    from a4wgpu.stability import shade_extremes
+    from a4wgpu.diagnostics.stability import shade_extremes
 
     x, out = shade_extremes(probes)
     assert np.isfinite(out).all()

@@ -25,7 +25,8 @@ import pytest
 
 from a4wgpu.api import render
 from a4wgpu.errors import A4Error
-from a4wgpu.outputs.camera_control import (
+from a4wgpu.scene.parser import load_scene
+from a4wgpu.viewer.camera_control import (
     DRAG_DEGREES_PER_PIXEL,
     EXPOSURE_STEP,
     MOVE_SPEED,
@@ -33,7 +34,6 @@ from a4wgpu.outputs.camera_control import (
     ZOOM_STEP,
     CameraController,
 )
-from a4wgpu.scene.parser import load_scene
 
 ROOT = Path(__file__).resolve().parents[1]
 PHONG = ROOT / "scenes" / "TestScenePhong.xml"
@@ -184,7 +184,7 @@ def test_no_display_is_a_clear_error(monkeypatch, capsys):
     monkeypatch.delenv("DISPLAY", raising=False)
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
     from a4wgpu.cli import main
-    from a4wgpu.outputs.window import Viewer
+    from a4wgpu.viewer.window import Viewer
 
     with pytest.raises(A4Error, match="a4wgpu render SCENE"):
         Viewer(PHONG)
@@ -243,7 +243,7 @@ def display(xvfb, monkeypatch):
 @pytest.fixture
 def open_viewer(display, gpu, tmp_path):
     """Opens viewers (160×120, reload checked every frame) and closes them after the test."""
-    from a4wgpu.outputs.window import Viewer
+    from a4wgpu.viewer.window import Viewer
 
     viewers = []
 

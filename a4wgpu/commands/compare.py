@@ -11,8 +11,7 @@ from pathlib import Path
 
 from ..backends import BACKENDS, GPU_BACKENDS
 from ..backends.numpy.sampling import FILTERS
-from ..errors import A4Error
-from ..outputs.compare import (
+from ..diagnostics.compare import (
     ONE_LEVEL,
     compare_renders,
     diff_image,
@@ -20,8 +19,9 @@ from ..outputs.compare import (
     format_table,
     render_backend,
 )
-from ..outputs.files import check_writable, folder_option, refuse_shared, write_png
-from ..outputs.progress import progress
+from ..errors import A4Error
+from ..io.files import check_writable, folder_option, refuse_shared, write_png
+from ..io.progress import progress
 from ..scene.parser import load_scene
 from . import add_scene_options, load, parse_size, scene_paths
 

@@ -45,7 +45,7 @@ def run(args: argparse.Namespace) -> int:
     print(f"{page}  ({width}x{height}, {size:.1f} MB); open it in a WebGPU browser, or serve "
           f"it: python3 -m http.server -d {folder}")  # fmt: skip
     if args.screenshot:
-        from ..outputs.files import write_png
+        from ..io.files import write_png
         from ..web.export import read_page_pixels
 
         png = write_png(args.screenshot, read_page_pixels(page))

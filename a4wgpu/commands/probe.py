@@ -25,8 +25,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from ..diagnostics.probes import format_table, format_text, run_probes
     from ..errors import A4Error
-    from ..probes import format_table, format_text, run_probes
 
     if not 1 <= args.count <= 4_000_000:
         raise A4Error(f"--count must be between 1 and 4000000, got {args.count}")

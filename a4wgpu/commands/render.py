@@ -10,7 +10,7 @@ from pathlib import Path
 from ..api import render
 from ..backends import BACKENDS
 from ..errors import A4Error, DeviceError
-from ..outputs.files import check_writable, output_targets, write_npy, write_png
+from ..io.files import check_writable, output_targets, write_npy, write_png
 from . import add_scene_options, list_scenes, load, parse_size, scene_paths
 
 

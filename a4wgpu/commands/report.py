@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from ..outputs.files import check_writable, folder_option
+from ..io.files import check_writable, folder_option
 from . import add_scene_options, load, scene_paths
 
 
@@ -17,7 +17,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "time around the scene as declared; measure each point's error against a supersampled, "
         "finely tessellated numpy float64 reference and its run time (steady median, first "
         "frame); write report.md, report.csv and plots/SCENE.png (RMSE against time, Pareto "
-        "front marked) into DIR. See a4wgpu/report.py for the exact reference.",
+        "front marked) into DIR. See a4wgpu/diagnostics/report.py for the exact reference.",
     )  # fmt: skip
     p.add_argument("scenes", nargs="*", metavar="SCENE", help="scene XML files")
     p.add_argument("-o", "--output", metavar="DIR", default="out/report",
@@ -32,7 +32,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..report import run_report
+    from ..diagnostics.report import run_report
 
     out = folder_option("-o", args.output)
     check_writable([out / "report.md", out / "plots" / "x.png"], "-o")

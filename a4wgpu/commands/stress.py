@@ -21,7 +21,7 @@ import numpy as np
 from ..api import render
 from ..backends import BACKENDS
 from ..errors import A4Error
-from ..outputs.files import (
+from ..io.files import (
     check_writable,
     folder_option,
     refuse_shared,
@@ -29,7 +29,7 @@ from ..outputs.files import (
     write_png,
     write_text,
 )
-from ..outputs.progress import progress, write
+from ..io.progress import progress, write
 from ..shaders.sources import source_dir
 from . import add_scene_options, load, parse_size
 

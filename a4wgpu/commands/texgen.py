@@ -20,8 +20,8 @@ from typing import Any
 import numpy as np
 
 from ..errors import A4Error
-from ..outputs.files import check_writable, output_targets, write_png
-from ..outputs.progress import busy
+from ..io.files import check_writable, output_targets, write_png
+from ..io.progress import busy
 from ..resources.loader import register_all
 from ..resources.registry import CUBEMAPS, TEXTURES, Generator, Param
 

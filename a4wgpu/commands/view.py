@@ -28,7 +28,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     # Imported here so that 'a4wgpu render' never loads glfw.
-    from ..outputs.window import Viewer
+    from ..viewer.window import Viewer
 
     viewer = Viewer(
         resolve_scene(args.scene), size=args.size, backend=args.backend, asset_path=args.asset_path,

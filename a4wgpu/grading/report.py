@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import A4Error
-from ..outputs.files import write_atomic, write_text
+from ..io.files import write_atomic, write_text
 from .submissions import COURSE_SHADERS
 from .tasks import METRICS, VERDICTS
 

@@ -87,7 +87,7 @@ def execute(task: dict[str, Any], started: Callable[[], None] = lambda: None) ->
     limit counts — then the submission's render and the metrics."""
     from ..api import render
     from ..errors import A4Error, DeviceError
-    from ..outputs.files import png_bytes
+    from ..io.files import png_bytes
     from ..scene.parser import load_scene
 
     size = tuple(task["size"])
@@ -143,7 +143,7 @@ def flip_mean(reference: np.ndarray, test: np.ndarray) -> float:
 
     The framework writes linear values straight to an 8-bit target that a display shows as
     sRGB, so the images are what the viewer sees: LDR, sRGB-encoded."""
-    from ..outputs.compare import flip_error
+    from ..diagnostics.compare import flip_error
 
     return flip_error(reference, test)[1]
 

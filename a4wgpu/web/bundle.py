@@ -23,7 +23,6 @@ import numpy as np
 from .. import limits
 from ..backends.gpu import ATTRIBUTE_FORMATS, _located
 from ..backends.wgsl import WGSL
-from ..outputs import camera_control as cc
 from ..resources.loader import ResourceCache, decl_key
 from ..resources.mesh import Mesh
 from ..resources.uv_frame import uv_derivatives
@@ -32,6 +31,7 @@ from ..shaders import interface
 from ..shaders.providers import MATERIAL_UNIFORM_BINDING, SAMPLER_BINDING, TEXTURE_BINDINGS
 from ..shaders.variants import Variant, derive_variant
 from ..shaders.wgsl import assemble_wgsl
+from ..viewer import camera_control as cc
 
 # WebGPU's default limits: what every browser grants a page that asks for nothing more.
 WEBGPU_MAX_TEXTURE_2D = 8192
@@ -107,7 +107,7 @@ def material_entries(variant: Variant) -> list[dict[str, Any]]:
 
 
 def controls() -> dict[str, Any]:
-    """The viewer's keymap and speeds (``outputs/camera_control.py``) for the page."""
+    """The viewer's keymap and speeds (``viewer/camera_control.py``) for the page."""
     return {
         "moveSpeed": cc.MOVE_SPEED,
         "turnSpeed": cc.TURN_SPEED,

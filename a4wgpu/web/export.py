@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from ..outputs.files import write_text
+from ..io.files import write_text
 from ..scene.model import Scene
 from .bundle import Bundle, build_bundle
 

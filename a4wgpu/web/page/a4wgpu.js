@@ -5,7 +5,7 @@
 // counter-clockwise fronts, an rgba8unorm target cleared to the background.  The target is then
 // copied texel for texel into an rgba8unorm canvas, so the page shows the PNG's linear values.
 //
-// The camera and exposure keys are those of `a4wgpu view` (a4wgpu/outputs/camera_control.py,
+// The camera and exposure keys are those of `a4wgpu view` (a4wgpu/viewer/camera_control.py,
 // whose constants arrive in scene.controls).  For tools: window.a4wgpu.ready (resolved once the
 // first frame is drawn, rejected with the reason when the page cannot draw) and
 // window.a4wgpu.readPixels() -> {width, height, data: base64 RGBA, row 0 at the top}.

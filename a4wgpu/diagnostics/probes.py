@@ -7,7 +7,7 @@ compares each output with the float64 twin of the term in
 :mod:`a4wgpu.backends.numpy.shading` evaluated on the **same float32 inputs** (widened to
 float64).  So the error measured is the float32 evaluation error of the term as lavapipe
 compiles it — not the rounding of the inputs, which the fragment shaders suffer as well (that is
-issue 6's measure, ``a4wgpu.stability``).
+issue 6's measure, ``a4wgpu.diagnostics.stability``).
 
 Per term: the maximum relative error |gpu − ref| / |ref| and the maximum error in units in the
 last place of float32 at the reference (ULPs), each with the inputs where it occurs, over the
@@ -16,7 +16,7 @@ regions (where a guard constant replaces the value on purpose) and the inputs wh
 itself is ill-conditioned in float32 (an exponential's tail: the relative error of exp(−x) is
 x·ε for an argument rounded with relative error ε — no implementation can do better).
 
-    from a4wgpu.probes import run_probes, format_table
+    from a4wgpu.diagnostics.probes import run_probes, format_table
     print(format_table(run_probes()))
 """
 
@@ -28,7 +28,7 @@ from typing import Any
 
 import numpy as np
 
-from .backends.numpy import shading as sh
+from ..backends.numpy import shading as sh
 
 WORKGROUP = 64
 ENTRY_POINTS = (
@@ -322,8 +322,8 @@ TERMS = (
 
 def kernel_source() -> str:
     """The probe module: ``wgsl/probes/terms.wgsl`` with the real chunks pasted in."""
-    from .shaders.preprocess import preprocess
-    from .shaders.sources import source_dir
+    from ..shaders.preprocess import preprocess
+    from ..shaders.sources import source_dir
 
     wgsl = source_dir("wgsl")
     return preprocess(wgsl / "probes" / "terms.wgsl", wgsl / "chunks", frozenset())
@@ -331,7 +331,7 @@ def kernel_source() -> str:
 
 def _probe_frame() -> bytes:
     """Frame uniforms for the one-light probes: a unit light at the origin, no ambient."""
-    from .shaders import interface
+    from ..shaders import interface
 
     values = interface.FrameValues(
         view=np.eye(4), proj=np.eye(4), view_projection=np.eye(4),
@@ -360,8 +360,8 @@ class ProbeRunner:
     ):
         import wgpu
 
-        from .backends.device import get_device
-        from .errors import ShaderError
+        from ..backends.device import get_device
+        from ..errors import ShaderError
 
         self.wgpu = wgpu
         self.device = device or get_device()

@@ -7,7 +7,7 @@ entry point writes one vec4.  The float32 inputs are float64 unit vectors rounde
 what a shader gets — and the reference is the float64 value of the term at the *exact* angle,
 which is what the numpy backend computes from its float64 geometry.
 
-    from a4wgpu.stability import error_tables
+    from a4wgpu.diagnostics.stability import error_tables
     print(format_tables(error_tables()))
 """
 
@@ -18,9 +18,9 @@ from typing import Any
 
 import numpy as np
 
+from ..shaders.preprocess import preprocess
+from ..shaders.sources import source_dir
 from .probes import ProbeRunner
-from .shaders.preprocess import preprocess
-from .shaders.sources import source_dir
 
 ENTRY_POINTS = ("d_chunk", "d_legacy", "fresnel", "geometry", "shade")
 F0 = 0.04
@@ -34,7 +34,7 @@ def kernel_source() -> str:
 
 
 class Probes:
-    """The stability probe module on the shared compute harness of ``a4wgpu.probes``."""
+    """The stability probe module on the shared compute harness of ``a4wgpu.diagnostics.probes``."""
 
     def __init__(self, device: Any | None = None):
         self.runner = ProbeRunner(
@@ -205,16 +205,16 @@ def legacy_lighting_chunk() -> str:
     text = (chunks / "lighting.wgsl").read_text(encoding="utf-8")
     current = "    let tan2 = sin2_h / c2;"
     if current not in text:
-        raise RuntimeError("lighting.wgsl changed: update a4wgpu.stability.legacy_lighting_chunk")
+        raise RuntimeError("lighting.wgsl changed: update legacy_lighting_chunk (stability.py)")
     return text.replace(current, "    let tan2 = (1.0 - c2) / c2;")
 
 
 def render_with_lighting(scene: Any, size: tuple[int, int], lighting: str) -> np.ndarray:
     """Render ``scene`` (wgsl, rgba32float) with ``lighting`` pasted for ``#include <lighting>``,
     on a renderer of its own (its own pipeline cache)."""
-    from .backends import gpu
-    from .backends.wgsl import WgslBackend
-    from .shaders import wgsl as assembly
+    from ..backends import gpu
+    from ..backends.wgsl import WgslBackend
+    from ..shaders import wgsl as assembly
 
     class _Backend(WgslBackend):
         def source_text(self, variant: Any) -> str:
@@ -267,7 +267,7 @@ def extreme_inputs(seed: int = 7) -> dict[str, np.ndarray]:
 
 def frame_bytes(light_positions: np.ndarray, light_intensities: np.ndarray) -> bytes:
     """A Frame uniform holding only lights (ambient 0), for the ``shade`` probe."""
-    from .shaders.interface import FrameValues, pack_frame
+    from ..shaders.interface import FrameValues, pack_frame
 
     eye = np.eye(4)
     values = FrameValues(

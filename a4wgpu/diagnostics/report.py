@@ -51,9 +51,9 @@ from typing import Any
 
 import numpy as np
 
-from .errors import A4Error
-from .resources.registry import MESHES, TEXTURES, short_type_name
-from .scene.model import Scene
+from ..errors import A4Error
+from ..resources.registry import MESHES, TEXTURES, short_type_name
+from ..scene.model import Scene
 
 DIVISION_MESHES = ("MeshGenSphere", "MeshGenPlane")
 FORMATS = ("rgba8unorm", "rgba16float", "rgba32float")
@@ -261,7 +261,7 @@ def sweep_points(scene: Scene, config: SweepConfig) -> list[tuple[str, str, Sett
 
 def reference_image(scene: Scene, config: SweepConfig) -> np.ndarray:
     """The high-accuracy reference (see the module docstring): (H, W, 3) float64 in [0, 1]."""
-    from .backends.numpy import render_supersampled
+    from ..backends.numpy import render_supersampled
 
     declared = declared_divisions(scene)
     fine = None if declared is None else declared * config.reference_divisions
@@ -313,13 +313,13 @@ def errors(image: np.ndarray, reference: np.ndarray) -> tuple[float, float, floa
 
 def flip_of(shown: np.ndarray, reference: np.ndarray) -> float:
     """Mean LDR FLIP of two (H, W, ≥3) images of display values in [0, 1]."""
-    from .outputs.compare import flip_error
+    from .compare import flip_error
 
     return flip_error(reference, shown)[1]
 
 
 def _time_gpu(scene: Scene, s: Settings, frames: int) -> tuple[np.ndarray, float, list[float]]:
-    from .backends.gpu import GpuRenderer, renderer
+    from ..backends.gpu import GpuRenderer, renderer
 
     shared = renderer()
     start = time.perf_counter()
@@ -338,8 +338,8 @@ def _time_gpu(scene: Scene, s: Settings, frames: int) -> tuple[np.ndarray, float
 
 
 def _time_numpy(scene: Scene, s: Settings, frames: int) -> tuple[np.ndarray, float, list[float]]:
-    from .backends.numpy import render_numpy
-    from .resources.loader import ResourceCache
+    from ..backends.numpy import render_numpy
+    from ..resources.loader import ResourceCache
 
     cache = ResourceCache()
     start = time.perf_counter()
@@ -362,7 +362,7 @@ def measure(
     gc.collect()
     if s.backend == "glsl":
         try:
-            from .backends import shader_backend
+            from ..backends import shader_backend
 
             shader_backend("glsl")
         except Exception as exc:  # the glsl backend may not be installed/ready
@@ -389,7 +389,7 @@ def warm_up(scene: Scene) -> None:
     """Pay the one-time costs of the process (device, wgpu's C type parsing, the first LLVM
     JIT) before anything is timed, so "first frame" means a fresh renderer, not a fresh
     process."""
-    from .backends.gpu import GpuRenderer, renderer
+    from ..backends.gpu import GpuRenderer, renderer
 
     fresh = GpuRenderer(device=renderer().device)
     for fmt, samples in (("rgba8unorm", 1), ("rgba16float", 1), ("rgba32float", 1),
@@ -418,7 +418,7 @@ class Progress:
     def __init__(self, total: int, stream=None):
         from tqdm import tqdm
 
-        from .outputs.progress import enabled
+        from ..io.progress import enabled
 
         stream = stream or sys.stderr
         tty = stream.isatty() if stream is not sys.stderr else enabled()
@@ -591,7 +591,7 @@ def run_report(
     progress: Callable[[int], Progress] | None = None,
 ) -> Report:
     """Sweep every scene, write report.md, report.csv and plots/SCENE.png into ``out_dir``."""
-    from .outputs.files import write_atomic, write_text
+    from ..io.files import write_atomic, write_text
 
     config = SweepConfig.quick() if quick else SweepConfig.full()
     plans = [(scene, sweep_points(scene, config)) for scene in scenes]

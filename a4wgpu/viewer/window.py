@@ -29,7 +29,7 @@ import sys
 import threading
 import time
 import warnings
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, TextIO
 
@@ -37,12 +37,13 @@ import numpy as np
 
 from ..backends import GPU_BACKENDS, shader_backend
 from ..errors import A4Error, ShaderError
+from ..io.files import write_png
 from ..scene.model import Scene
-from ..scene.parser import SHADER_SUFFIXES, load_scene
+from ..scene.parser import load_scene
 from ..shaders import interface
 from ..shaders.sources import source_dir
 from .camera_control import CameraController, normalize_key
-from .files import write_png
+from .watcher import FileWatcher
 
 NO_DISPLAY = (
     "no display to open a window on (neither DISPLAY nor WAYLAND_DISPLAY is set). "
@@ -119,44 +120,6 @@ def glfw_canvas() -> tuple[type, Any]:
     from rendercanvas.glfw import RenderCanvas, loop
 
     return RenderCanvas, loop
-
-
-class FileWatcher:
-    """Change detection by (mtime, size) of files under some folders and some single files."""
-
-    def __init__(self, trees: Iterable[Path], folders: Iterable[Path], files: Iterable[Path]):
-        self.trees = [p for p in trees if p.is_dir()]  # every file below, recursively
-        self.folders = list(folders)  # shader files directly inside
-        self.files = list(files)
-        self.state = self._scan()
-
-    def _paths(self) -> set[Path]:
-        paths = set(self.files)
-        for tree in self.trees:
-            paths.update(p for p in tree.rglob("*") if p.is_file())
-        for folder in self.folders:
-            if folder.is_dir():
-                paths.update(
-                    p for p in folder.iterdir() if p.suffix in SHADER_SUFFIXES and p.is_file()
-                )
-        return paths
-
-    def _scan(self) -> dict[Path, tuple[int, int] | None]:
-        state: dict[Path, tuple[int, int] | None] = {}
-        for path in self._paths():
-            try:
-                st = path.stat()
-                state[path] = (st.st_mtime_ns, st.st_size)
-            except OSError:  # deleted between listing and stat: treat as missing
-                state[path] = None
-        return state
-
-    def poll(self) -> set[Path]:
-        """Paths created, changed or deleted since the last poll."""
-        new = self._scan()
-        changed = {p for p in new.keys() | self.state.keys() if new.get(p) != self.state.get(p)}
-        self.state = new
-        return changed
 
 
 class Viewer:
