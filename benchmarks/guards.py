@@ -1,4 +1,4 @@
-"""The cost of the numerical guards (issue 6): steady frame time of each scene with the real
+"""The cost of the numerical guards: steady frame time of each scene with the real
 ``wgsl/chunks/lighting.wgsl`` + ``math.wgsl`` against the same chunks assembled with the
 ``UNGUARDED`` flag (same equations, no floors, clamps or selects; safe_normalize is plain
 normalize), same run, same device.

@@ -1,4 +1,4 @@
-"""Issue 3's measurements: the three mapping scenes against a clear-plus-readback baseline, the
+"""The mapping measurements: the three mapping scenes against a clear-plus-readback baseline, the
 cube-map upload, and every texture and cube-map generator at its default size.
 
     .venv/bin/python benchmarks/mapping.py [--size 800x600] [--frames 30] [--repeat 3]

@@ -54,7 +54,7 @@ float fresnel_schlick(float v_dot_h) {
 
 // Beckmann without 1/π: exp(−tan²θh/m²) / (m²·cos⁴θh); zero for N·H ≤ 0.
 // sin2_h = |N×H|², from the vectors: tan²θh = |N×H|²/(N·H)² keeps its relative precision as
-// θh → 0, where (1 − c²)/c² cancels to rounding noise (issue 6; docs/stability.md).
+// θh → 0, where (1 − c²)/c² cancels to rounding noise (docs/stability.md).
 float beckmann_d(float n_dot_h, float sin2_h, float m) {
     float c = clamp(n_dot_h, MIN_N_DOT_H, 1.0);
     float c2 = c * c;

@@ -1,5 +1,5 @@
 #version 120
-// Blinn-Phong, the course's reference shader (SPEC §4).
+// Blinn-Phong, the course's reference shader (docs/design.md §4).
 
 // RenderCamera and lights input
 uniform vec3 worldCam;

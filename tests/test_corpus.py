@@ -1,4 +1,4 @@
-"""The bad-input corpus (issue 8): every file in tests/corpus/ through the real CLI.
+"""The bad-input corpus: every file in tests/corpus/ through the real CLI.
 
 Each case is run as ``a4wgpu render CASE -o OUT/out.png`` in-process and must give exactly the
 expected one-paragraph message (file, line where there is one, what is wrong, how to fix it),

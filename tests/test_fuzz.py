@@ -1,4 +1,4 @@
-"""Property-based fuzzing (issue 8): the scene parser, the OBJ loader and the GLSL translator.
+"""Property-based fuzzing: the scene parser, the OBJ loader and the GLSL translator.
 
 Whatever the input, each either loads or raises the package's own ``A4Error`` — never another
 exception, a hang (a 20 s alarm per example) or a crash of the process.  Structured inputs are

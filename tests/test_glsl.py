@@ -1,5 +1,5 @@
-"""The GLSL 1.20 reference, its translation to Vulkan GLSL 450 and the GLSL-vs-WGSL cross-check
-(issue 4).  Set ``A4WGPU_UPDATE_SNAPSHOTS=1`` to rewrite ``tests/snapshots/glsl/``."""
+"""The GLSL 1.20 reference, its translation to Vulkan GLSL 450 and the GLSL-vs-WGSL cross-check.
+Set ``A4WGPU_UPDATE_SNAPSHOTS=1`` to rewrite ``tests/snapshots/glsl/``."""
 
 from __future__ import annotations
 

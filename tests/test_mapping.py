@@ -1,8 +1,8 @@
-"""Issue 3's Must-show: cube-map orientation (sky box and reflection), normal mapping and
+"""Mapping: cube-map orientation (sky box and reflection), normal mapping and
 displacement against independent numpy evaluations, leave-out, and bad input.
 
 Every expected value here is computed from first principles in float64 — rays through pixel
-centres, analytic surfaces, SPEC §4's equations, the Vulkan face table via
+centres, analytic surfaces, docs/design.md §4's equations, the Vulkan face table via
 ``cube_face_coords`` — never by calling the renderer's own shading code.
 """
 
@@ -222,7 +222,7 @@ def test_reflection_samples_the_same_map_along_r(gpu, tmp_path):
 
 
 # --------------------------------------------------------------------------------------------
-# Normal mapping: rendered pixels against SPEC §4 evaluated in numpy
+# Normal mapping: rendered pixels against docs/design.md §4 evaluated in numpy
 # --------------------------------------------------------------------------------------------
 
 LIGHTS = (

@@ -1,5 +1,5 @@
 """The numpy float64 backend: against the WGSL backend on every bundled scene, and its
-rasteriser against analytic results (issue 5).
+rasteriser against analytic results.
 
 Bounds of numpy vs WGSL (rgba8unorm, 160×120, in levels of 1/255), and what limits them:
 

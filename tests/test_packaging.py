@@ -1,5 +1,5 @@
-"""SPEC §1: the built wheel carries wgsl/, glsl_ref/ and scenes/, and an installed (not editable)
-package renders its bundled scenes from outside the repository."""
+"""docs/design.md §1: the built wheel carries wgsl/, glsl_ref/ and scenes/, and an installed (not
+editable) package renders its bundled scenes from outside the repository."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Shading-function probes (issue 5): each WGSL lighting term on the GPU vs float64.
+"""Shading-function probes: each WGSL lighting term on the GPU vs float64.
 
 Each term's relative error stays under its stated, conditioning-aware bound (see
 ``a4wgpu.diagnostics.probes.TERMS``) over its well-conditioned region, i.e. away from the

@@ -1,5 +1,5 @@
 """``a4wgpu report``: the sweep's shape, copies not mutation, Pareto front, and one --quick run
-end to end with the stated CSV columns (issue 5)."""
+end to end with the stated CSV columns."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Nothing lost, limits enforced, device trouble worded (issue 8, items 3–5).
+"""Nothing lost, limits enforced, device trouble worded.
 
 Interrupted and failing writes leave no partial file; limits are refused with a message before
 any GPU work; no Vulkan adapter, a GL-only adapter and a device lost mid-run each give one

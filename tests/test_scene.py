@@ -1,4 +1,4 @@
-"""Scene loading (SPEC §2): transform order, parents, defaults, projection, lights."""
+"""Scene loading (docs/design.md §2): transform order, parents, defaults, projection, lights."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Numerical stability (issue 6, docs/stability.md): every catalogue case renders finite on the GPU
+"""Numerical stability (docs/stability.md): every catalogue case renders finite on the GPU
 and agrees with numpy's guarded float64 result; rejected cases give their exact error; the
 better-conditioned Beckmann form measurably reduces float32 error (measured on the GPU)."""
 
@@ -154,8 +154,8 @@ def test_beckmann_cross_product_form_reduces_float32_error(probes):
 
 
 def test_cross_product_form_in_a_render(gpu):
-    """highlight_sharp: a pixel at θh = 1.5 m on a roughness-1e-3 plane; the pre-issue-6 chunk
-    misses numpy's value by 11 %, the current one by 9e-5 (measured)."""
+    """highlight_sharp: a pixel at θh = 1.5 m on a roughness-1e-3 plane; the earlier, unguarded
+    chunk misses numpy's value by 11 %, the current one by 9e-5 (measured)."""
     from a4wgpu.diagnostics.stability import legacy_lighting_chunk, render_with_lighting
 
     scene = load_scene(STRESS / "highlight_sharp.xml")

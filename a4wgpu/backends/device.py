@@ -1,4 +1,4 @@
-"""The one wgpu device of the process, on the Vulkan lavapipe adapter (SPEC §8)."""
+"""The one wgpu device of the process, on the Vulkan lavapipe adapter (docs/design.md §8)."""
 
 from __future__ import annotations
 

@@ -1,6 +1,6 @@
 """``a4wgpu stress [CASE ...] [-o DIR] [--backends wgsl,glsl,numpy] [--size WxH]``.
 
-Renders every case of the numerical-stability catalogue (``scenes/stress/*.xml``, issue 6 and
+Renders every case of the numerical-stability catalogue (``scenes/stress/*.xml``,
 docs/stability.md) through each backend into rgba32float and prints, per case and backend: NaN
 and Inf counts, the largest value, and the largest difference to the numpy float64 reference
 (absolute, and relative to max(1, the reference's peak)).  ``reject_*`` cases must be refused

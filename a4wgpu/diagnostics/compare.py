@@ -1,4 +1,4 @@
-"""Cross-checks between backends (SPEC §7): how far apart two renders of one scene are.
+"""Cross-checks between backends (docs/design.md §7): how far apart two renders of one scene are.
 
 Every backend renders the scene three times: rgba8unorm (what a user sees), rgba32float (the
 shader's values before clamping) and rgba32float again with another background colour.  A pixel

@@ -1,4 +1,4 @@
-"""Shading-function probes (issue 5): each WGSL lighting term on the GPU against float64.
+"""Shading-function probes: each WGSL lighting term on the GPU against float64.
 
 ``wgsl/probes/terms.wgsl`` ``#include``s the real ``wgsl/chunks/lighting.wgsl`` (through the
 package's preprocessor) and has one compute entry point per term; this module fills a storage
@@ -7,7 +7,7 @@ compares each output with the float64 twin of the term in
 :mod:`a4wgpu.backends.numpy.shading` evaluated on the **same float32 inputs** (widened to
 float64).  So the error measured is the float32 evaluation error of the term as lavapipe
 compiles it — not the rounding of the inputs, which the fragment shaders suffer as well (that is
-issue 6's measure, ``a4wgpu.diagnostics.stability``).
+what ``a4wgpu.diagnostics.stability`` measures).
 
 Per term: the maximum relative error |gpu − ref| / |ref| and the maximum error in units in the
 last place of float32 at the reference (ULPs), each with the inputs where it occurs, over the
@@ -345,9 +345,9 @@ def _probe_frame() -> bytes:
 class ProbeRunner:
     """Compiled compute probes on the process's device, one pipeline per entry point.
 
-    A probe module (``wgsl/probes/terms.wgsl`` by default; issue 6's ``wgsl/stability/`` too)
-    reads three vec4 per probe from ``probe_in`` (binding 8) and writes one vec4 to
-    ``probe_out`` (binding 9); binding 0 is the Frame uniform its lighting terms read.
+    A probe module (``wgsl/probes/terms.wgsl`` by default, or the stability probes'
+    ``wgsl/stability/``) reads three vec4 per probe from ``probe_in`` (binding 8) and writes one
+    vec4 to ``probe_out`` (binding 9); binding 0 is the Frame uniform its lighting terms read.
     """
 
     def __init__(

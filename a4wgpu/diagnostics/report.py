@@ -1,4 +1,4 @@
-"""The error-against-run-time report (issue 5): quality knobs swept per scene.
+"""The error-against-run-time report: quality knobs swept per scene.
 
 For each scene, one knob at a time is moved away from the *baseline* (the scene as declared,
 rendered through ``wgsl`` into rgba8unorm at the report size without MSAA):

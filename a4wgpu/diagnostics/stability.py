@@ -1,4 +1,4 @@
-"""Numerical-stability probes (issue 6): the lighting terms of ``wgsl/chunks/lighting.wgsl`` run
+"""Numerical-stability probes: the lighting terms of ``wgsl/chunks/lighting.wgsl`` run
 on the GPU in a compute shader and compared with float64 on the exact geometry.
 
 ``wgsl/stability/probe.wgsl`` ``#include``s the real chunk (through the package's preprocessor),
@@ -200,7 +200,7 @@ def geometry_table(p: Probes | None = None, samples: int = SAMPLES) -> list[dict
 
 
 def legacy_lighting_chunk() -> str:
-    """lighting.wgsl with D's tan² back in the pre-issue-6 form (1 − c²)/c²."""
+    """lighting.wgsl with D's tan² back in its earlier, unguarded form (1 − c²)/c²."""
     chunks = source_dir("wgsl") / "chunks"
     text = (chunks / "lighting.wgsl").read_text(encoding="utf-8")
     current = "    let tan2 = sin2_h / c2;"

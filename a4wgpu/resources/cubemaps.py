@@ -1,6 +1,6 @@
 """Cube maps: folders of six images, face selection, and the procedural cube generators.
 
-Conventions (SPEC §3): a cube map is a numpy ``uint8`` array ``(6, S, S, 4)`` RGBA, layers
+Conventions (docs/design.md §3): a cube map is a numpy ``uint8`` array ``(6, S, S, 4)`` RGBA, layers
 +X −X +Y −Y +Z −Z.  Faces are **not** flipped: row 0 of each face is its top, t = 0, exactly
 as the Vulkan spec's cube map face selection defines (t grows downwards, s to the right).
 Lookups use the direction as is, for the sky box and the reflection alike.

@@ -1,4 +1,4 @@
-"""2D textures: image files and the procedural texture generators (SPEC §2, §5, §6).
+"""2D textures: image files and the procedural texture generators (docs/design.md §2, §5, §6).
 
 Conventions (shared by every backend):
 
@@ -143,7 +143,7 @@ def _to_rgba(img: Image.Image) -> np.ndarray:
 def load_image(path: Path | str) -> np.ndarray:
     """Load a PNG/JPEG texture as ``uint8 (H, W, 4)`` RGBA, **flipped so row 0 is the bottom**.
 
-    The flip puts v = 0 at row 0, as GL does (SPEC §3).  Errors: see :func:`read_rgba`.
+    The flip puts v = 0 at row 0, as GL does (docs/design.md §3).  Errors: see :func:`read_rgba`.
     """
     return np.ascontiguousarray(read_rgba(path)[::-1])
 
@@ -363,7 +363,7 @@ def uv_grid(size: int) -> np.ndarray:
     _SIZE,
 )
 def sphere_normal_map(resolution: int, bumpRadius: float, size: int) -> np.ndarray:
-    """Object-space normal map of a unit sphere with flat discs (SPEC §5, seed Problem 3).
+    """Object-space normal map of a unit sphere with flat discs (docs/design.md §5, seed Problem 3).
 
     size×size texels at texel centres.  Disc centres are the cell centres
     ((k + 0.5)/resolution, (l + 0.5)/resolution) of a resolution × resolution grid in texture
@@ -537,7 +537,7 @@ def _terrain_raw(size: int, seed: int) -> np.ndarray:
 def terrain_height(size: int, seed: int) -> np.ndarray:
     """Square grey height map of seeded fractal hills; water flattened to its surface (0.30).
 
-    Displacement reads the mean of rgb (SPEC §4 DispMapped), so grey = height in [0, 1].
+    Displacement reads the mean of rgb (docs/design.md §4 DispMapped), so grey = height in [0, 1].
     Same seed → the matching TexGenTerrainColor.
     """
     return _grey(np.maximum(_terrain_raw(size, seed), _WATER))

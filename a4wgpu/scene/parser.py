@@ -1,4 +1,5 @@
-"""Scene XML → validated ``Scene`` (SPEC §2).  Parsed once; every error names file and line.
+"""Scene XML → validated ``Scene`` (docs/design.md §2).  Parsed once; every error names file and
+line.
 
 The format is the course framework's: ``<scene>`` holding ``<texture>``, ``<cubemap>``, ``<mesh>``,
 ``<material>``, ``<object>`` and ``<background>`` elements, each resource being
@@ -42,7 +43,8 @@ from .model import (
 
 ASSET_PATH_ENV = "A4WGPU_ASSET_PATH"
 
-# Resources every scene may reference without declaring them (SPEC §2, plus the sky box/teapot).
+# Resources every scene may reference without declaring them (docs/design.md §2, plus the sky
+# box and the teapot).
 BUILTIN_MESHES = {
     "Sphere": "MeshGenSphere",
     "Cube": "MeshGenCube",

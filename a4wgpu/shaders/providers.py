@@ -1,4 +1,4 @@
-"""The providers of SPEC §3: ``getDiffuseColor`` & co., generated per material.
+"""The providers of docs/design.md §3: ``getDiffuseColor`` & co., generated per material.
 
 Each provider is emitted only when the shader calls it, as a texture lookup when the material's
 input is a texture and as a constant (a uniform holding colour/255) otherwise.  Binding slots of

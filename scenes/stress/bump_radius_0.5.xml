@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): TexGenSphereNormalMap bumpRadius 0.5, resolution 10 -->
+<!-- Stress case (docs/stability.md): TexGenSphereNormalMap bumpRadius 0.5, resolution 10 -->
 <scene>
   <mesh>
     <name>Ball</name>

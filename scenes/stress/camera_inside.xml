@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): the camera inside a sphere and a cube (back faces culled: the far walls are seen from inside only through the sky box and the objects around) -->
+<!-- Stress case (docs/stability.md): the camera inside a sphere and a cube (back faces culled: the far walls are seen from inside only through the sky box and the objects around) -->
 <scene>
   <mesh>
     <name>Ball</name>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): an OBJ with zero-area triangles (repeated and collinear vertices) and no normals, next to a sphere squashed to zero thickness -->
+<!-- Stress case (docs/stability.md): an OBJ with zero-area triangles (repeated and collinear vertices) and no normals, next to a sphere squashed to zero thickness -->
 <scene>
   <mesh>
     <name>Ball</name>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): DispMapped dispMagnitude 1e6 -->
+<!-- Stress case (docs/stability.md): DispMapped dispMagnitude 1e6 -->
 <scene>
   <mesh>
     <name>Ball</name>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): camera exposure 0 -->
+<!-- Stress case (docs/stability.md): camera exposure 0 -->
 <scene>
   <mesh>
     <name>Ball</name>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): silhouettes (N·V → 0) and the terminator (N·L → 0): light at 90° to the view, Cook-Torrance m = 1e-3 (left) and Phong (right) -->
+<!-- Stress case (docs/stability.md): silhouettes (N·V → 0) and the terminator (N·L → 0): light at 90° to the view, Cook-Torrance m = 1e-3 (left) and Phong (right) -->
 <scene>
   <mesh>
     <name>Ball</name>

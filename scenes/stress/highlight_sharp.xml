@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): the stiff regime in a render: a mirror-like Cook-Torrance plane (roughness 1e-3), the light placed so that pixel (32, 24) at 64x48 sees the half vector at θh = 1.5e-3 = 1.5 m from the normal, on the flank of the Beckmann peak (D ≈ 1e5) -->
+<!-- Stress case (docs/stability.md): the stiff regime in a render: a mirror-like Cook-Torrance plane (roughness 1e-3), the light placed so that pixel (32, 24) at 64x48 sees the half vector at θh = 1.5e-3 = 1.5 m from the normal, on the flank of the Beckmann peak (D ≈ 1e5) -->
 <scene>
   <mesh>
     <name>Ball</name>

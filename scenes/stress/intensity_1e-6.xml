@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): light intensity 1e-6 -->
+<!-- Stress case (docs/stability.md): light intensity 1e-6 -->
 <scene>
   <mesh>
     <name>Ball</name>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): L = −V (H undefined): a plane facing the camera, the light straight behind it on the camera axis; Cook-Torrance and Phong halves -->
+<!-- Stress case (docs/stability.md): L = −V (H undefined): a plane facing the camera, the light straight behind it on the camera axis; Cook-Torrance and Phong halves -->
 <scene>
   <mesh>
     <name>Ball</name>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): a light at r = 1e6 (I/r² = 1e-6 with I = 1e6) -->
+<!-- Stress case (docs/stability.md): a light at r = 1e6 (I/r² = 1e-6 with I = 1e6) -->
 <scene>
   <mesh>
     <name>Ball</name>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): lights on the surfaces (r → 0): at the spheres' front poles -->
+<!-- Stress case (docs/stability.md): lights on the surfaces (r → 0): at the spheres' front poles -->
 <scene>
   <mesh>
     <name>Ball</name>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): near ≈ far: zPlanes 5.9 5.9000001 (float64-distinct, a float32 ulp apart) -->
+<!-- Stress case (docs/stability.md): near ≈ far: zPlanes 5.9 5.9000001 (float64-distinct, a float32 ulp apart) -->
 <scene>
   <mesh>
     <name>Ball</name>

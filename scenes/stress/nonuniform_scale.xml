@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): non-uniform scale (0.2 1 3, and 1 1e-6 1): normals through mWorldIT -->
+<!-- Stress case (docs/stability.md): non-uniform scale (0.2 1 3, and 1 1e-6 1): normals through mWorldIT -->
 <scene>
   <mesh>
     <name>Ball</name>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): normal-map texels decoding to a non-unit vector (constant 128,128,128 → (1,1,1)/255) and to ≈ zero (a 127/128 texture, linearly filtered between texels) -->
+<!-- Stress case (docs/stability.md): normal-map texels decoding to a non-unit vector (constant 128,128,128 → (1,1,1)/255) and to ≈ zero (a 127/128 texture, linearly filtered between texels) -->
 <scene>
   <mesh>
     <name>Ball</name>

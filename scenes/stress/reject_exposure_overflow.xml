@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): rejected at load: exposure × intensity above 1e14 (float32 could overflow) -->
+<!-- Stress case (docs/stability.md): rejected at load: exposure × intensity above 1e14 (float32 could overflow) -->
 <scene>
   <mesh>
     <name>Ball</name>

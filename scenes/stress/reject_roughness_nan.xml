@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): rejected at load: NaN roughness -->
+<!-- Stress case (docs/stability.md): rejected at load: NaN roughness -->
 <scene>
   <mesh>
     <name>Ball</name>

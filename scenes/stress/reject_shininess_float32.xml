@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): rejected at load: shininess beyond float32 (it would reach the GPU as Inf) -->
+<!-- Stress case (docs/stability.md): rejected at load: shininess beyond float32 (it would reach the GPU as Inf) -->
 <scene>
   <mesh>
     <name>Ball</name>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): Cook-Torrance roughness 1e-3 (left, light near the view direction) and the same under a grazing light (right) -->
+<!-- Stress case (docs/stability.md): Cook-Torrance roughness 1e-3 (left, light near the view direction) and the same under a grazing light (right) -->
 <scene>
   <mesh>
     <name>Ball</name>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): light at the camera: L = V = H, V·H rounds to just above 1 (a negative base in the Fresnel power without the clamp) -->
+<!-- Stress case (docs/stability.md): light at the camera: L = V = H, V·H rounds to just above 1 (a negative base in the Fresnel power without the clamp) -->
 <scene>
   <mesh>
     <name>Ball</name>

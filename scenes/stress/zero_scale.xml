@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Stress case (issue 6, docs/stability.md): zero scale (1 1 0: a disc facing the camera, singular mWorld so mWorldIT = 0 and no normal; 0 0 0: a point), for every lit shader and the mirror -->
+<!-- Stress case (docs/stability.md): zero scale (1 1 0: a disc facing the camera, singular mWorld so mWorldIT = 0 and no normal; 0 0 0: a point), for every lit shader and the mirror -->
 <scene>
   <mesh>
     <name>Ball</name>

@@ -1,4 +1,4 @@
-"""Make the binary and the large files of the bad-input corpus (issue 8).
+"""Make the binary and the large files of the bad-input corpus.
 
     python tests/corpus/make_corpus.py --small     rewrite the small committed images and cube
                                                    folders under tests/corpus/

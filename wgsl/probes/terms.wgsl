@@ -1,4 +1,4 @@
-// Shading-function probes (issue 5): each entry point evaluates one term of the real
+// Shading-function probes: each entry point evaluates one term of the real
 // wgsl/chunks/lighting.wgsl (and math.wgsl) on float32 inputs read from `probe_in` (three vec4
 // per probe) and writes one vec4 per probe to `probe_out`.  a4wgpu/probes.py drives it and
 // compares with the float64 twins in a4wgpu/backends/numpy/shading.py evaluated on the *same*

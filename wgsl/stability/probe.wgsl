@@ -1,7 +1,7 @@
-// Compute probes of the lighting terms (issue 6): each entry point evaluates one term of the
+// Compute probes of the lighting terms: each entry point evaluates one term of the
 // real wgsl/chunks/lighting.wgsl on float32 inputs read from `probe_in` (three vec4 per probe)
-// and writes one vec4 per probe to `probe_out`.  a4wgpu/stability.py drives it and compares with
-// float64.  The *_legacy functions are the forms lighting.wgsl used before issue 6, kept here
+// and writes one vec4 per probe to `probe_out`.  a4wgpu/diagnostics/stability.py drives it and compares with
+// float64.  The *_legacy functions are the forms lighting.wgsl used before its guards, kept here
 // only so the before/after table can be measured in one run.
 #include <interface>
 #include <lighting>
@@ -13,7 +13,7 @@ fn probe(i: u32) -> array<vec4<f32>, 3> {
     return array<vec4<f32>, 3>(probe_in[3u * i], probe_in[3u * i + 1u], probe_in[3u * i + 2u]);
 }
 
-// Before issue 6: tan²θh = (1 − c²)/c², from the dot product alone.
+// Before the guards: tan²θh = (1 − c²)/c², from the dot product alone.
 fn beckmann_d_legacy(n_dot_h: f32, m: f32) -> f32 {
     let c = clamp(n_dot_h, MIN_N_DOT_H, 1.0);
     let c2 = c * c;
@@ -22,7 +22,7 @@ fn beckmann_d_legacy(n_dot_h: f32, m: f32) -> f32 {
     return select(0.0, exp(-tan2 / m2) / (m2 * c2 * c2), n_dot_h > 0.0);
 }
 
-// Before issue 6 (and still): the Schlick base from 1 − V·H.
+// Before the guards (and still): the Schlick base from 1 − V·H.
 fn fresnel_legacy(V: vec3<f32>, H: vec3<f32>) -> f32 {
     return fresnel_schlick(clamp(dot(V, H), 0.0, 1.0));
 }

@@ -1,4 +1,4 @@
-"""The ``numpy`` backend: a float64 reference of the whole pipeline (SPEC §7).
+"""The ``numpy`` backend: a float64 reference of the whole pipeline (docs/design.md §7).
 
 The same draws as the GPU renderer (``scene.drawables()`` in order, the same meshes, the same
 uniforms from :func:`a4wgpu.shaders.interface.frame_values` in float64, the same variants),

@@ -1,4 +1,4 @@
-"""Texture sampling as the GPU's sampler does it, in float64 (SPEC §3).
+"""Texture sampling as the GPU's sampler does it, in float64 (docs/design.md §3).
 
 Linear filter, clamp-to-edge, level 0 only (the GPU backends upload no mipmaps), texel centres
 at half-integers: texel (row r, column c) of a W×H image sits at uv = ((c + ½)/W, (r + ½)/H), so

@@ -1,4 +1,4 @@
-"""The lighting terms of SPEC §4 in float64, one function per term, with the WGSL guards.
+"""The lighting terms of docs/design.md §4 in float64, one function per term, with the WGSL guards.
 
 Each function mirrors its namesake in ``wgsl/chunks/lighting.wgsl`` / ``math.wgsl`` line for
 line — the same clamps, the same floors, the same order of operations where it matters — so

@@ -191,7 +191,7 @@ fn fresnel_schlick(v_dot_h: f32) -> f32 {
 
 // Beckmann without 1/π: exp(−tan²θh/m²) / (m²·cos⁴θh); zero for N·H ≤ 0.
 // sin2_h = |N×H|², from the vectors: tan²θh = |N×H|²/(N·H)² keeps its relative precision as
-// θh → 0, where (1 − c²)/c² cancels to rounding noise (issue 6; docs/stability.md).
+// θh → 0, where (1 − c²)/c² cancels to rounding noise (docs/stability.md).
 fn beckmann_d(n_dot_h: f32, sin2_h: f32, m: f32) -> f32 {
     let c = clamp(n_dot_h, MIN_N_DOT_H, 1.0);
     let c2 = c * c;
