@@ -21,6 +21,7 @@ import os
 import re
 import signal
 import tempfile
+import warnings
 from contextlib import contextmanager
 from pathlib import Path
 from xml.sax.saxutils import escape, quoteattr
@@ -32,7 +33,7 @@ from hypothesis import strategies as st
 from hypothesis.errors import InvalidArgument
 
 from a4wgpu.backends.glsl import naga_error
-from a4wgpu.errors import A4Error, ShaderError
+from a4wgpu.errors import A4Error, A4Warning, ShaderError
 from a4wgpu.resources.loader import register_all
 from a4wgpu.resources.obj import load_obj
 from a4wgpu.resources.registry import CUBEMAPS, MESHES, TEXTURES
@@ -280,9 +281,14 @@ def scene_xml(draw) -> str:
 
 def check_scene(path: Path, **kwargs) -> None:
     kwargs.setdefault("asset_path", [CORPUS / "images", CORPUS])
-    scene = loads_or_a4error(load_scene, path, **kwargs)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        scene = loads_or_a4error(load_scene, path, **kwargs)
     if scene is None:
         return
+    # a scene's warnings reach API users as A4Warnings, one per entry of scene.warnings
+    assert all(issubclass(w.category, A4Warning) for w in caught), caught
+    assert [str(w.message) for w in caught] == [f"{path}: {w}" for w in scene.warnings]
     # What a renderer computes first, on the CPU, must work for every scene that loaded.
     with no_hang():
         frame = interface.frame_values(scene, 8, 6)

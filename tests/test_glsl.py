@@ -104,9 +104,8 @@ def test_scene_glsl_matches_wgsl(gpu, scene_path, record_property):
     print(f"{scene_path.stem}: float32 max |GLSL - WGSL| = {m.float_max:.3e}")
     assert m.compared > 0, "nothing was drawn"
     assert m.coverage_mismatch == 0
-    assert m.max_abs <= ONE_LEVEL, m
     # identical math: naga produces the same IR from both, so lavapipe gives the same bits
-    assert m.float_max <= 1e-6, m
+    assert m.max_abs == 0.0 and m.float_max == 0.0, m
 
 
 STRESS = [p for p in sorted((ROOT / "scenes" / "stress").glob("*.xml"))

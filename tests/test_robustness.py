@@ -19,7 +19,7 @@ import pytest
 from a4wgpu import limits
 from a4wgpu.backends import device as device_mod
 from a4wgpu.cli import main
-from a4wgpu.errors import A4Error, DeviceError
+from a4wgpu.errors import A4Error, A4Warning, DeviceError
 from a4wgpu.io import files
 from a4wgpu.scene.parser import load_scene
 
@@ -219,9 +219,11 @@ def test_light_count_warned(capsys, tmp_path):
     )
     path = tmp_path / "lights.xml"
     path.write_text(f"<scene>{lights}{SIMPLE[8:]}")
-    scene = load_scene(path)
-    assert len(scene.lights) == limits_max_lights() == 16
     warning = "18 point lights, but at most 16 reach a shader; ignoring L16, L17"
+    with pytest.warns(A4Warning) as caught:  # API users get it through warnings.warn
+        scene = load_scene(path)
+    assert [str(w.message) for w in caught] == [f"{path}: {warning}"]
+    assert len(scene.lights) == limits_max_lights() == 16
     assert scene.warnings == (warning,)
     code, _, err = run_cli(
         capsys, "render", str(path), "--backend", "numpy", "--size", "4x4", "-o", str(tmp_path)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from a4wgpu.errors import A4Warning
 from a4wgpu.scene import transforms
 from a4wgpu.scene.parser import load_scene
 
@@ -108,7 +109,8 @@ def test_lights_ambient_sum_and_cap(tmp_path):
         "</intensity><isAmbient>true</isAmbient></data></object>"
         for i in range(2)
     )
-    s = load_scene(scene_file(tmp_path, lights + ambient))
+    with pytest.warns(A4Warning, match="18 point lights, but at most 16 reach a shader"):
+        s = load_scene(scene_file(tmp_path, lights + ambient))
     assert len(s.lights) == 16
     assert [light.position[0] for light in s.lights] == list(range(16))
     assert s.ambient == pytest.approx((0.2, 0.4, 0.6))
