@@ -1,0 +1,287 @@
+"""The resource elements of a scene file: ``<texture>``, ``<cubemap>``, ``<mesh>``, ``<material>``.
+
+Each names a file (found on the search path), a registered generator with checked parameters,
+or both — the generator standing in for a missing file.  A material's inputs must name declared
+textures; its type a built-in shader or a user shader in the shader directory.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+from typing import Any
+
+from .. import limits
+from ..errors import A4Error
+from ..resources.registry import CUBEMAPS, MESHES, TEXTURES, Registry, short_type_name
+from .elements import ElementReader, exists, line_of, text_of
+from .model import (
+    SHADERS,
+    CubeMapDecl,
+    GeneratorRef,
+    Input,
+    MaterialDecl,
+    MeshDecl,
+    SceneObject,
+    TextureDecl,
+)
+
+ASSET_PATH_ENV = "A4WGPU_ASSET_PATH"
+MESH_OPTION_WRAPPERS = ("genOptions", "generator")
+
+
+class MissingFile(A4Error):
+    """A <file> that is not there (kept until it is known whether anything draws with it)."""
+
+
+class ResourceReader(ElementReader):
+    """Reads the resource and material elements into the declarations of a ``Scene``."""
+
+    search: list[Path]
+    shader_dir: Path
+    override_builtins: bool
+    textures: dict[str, TextureDecl]
+    cubemaps: dict[str, CubeMapDecl]
+    meshes: dict[str, MeshDecl]
+    materials: dict[str, MaterialDecl]
+    missing_textures: dict[str, MissingFile]
+    warnings: list[str]
+
+    def texture(self, el: ET.Element) -> None:
+        name, data = self.resource(el, self.textures)
+        try:
+            file, gen, stand_in = self.file_or_generator(
+                data, TEXTURES, f"texture {name!r}", must_be_dir=False
+            )
+        except MissingFile as exc:  # an error only if a drawn material uses it (build())
+            self.missing_textures[name] = exc
+            return
+        self.textures[name] = TextureDecl(
+            name, self.origin(el), file=file, generator=gen, stand_in_for=stand_in
+        )
+
+    def cubemap(self, el: ET.Element) -> None:
+        name, data = self.resource(el, self.cubemaps)
+        file, gen, stand_in = self.file_or_generator(
+            data, CUBEMAPS, f"cubemap {name!r}", must_be_dir=True
+        )
+        self.cubemaps[name] = CubeMapDecl(
+            name, self.origin(el), directory=file, generator=gen, stand_in_for=stand_in
+        )
+
+    def mesh(self, el: ET.Element) -> None:
+        name, data = self.resource(el, self.meshes)
+        # Course files put mesh options in <data>, in <genOptions> or in <generator>.
+        options = [c for c in data if c.tag not in ("file", "generator", *MESH_OPTION_WRAPPERS)]
+        for wrapper in data:
+            if wrapper.tag == "genOptions":
+                options += list(wrapper)
+        file, gen, stand_in = self.file_or_generator(
+            data, MESHES, f"mesh {name!r}", must_be_dir=False, extra_params=options
+        )
+        self.meshes[name] = MeshDecl(
+            name, self.origin(el), file=file, generator=gen, stand_in_for=stand_in
+        )
+
+    def file_or_generator(
+        self,
+        data: ET.Element,
+        registry: Registry,
+        what: str,
+        *,
+        must_be_dir: bool,
+        extra_params: Iterable[ET.Element] = (),
+    ) -> tuple[Path | None, GeneratorRef | None, str | None]:
+        """(file, None, None) for a <file>, (None, generator, None) for a <generator>.
+
+        Both together name a file and its stand-in: the file when it is found on the search
+        path, else the generator, returned as (None, generator, the file's text) so that
+        ``plan`` can say what stands in for what.  This is how the bundled course scenes name
+        the course's image and mesh files, which cannot ship with the package.
+        """
+        file_el, gen_el = data.find("file"), data.find("generator")
+        extra = list(extra_params)
+        if registry is not MESHES:
+            for child in data:
+                if child.tag not in ("file", "generator"):
+                    raise self.error(
+                        f"unknown element <{child.tag}> in the <data> of {what}; expected "
+                        "<file> or <generator type=…>",
+                        child,
+                    )
+        if file_el is None and gen_el is None:
+            raise self.error(
+                f"the <data> of {what} needs a <file>path</file> or a "
+                '<generator type="…"/> (or both: the generator stands in for a missing file)',
+                data,
+            )
+        stand_in = None
+        if file_el is not None:
+            if gen_el is None:
+                if extra:
+                    raise self.error(
+                        f"<{extra[0].tag}> is a generator option, but {what} is loaded from a file",
+                        extra[0],
+                    )
+                path = self.resolve_path(text_of(file_el), file_el, must_be_dir=must_be_dir)
+                return path, None, None
+            found = self.find_path(text_of(file_el), must_be_dir=must_be_dir)
+            if found is not None:
+                return found, None, None
+            stand_in = text_of(file_el) or self.empty(file_el)
+        type_name = gen_el.get("type", "").strip()
+        if not type_name:
+            raise self.error(f'the <generator> of {what} has no type="…" attribute', gen_el)
+        gen = registry.lookup(type_name, file=self.file, line=line_of(gen_el))
+        params: dict[str, Any] = {}
+        for p_el in [*gen_el, *extra]:
+            param = gen.param(p_el.tag)
+            if param is None:
+                known = ", ".join(f"<{p.name}>" for p in gen.params) or "none"
+                raise self.error(
+                    f"unknown parameter <{p_el.tag}> for {gen.name} in {what}; "
+                    f"its parameters are: {known}",
+                    p_el,
+                )
+            try:
+                params[param.name] = param.parse(text_of(p_el))
+            except ValueError as exc:
+                raise self.error(f"<{p_el.tag}> of {gen.name} in {what}: {exc}", p_el) from None
+        try:  # sizes from the parameters alone, before anything is generated (limits.py)
+            if registry is MESHES:
+                limits.check_generated_mesh(gen.name, {**gen.defaults(), **params}, what)
+            elif registry is CUBEMAPS:
+                limits.check_generated_cube(gen.name, {**gen.defaults(), **params}, what)
+        except A4Error as exc:
+            raise self.error(exc.detail, gen_el) from None
+        return None, GeneratorRef(gen.name, tuple(sorted(params.items()))), stand_in
+
+    def find_path(self, text: str, *, must_be_dir: bool) -> Path | None:
+        """The first existing ``text`` on the search path (absolute: as is), or None."""
+        candidate = Path(text)
+        bases = [Path()] if candidate.is_absolute() else self.search
+        for base in bases:
+            full = base / candidate
+            if exists(full, directory=must_be_dir):
+                return full.resolve()
+        return None
+
+    def resolve_path(self, text: str, el: ET.Element, *, must_be_dir: bool) -> Path:
+        if not text:
+            raise self.error("<file> is empty; give a path relative to the scene file", el)
+        found = self.find_path(text, must_be_dir=must_be_dir)
+        if found is not None:
+            return found
+        candidate = Path(text)
+        bases = [Path()] if candidate.is_absolute() else self.search
+        kind = "directory" if must_be_dir else "file"
+        looked = ", ".join(str(b) for b in bases)
+        raise MissingFile(
+            f"{kind} {text!r} not found (looked in: {looked}); fix the path or add its folder "
+            f"to the asset path (--asset-path or {ASSET_PATH_ENV})",
+            file=self.file,
+            line=line_of(el),
+        )
+
+    def material(self, el: ET.Element) -> None:
+        name, data = self.resource(el, self.materials)
+        fields: dict[str, Any] = {}
+        for child in data:
+            tag = child.tag
+            if tag == "type":
+                fields["shader"], fields["shader_file"] = self.shader_type(text_of(child), child)
+            elif tag in ("diffuse", "normal", "specular"):
+                fields[tag] = self.material_input(child, name)
+            elif tag in ("shininess", "roughness", "dispMagnitude"):
+                value = self.floats(child, 1)[0]
+                if tag != "dispMagnitude" and value < 0:
+                    raise self.error(
+                        f"<{tag}> of material {name!r} must be ≥ 0, got {text_of(child)}", child
+                    )
+                fields["disp_magnitude" if tag == "dispMagnitude" else tag] = value
+            elif tag == "normalSpace":
+                space = text_of(child)
+                if space not in ("object", "tangent"):
+                    raise self.error(
+                        f"<normalSpace> must be 'object' or 'tangent', got {space!r}", child
+                    )
+                fields["normal_space"] = space
+            elif tag == "displacedNormals":
+                fields["displaced_normals"] = self.boolean(child)
+            else:
+                raise self.error(
+                    f"unknown element <{tag}> in material {name!r}; expected <type>, <diffuse>, "
+                    "<normal>, <specular>, <shininess>, <roughness>, <dispMagnitude>, "
+                    "<normalSpace>, <displacedNormals>",
+                    child,
+                )
+        self.materials[name] = MaterialDecl(name, self.origin(el), **fields)
+
+    def shader_type(self, text: str, el: ET.Element) -> tuple[str, Path | None]:
+        name = short_type_name(text)
+        if name in SHADERS and not self.override_builtins:
+            return name, None
+        if name and name.isidentifier():
+            for suffix in (".wgsl", ".vert"):
+                candidate = self.shader_dir / f"{name}{suffix}"
+                if exists(candidate):
+                    if suffix == ".vert" and not exists(candidate.with_suffix(".frag")):
+                        raise self.error(
+                            f"user shader {name!r}: found {candidate} but not "
+                            f"{candidate.with_suffix('.frag')}; a GLSL shader needs both",
+                            el,
+                        )
+                    return name, candidate.resolve()
+        if name in SHADERS:  # --shader-dir has no replacement for this built-in
+            return name, None
+        raise self.error(
+            f"unknown shader type {text!r}; built-in shaders: {', '.join(SHADERS)}; "
+            f"or put {name}.wgsl or {name}.vert + {name}.frag in the shader directory "
+            f"({self.shader_dir}, set with --shader-dir)",
+            el,
+        )
+
+    def material_input(self, el: ET.Element, material: str) -> Input:
+        children = list(el)
+        if len(children) != 1 or children[0].tag not in ("color", "texture"):
+            raise self.error(
+                f"<{el.tag}> of material {material!r} must hold exactly one <color>r g b a</color> "
+                "or <texture>TextureName</texture>",
+                el,
+            )
+        child = children[0]
+        if child.tag == "texture":
+            return Input(texture=text_of(child) or self.empty(child))
+        values = self.floats(child, (3, 4))
+        if any(v != int(v) or not 0 <= v <= 255 for v in values):
+            raise self.error(
+                f"<color> components are integers 0..255, got {text_of(child)!r} "
+                f"(in <{el.tag}> of material {material!r})",
+                child,
+            )
+        rgba = [int(v) for v in values] + [255] * (4 - len(values))
+        return Input(color=tuple(rgba))  # type: ignore[arg-type]
+
+    def check_material_refs(self, material: MaterialDecl) -> None:
+        for slot, inp in material.inputs().items():
+            known = self.textures.keys() | self.missing_textures.keys()
+            if inp.texture is not None and inp.texture not in known:
+                raise A4Error(
+                    f"material {material.name!r} uses texture {inp.texture!r} as its {slot} "
+                    f"input, but no texture of that name is declared; declared: "
+                    f"{', '.join(sorted(self.textures))}",
+                    file=material.origin.file,
+                    line=material.origin.line,
+                )
+
+    def check_missing_textures(self, objects: Sequence[SceneObject]) -> None:
+        """A missing texture file fails the scene when a drawn material uses it; one that
+        nothing draws with is never decoded, so it is only a warning."""
+        drawn = {o.material or "Generic" for o in objects if o.mesh is not None}
+        for name, error in self.missing_textures.items():
+            for material in (self.materials[m] for m in drawn if m in self.materials):
+                if any(inp.texture == name for inp in material.inputs().values()):
+                    raise error
+            self.warnings.append(f"texture {name!r} is not used by any drawn material and "
+                                 f"{error.detail.split(' (looked in')[0]}; ignored")  # fmt: skip

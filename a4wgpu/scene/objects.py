@@ -1,0 +1,217 @@
+"""The ``<object>`` elements of a scene file: meshes drawn, the camera, the lights.
+
+Each object's local transform is composed from its elements in order; world transforms follow
+the ``<parent>`` chains (cycles refused), must stay within float32, and a camera's must invert.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from typing import Any
+
+from ..resources.registry import short_type_name
+from . import transforms
+from .elements import FLOAT32_MAX, ElementReader, text_of
+from .model import MAX_POINT_LIGHTS, Camera, Light, MaterialDecl, MeshDecl, SceneObject
+
+OBJECT_TYPES = ("SceneObject", "SceneCamera", "SceneLight")
+# Exposure × total light intensity: with r² ≥ 1e-12 and the Cook-Torrance factor ≤ 1.2e11, 16
+# lights stay below float32's 3.4e38 with a margin of 28 (docs/stability.md).
+MAX_EXPOSED_INTENSITY = 1e14
+
+
+class ObjectReader(ElementReader):
+    """Reads the object elements; ``resolve_objects`` then places them in the world."""
+
+    meshes: dict[str, MeshDecl]
+    materials: dict[str, MaterialDecl]
+    raw_objects: list[tuple[ET.Element, dict[str, Any]]]
+    warnings: list[str]
+
+    def object(self, el: ET.Element) -> None:
+        name, data = self.resource(el, {})
+        type_name = short_type_name(data.get("type", "SceneObject"))
+        if type_name not in OBJECT_TYPES:
+            raise self.error(
+                f"unknown object type {data.get('type')!r} for object {name!r}; expected "
+                + ", ".join(OBJECT_TYPES),
+                data,
+            )
+        if any(n == name for _, fields in self.raw_objects for n in [fields["name"]]):
+            raise self.error(f"duplicate object name {name!r}; give each object its own name", el)
+        fields: dict[str, Any] = {"name": name, "type": type_name, "el": el, "local": None}
+        local = transforms.translation(0, 0, 0)
+        allowed = {"mesh", "material", "parent", "translation", "scale", "rotation", "matrix"}
+        if type_name == "SceneCamera":
+            allowed |= {"zPlanes", "perspective", "orthographic", "exposure"}
+        if type_name == "SceneLight":
+            allowed |= {"intensity", "isAmbient"}
+        for child in data:
+            tag = child.tag
+            if tag not in allowed:
+                hint = ""
+                if tag in ("zPlanes", "perspective", "orthographic", "exposure"):
+                    hint = ' (it belongs to a camera: <data type="SceneCamera">)'
+                elif tag in ("intensity", "isAmbient"):
+                    hint = ' (it belongs to a light: <data type="SceneLight">)'
+                raise self.error(
+                    f"unknown element <{tag}> in object {name!r}{hint}; expected one of "
+                    + ", ".join(f"<{t}>" for t in sorted(allowed)),
+                    child,
+                )
+            if tag == "translation":
+                local = transforms.translation(*self.floats(child, 3)) @ local
+            elif tag == "scale":
+                local = transforms.scaling(*self.floats(child, 3)) @ local
+            elif tag == "rotation":
+                local = transforms.rotation_xyz(*self.floats(child, 3)) @ local
+            elif tag == "matrix":
+                local = transforms.np.array(self.floats(child, 16)).reshape(4, 4).T
+            elif tag in ("mesh", "material", "parent"):
+                fields[tag] = text_of(child) or self.empty(child)
+                fields[tag + "_el"] = child
+            elif tag == "zPlanes":
+                near, far = self.floats(child, 2)
+                if not 0 < near < far:
+                    raise self.error(
+                        f"<zPlanes> needs 0 < near < far, got {text_of(child)!r}", child
+                    )
+                fields["near"], fields["far"] = near, far
+            elif tag in ("perspective", "orthographic"):
+                w, h = self.floats(child, 2)
+                if w <= 0 or h <= 0:
+                    raise self.error(
+                        f"<{tag}> image size must be positive, got {text_of(child)!r}", child
+                    )
+                fields["image_size"], fields["orthographic"] = (w, h), tag == "orthographic"
+            elif tag == "exposure":
+                (exposure,) = self.floats(child, 1)
+                if exposure < 0:
+                    raise self.error(f"<exposure> must be ≥ 0, got {text_of(child)}", child)
+                fields["exposure"] = exposure
+            elif tag == "intensity":
+                intensity = self.floats(child, 3)
+                if min(intensity) < 0:
+                    raise self.error(f"<intensity> must be ≥ 0, got {text_of(child)!r}", child)
+                fields["intensity"] = tuple(intensity)
+            elif tag == "isAmbient":
+                fields["ambient"] = self.boolean(child)
+        fields["local"] = local
+        self.raw_objects.append((el, fields))
+
+    def resolve_objects(
+        self,
+    ) -> tuple[list[SceneObject], Camera, list[Light], tuple[float, float, float]]:
+        by_name = {f["name"]: f for _, f in self.raw_objects}
+        worlds: dict[str, Any] = {}
+
+        def world_of(name: str, chain: tuple[str, ...]) -> Any:
+            if name in worlds:
+                return worlds[name]
+            fields = by_name[name]
+            parent = fields.get("parent")
+            if parent is None:
+                world = fields["local"]
+            else:
+                if parent not in by_name:
+                    raise self.error(
+                        f"object {name!r} names parent {parent!r}, but no object has that name",
+                        fields["parent_el"],
+                    )
+                if parent in chain:
+                    cycle = " → ".join([*chain[chain.index(parent) :], parent])
+                    raise self.error(
+                        f"<parent> chain forms a cycle ({cycle}); an object cannot be its own "
+                        "ancestor",
+                        fields["parent_el"],
+                    )
+                world = world_of(parent, (*chain, parent)) @ fields["local"]
+            worlds[name] = world
+            return world
+
+        objects, lights, cameras = [], [], []
+        ambient = [0.0, 0.0, 0.0]
+        for el, f in self.raw_objects:
+            world = world_of(f["name"], (f["name"],))
+            if not (abs(world) <= FLOAT32_MAX).all():
+                raise self.error(
+                    f"the world transform of object {f['name']!r} (its own times its parents') "
+                    "has entries beyond the float32 range (±3.4e38) the shaders compute in; "
+                    "use smaller <scale>/<translation>/<matrix> values along its <parent> chain",
+                    el,
+                )
+            for ref, table in (("mesh", self.meshes), ("material", self.materials)):
+                if f.get(ref) is not None and f[ref] not in table:
+                    raise self.error(
+                        f"object {f['name']!r} uses {ref} {f[ref]!r}, but no {ref} of that name "
+                        f"is declared; declared: {', '.join(sorted(table))}",
+                        f[ref + "_el"],
+                    )
+            objects.append(
+                SceneObject(
+                    f["name"],
+                    self.origin(el),
+                    world,
+                    f.get("mesh"),
+                    f.get("material"),
+                    f.get("parent"),
+                )
+            )
+            if f["type"] == "SceneCamera":
+                self.check_invertible(f["name"], world, el)
+                keys = ("near", "far", "image_size", "orthographic", "exposure")
+                cameras.append(Camera(f["name"], world, **{k: f[k] for k in keys if k in f}))
+            elif f["type"] == "SceneLight":
+                intensity = f.get("intensity", (1.0, 1.0, 1.0))
+                if f.get("ambient"):
+                    ambient = [a + b for a, b in zip(ambient, intensity)]
+                else:
+                    lights.append(Light(f["name"], world[:3, 3].copy(), intensity))
+        if not cameras:
+            raise self.error(
+                'the scene has no camera; add <object><name>Camera</name><data type="SceneCamera">'
+                "<translation>0 0 10</translation></data></object>"
+            )
+        if len(cameras) > 1:
+            self.warnings.append(f"{len(cameras)} cameras; using the first, {cameras[0].name!r}")
+        if len(lights) > MAX_POINT_LIGHTS:
+            dropped = ", ".join(light.name for light in lights[MAX_POINT_LIGHTS:])
+            self.warnings.append(
+                f"{len(lights)} point lights, but at most {MAX_POINT_LIGHTS} reach a shader; "
+                f"ignoring {dropped}"
+            )
+            lights = lights[:MAX_POINT_LIGHTS]
+        self.check_light_range(cameras[0], lights, ambient, by_name[cameras[0].name]["el"])
+        return objects, cameras[0], lights, (ambient[0], ambient[1], ambient[2])
+
+    def check_light_range(
+        self, camera: Camera, lights: list[Light], ambient: list[float], el: ET.Element
+    ) -> None:
+        """Exposure × total intensity ≤ MAX_EXPOSED_INTENSITY, so float32 shading stays finite
+        (docs/stability.md: per light, I/r² ≤ I·1e12 and the Cook-Torrance factor ≤ 1.2e11)."""
+        channels = zip(ambient, *(light.intensity for light in lights))
+        total = max(sum(channel) for channel in channels)
+        if camera.exposure * total > MAX_EXPOSED_INTENSITY:
+            raise self.error(
+                f"the camera's exposure ({camera.exposure:g}) × the total light intensity "
+                f"({total:g}) is {camera.exposure * total:g}, above {MAX_EXPOSED_INTENSITY:g}: "
+                "float32 shading could overflow to Inf (a light touching a surface multiplies its "
+                "intensity by up to 1e12, a sharp Cook-Torrance highlight by up to 1e11); lower "
+                "<exposure> or the <intensity> values",
+                el,
+            )
+
+    def check_invertible(self, name: str, world: Any, el: ET.Element) -> None:
+        """The view matrix is the camera's world matrix inverted: it must exist in float32."""
+        try:
+            view = transforms.np.linalg.inv(world)
+            ok = bool((abs(view) <= FLOAT32_MAX).all())
+        except transforms.np.linalg.LinAlgError:
+            ok = False
+        if not ok:
+            raise self.error(
+                f"the transform of camera {name!r} (its own times its parents') cannot be "
+                "inverted into a view matrix: a zero or near-zero <scale> or a degenerate "
+                "<matrix>; give the camera and its parents a non-zero scale",
+                el,
+            )
