@@ -14,7 +14,7 @@ Where a limit comes from:
 * **Cube map faces**: at most :data:`MAX_CUBE_FACE` texels per side (six faces of 4096² RGBA8
   are 400 MB), generated or loaded.
 * **Images on disk**: Pillow's ``PIL.Image.MAX_IMAGE_PIXELS`` (about 89.5 M pixels) guards
-  against decompression bombs (see ``resources/textures.py``).
+  against decompression bombs (see ``resources/images.py``).
 * **Point lights**: at most 16 reach a shader (``scene/model.py``); more are warned about and
   ignored.
 """

@@ -10,7 +10,7 @@ import pytest
 from PIL import Image
 
 from a4wgpu.errors import A4Error
-from a4wgpu.resources import cubemaps, textures
+from a4wgpu.resources import cubemaps, noise, textures
 from a4wgpu.resources.cubemaps import (
     VALIDATION_COLORS,
     cube_face_coords,
@@ -18,8 +18,9 @@ from a4wgpu.resources.cubemaps import (
     load_cubemap_dir,
     sample_cube_nearest,
 )
+from a4wgpu.resources.images import load_image
 from a4wgpu.resources.registry import CUBEMAPS, TEXTURES
-from a4wgpu.resources.textures import decode_normals, load_image
+from a4wgpu.resources.textures import decode_normals
 
 RED, GREEN, BLUE, WHITE = (255, 0, 0, 255), (0, 255, 0, 255), (0, 0, 255, 255), (255,) * 4
 
@@ -206,7 +207,7 @@ def test_uv_grid_channels():
 def _clear_caches():
     textures._planet_fields.cache_clear()
     textures._terrain_raw.cache_clear()
-    textures._noise_tables.cache_clear()
+    noise._noise_tables.cache_clear()
 
 
 @pytest.mark.parametrize("seed", [4620, 7])
@@ -251,7 +252,7 @@ def test_generators_are_deterministic_and_seeded():
         assert gen(**kw, seed=1).tobytes() != a.tobytes(), name
     _clear_caches()
     a = CUBEMAPS.get("CubeGenSky")(size=16)
-    textures._noise_tables.cache_clear()
+    noise._noise_tables.cache_clear()
     assert CUBEMAPS.get("CubeGenSky")(size=16).tobytes() == a.tobytes()
     assert CUBEMAPS.get("CubeGenSky")(size=16, seed=1).tobytes() != a.tobytes()
 

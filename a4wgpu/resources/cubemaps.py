@@ -27,8 +27,10 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import A4Error
+from .images import read_rgba
+from .noise import fractal_noise3
 from .registry import CUBEMAPS, Param
-from .textures import MAX_SIZE, SEED_MAX, fractal_noise3, read_rgba
+from .textures import MAX_SIZE, SEED_MAX
 
 __all__ = [
     "FACE_FILES",

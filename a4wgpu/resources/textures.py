@@ -1,4 +1,5 @@
-"""2D textures: image files and the procedural texture generators (docs/design.md §2, §5, §6).
+"""2D textures: the procedural texture generators, and ``load_image`` (from ``images.py``) for
+image files (docs/design.md §2, §5, §6).
 
 Conventions (shared by every backend):
 
@@ -17,27 +18,24 @@ Conventions (shared by every backend):
 
 from __future__ import annotations
 
-import warnings
 from functools import lru_cache
-from pathlib import Path
 
 import numpy as np
-from PIL import Image, UnidentifiedImageError
 
 from ..errors import A4Error
+from .images import load_image
+from .noise import fractal_noise3
 from .registry import TEXTURES, Param
 
 __all__ = [
     "checker_board",
     "decode_normals",
     "encode_normals",
-    "fractal_noise3",
     "load_image",
     "normal_from_height",
     "planet_color",
     "planet_height",
     "planet_land_mask",
-    "read_rgba",
     "sphere_normal_map",
     "sphere_normals",
     "terrain_color",
@@ -48,104 +46,6 @@ __all__ = [
 
 MAX_SIZE = 8192
 SEED_MAX = 2**32 - 1
-
-
-# ---------------------------------------------------------------------------------------------
-# Image files
-# ---------------------------------------------------------------------------------------------
-
-
-def read_rgba(path: Path | str) -> np.ndarray:
-    """Decode an image file to ``uint8 (H, W, 4)`` RGBA in **file order** (row 0 = top).
-
-    Grayscale, palette (with transparency), CMYK and 1-bit images are converted by Pillow;
-    16-bit and 32-bit integer grayscale are scaled from 0..65535 to 0..255 (Pillow's own
-    conversion would clip them), float grayscale is taken as 0..1.  Every failure is an
-    :class:`A4Error` naming the file and saying how to fix it; the whole file is decoded here
-    (``img.load()``) so a truncated file fails now, not at upload.
-    """
-    path = Path(path)
-    if not path.exists():
-        raise A4Error("image file not found; check the file name and folder", file=path)
-    if path.is_dir():
-        raise A4Error(
-            "expected an image file but this is a folder; name a .png or .jpg file", file=path
-        )
-    if path.stat().st_size == 0:
-        raise A4Error("the image file is empty (0 bytes); re-export or re-download it", file=path)
-    limit = Image.MAX_IMAGE_PIXELS
-    try:
-        with warnings.catch_warnings():
-            # Pillow warns between MAX_IMAGE_PIXELS and twice that, and raises above: treat
-            # both as refusals, so the limit a user sets is the limit that applies.
-            warnings.simplefilter("error", Image.DecompressionBombWarning)
-            with Image.open(path) as img:
-                img.load()
-                rgba = _to_rgba(img)
-    except (Image.DecompressionBombError, Image.DecompressionBombWarning) as exc:
-        raise A4Error(
-            f"image is too large to decode safely ({exc}); shrink the image, or raise "
-            f"PIL.Image.MAX_IMAGE_PIXELS (now {limit}) if you trust the file",
-            file=path,
-        ) from None
-    except UnidentifiedImageError:
-        if _image_signature(path):  # a PNG/JPEG cut short before its first image data
-            raise A4Error(
-                "image data is truncated or corrupt; re-export or re-download the file", file=path
-            ) from None
-        raise A4Error(
-            "not an image Pillow can read (expected PNG or JPEG); re-export it as .png or .jpg",
-            file=path,
-        ) from None
-    except PermissionError:
-        raise A4Error(
-            "cannot read the image file: permission denied; check its permissions", file=path
-        ) from None
-    except (OSError, SyntaxError, ValueError, EOFError, IndexError):
-        # Pillow reports truncated or corrupt data as OSError ("image file is truncated"),
-        # SyntaxError ("broken PNG file") or ValueError, depending on the format and the spot;
-        # its wording varies between versions, so the message is ours alone.
-        raise A4Error(
-            "image data is truncated or corrupt; re-export or re-download the file", file=path
-        ) from None
-    return rgba
-
-
-def _image_signature(path: Path) -> bool:
-    """Whether the file starts like a PNG or a JPEG."""
-    try:
-        with open(path, "rb") as f:
-            head = f.read(8)
-    except OSError:
-        return False
-    return head.startswith((b"\x89PNG\r\n\x1a\n", b"\xff\xd8\xff"))
-
-
-def _to_rgba(img: Image.Image) -> np.ndarray:
-    """Pillow image (already loaded) → uint8 (H, W, 4), no flip."""
-    mode = img.mode
-    if mode in ("I", "F") or mode.startswith("I;16"):
-        grey = np.asarray(img, dtype=np.float64)
-        if mode == "F":
-            grey = grey * 255.0
-        else:
-            grey = grey * (255.0 / 65535.0)  # 16-bit range: Pillow would clip at 255
-        g8 = np.clip(np.floor(grey + 0.5), 0, 255).astype(np.uint8)
-        out = np.empty((*g8.shape, 4), np.uint8)
-        out[..., :3] = g8[..., None]
-        out[..., 3] = 255
-        return out
-    if mode != "RGBA":
-        img = img.convert("RGBA")
-    return np.array(img, dtype=np.uint8).reshape(img.height, img.width, 4)
-
-
-def load_image(path: Path | str) -> np.ndarray:
-    """Load a PNG/JPEG texture as ``uint8 (H, W, 4)`` RGBA, **flipped so row 0 is the bottom**.
-
-    The flip puts v = 0 at row 0, as GL does (docs/design.md §3).  Errors: see :func:`read_rgba`.
-    """
-    return np.ascontiguousarray(read_rgba(path)[::-1])
 
 
 # ---------------------------------------------------------------------------------------------
@@ -210,115 +110,6 @@ def _mix(a: np.ndarray, b: np.ndarray, t: np.ndarray) -> np.ndarray:
     """Per-texel blend of colours: a, b broadcast to (..., 3), t (...)."""
     t = np.asarray(t)[..., None]
     return np.asarray(a) * (1.0 - t) + np.asarray(b) * t
-
-
-# ---------------------------------------------------------------------------------------------
-# Seeded 3D gradient noise (vectorised Perlin "improved noise")
-# ---------------------------------------------------------------------------------------------
-
-# The 12 cube-edge gradients of Perlin's improved noise.
-_GRADIENTS = np.array(
-    [
-        [1, 1, 0], [-1, 1, 0], [1, -1, 0], [-1, -1, 0],
-        [1, 0, 1], [-1, 0, 1], [1, 0, -1], [-1, 0, -1],
-        [0, 1, 1], [0, -1, 1], [0, 1, -1], [0, -1, -1],
-    ],
-    dtype=np.float64,
-)  # fmt: skip
-
-
-@lru_cache(maxsize=32)
-def _noise_tables(seed: int, octaves: int) -> tuple:
-    """Permutation table, per-hash gradient components, per-octave rotations and offsets."""
-    rng = np.random.default_rng(seed)
-    perm = rng.permutation(256).astype(np.intp)
-    perm2 = np.concatenate([perm, perm])
-    grad = _GRADIENTS[perm2 % 12].astype(np.float32)  # gradient of hash h, one gather per axis
-    rotations = []
-    for _ in range(octaves):
-        # A random rotation per octave hides the lattice's axis-aligned artefacts.
-        q, r = np.linalg.qr(rng.normal(size=(3, 3)))
-        q = q * np.sign(np.diag(r))
-        if np.linalg.det(q) < 0:
-            q[:, 0] = -q[:, 0]
-        rotations.append(q)
-    offsets = rng.uniform(0.0, 256.0, size=(octaves, 3))
-    return perm2, tuple(np.ascontiguousarray(grad[:, k]) for k in range(3)), rotations, offsets
-
-
-_NOISE_CHUNK = 8192
-
-
-def _fade(t: np.ndarray) -> np.ndarray:
-    return t * t * t * (t * (t * 6.0 - 15.0) + 10.0)
-
-
-def _gradient_noise3(
-    px: np.ndarray, py: np.ndarray, pz: np.ndarray, perm: np.ndarray, grad: tuple
-) -> np.ndarray:
-    """Perlin gradient noise at points given as three contiguous float32 ``(N,)`` arrays.
-
-    Values in about [−1, 1], 0 on the integer lattice.  float32 and separate contiguous
-    components because this is the generators' hot loop (strided columns cost 2×).
-    """
-    gx, gy, gz = grad
-    x0, y0, z0 = np.floor(px), np.floor(py), np.floor(pz)
-    fx, fy, fz = px - x0, py - y0, pz - z0
-    x = x0.astype(np.intp) & 255
-    y = y0.astype(np.intp) & 255
-    z = z0.astype(np.intp) & 255
-    fx1, fy1, fz1 = fx - 1.0, fy - 1.0, fz - 1.0
-    dots = []  # corner order (x, y, z) = 000 001 010 011 100 101 110 111
-    for dx, a in ((fx, perm[x]), (fx1, perm[x + 1])):
-        ay = a + y
-        for dy, b in ((fy, perm[ay]), (fy1, perm[ay + 1])):
-            bz = b + z
-            for dz, h in ((fz, bz), (fz1, bz + 1)):
-                dots.append(gx[h] * dx + gy[h] * dy + gz[h] * dz)
-    wx, wy, wz = _fade(fx), _fade(fy), _fade(fz)
-    c00 = dots[0] + wz * (dots[1] - dots[0])
-    c01 = dots[2] + wz * (dots[3] - dots[2])
-    c10 = dots[4] + wz * (dots[5] - dots[4])
-    c11 = dots[6] + wz * (dots[7] - dots[6])
-    c0 = c00 + wy * (c01 - c00)
-    c1 = c10 + wy * (c11 - c10)
-    return c0 + wx * (c1 - c0)
-
-
-def fractal_noise3(
-    points: np.ndarray,
-    seed: int,
-    octaves: int = 6,
-    frequency: float = 1.0,
-    lacunarity: float = 2.0,
-    gain: float = 0.5,
-) -> np.ndarray:
-    """Seeded fractal (fBm) gradient noise at ``points (..., 3)``; returns ``(...)`` float64.
-
-    Normalised by the sum of the octave amplitudes, so values lie in about [−1, 1] (standard
-    deviation about 0.15).  Being a function of 3D position, noise sampled on the unit sphere
-    is seamless everywhere (no u seam, no pole pinch).  Deterministic for a given seed.
-    Evaluated in float32 (ample for 8-bit output).
-    """
-    pts = np.asarray(points, dtype=np.float64)
-    shape = pts.shape[:-1]
-    cols = [np.ascontiguousarray(pts[..., k].reshape(-1), dtype=np.float32) for k in range(3)]
-    perm, grad, rotations, offsets = _noise_tables(int(seed), int(octaves))
-    amps = [gain**k for k in range(octaves)]
-    # Per octave: rotation·frequency (3×3) and offset, folded into float32 coefficients.
-    coef = [(rotations[k] * (frequency * lacunarity**k)).astype(np.float32) for k in range(octaves)]
-    off = offsets.astype(np.float32)
-    total = np.empty(cols[0].shape[0], np.float32)
-    # Chunks small enough that every temporary stays in cache: 2-3× faster than whole arrays.
-    for s0 in range(0, total.shape[0], _NOISE_CHUNK):
-        x, y, z = (c[s0 : s0 + _NOISE_CHUNK] for c in cols)
-        acc = np.zeros(x.shape[0], np.float32)
-        for k in range(octaves):
-            m = coef[k]
-            q = [x * m[0, j] + y * m[1, j] + z * m[2, j] + off[k, j] for j in range(3)]
-            acc += np.float32(amps[k]) * _gradient_noise3(q[0], q[1], q[2], perm, grad)
-        total[s0 : s0 + _NOISE_CHUNK] = acc
-    return (total.astype(np.float64) / sum(amps)).reshape(shape)
 
 
 # ---------------------------------------------------------------------------------------------
