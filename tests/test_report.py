@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from a4wgpu.cli import main
-from a4wgpu.diagnostics.report import (
+from a4wgpu.diagnostics.sweep import (
     CSV_COLUMNS,
     PointResult,
     Settings,
@@ -115,7 +115,7 @@ def test_plot_labels_do_not_overlap_and_ticks_are_plain():
     pytest.importorskip("adjustText")
     import matplotlib.pyplot as plt
 
-    from a4wgpu.diagnostics.report import plot_figure
+    from a4wgpu.diagnostics.report_files import plot_figure
 
     pts = _clustered_points()
     fig = plot_figure("s", pts)

@@ -1,0 +1,158 @@
+"""The report's files: ``report.md`` (a table per scene), ``report.csv`` (one row per point)
+and the plots (RMSE against steady time, log–log, the Pareto front joined).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from .sweep import CSV_COLUMNS, PointResult
+
+if TYPE_CHECKING:  # report.py writes these files: the name only, no import cycle
+    from .report import Report
+
+
+def markdown(report: Report) -> str:
+    cfg = report.config
+    w, h = cfg.size
+    g = cfg.reference_grid
+    lines = [
+        "# Error against run time",
+        "",
+        f"Report size {w}x{h}. Reference: numpy float64, spheres/planes at "
+        f"{cfg.reference_divisions}× the declared divLatitude, generated textures at "
+        f"{cfg.reference_textures:g}× their size, {g}×{g} jittered samples per pixel, each "
+        "clamped to [0, 1], box-averaged. Errors over all pixels, RGB, display units "
+        "(1/255 = one level). Steady = median frame (draw + read back); first = fresh "
+        "renderer to first image. **P** = on the Pareto front (time × RMSE). FLIP = mean NVIDIA "
+        "FLIP error against the reference (0 = no visible difference).",
+        "",
+        f"Total {report.seconds:.1f} s.",
+    ]
+    scenes = list(dict.fromkeys(r.scene for r in report.results))
+    for scene in scenes:
+        lines += [
+            "",
+            f"## {scene}",
+            "",
+            "| knob | value | backend | max abs | RMSE | >1/255 | FLIP | steady ms | first ms "
+            "| P | note |",
+            "|---|---|---|---:|---:|---:|---:|---:|---:|:-:|---|",
+        ]
+        for r in (r for r in report.results if r.scene == scene):
+            lines.append(
+                f"| {r.knob} | {r.value} | {r.settings.backend} | "
+                f"{_fmt(r.max_abs * 255, '.1f', '/255')} | {_fmt(r.rmse * 255, '.3f', '/255')} | "
+                f"{_fmt(r.share_off * 100, '.2f', ' %')} | {_fmt(r.flip, '.4f')} | "
+                f"{_fmt(r.steady_s * 1e3, '.1f')} | "
+                f"{_fmt(r.first_s * 1e3, '.0f')} | {'P' if r.pareto else ''} | {r.note} |"
+            )
+    return "\n".join(lines) + "\n"
+
+
+def _fmt(x: float, spec: str, unit: str = "") -> str:
+    return "–" if not np.isfinite(x) else f"{x:{spec}}{unit}"
+
+
+def csv_text(results: Sequence[PointResult]) -> str:
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=CSV_COLUMNS, lineterminator="\n")
+    writer.writeheader()
+    for r in results:
+        writer.writerow(r.row())
+    return buf.getvalue()
+
+
+KNOB_COLORS = {
+    "baseline": "black", "divisions": "tab:blue", "size": "tab:orange", "texture": "tab:green",
+    "format": "tab:red", "msaa": "tab:purple", "backend": "tab:brown",
+}  # fmt: skip
+
+
+def plain_number(value: float, _pos: object = None) -> str:
+    """A log axis's tick label as a plain number (2, 30, 0.5), never 2×10⁰."""
+    return f"{value:g}"
+
+
+def _two_and_five(value: float, _pos: object = None) -> str:
+    mantissa = round(value / 10 ** np.floor(np.log10(value)), 6)
+    return plain_number(value) if mantissa in (2.0, 5.0) else ""
+
+
+def plain_log_axes(ax: Any) -> None:
+    """Log scales on both axes with plain tick labels; minor ticks labelled only where the
+    axis spans less than two decades, and then only 2 and 5 (else they crowd)."""
+    from matplotlib.ticker import FuncFormatter, NullFormatter
+
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    for axis, (lo, hi) in ((ax.xaxis, ax.get_xlim()), (ax.yaxis, ax.get_ylim())):
+        axis.set_major_formatter(FuncFormatter(plain_number))
+        few = lo > 0 and hi / lo < 100
+        axis.set_minor_formatter(FuncFormatter(_two_and_five) if few else NullFormatter())
+
+
+def plot_figure(scene: str, results: Sequence[PointResult]) -> Any:
+    """The matplotlib figure of :func:`plot_png`; raises ImportError without matplotlib or
+    adjustText (the ``report`` extra)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from adjustText import adjust_text
+
+    pts = [r for r in results if r.ok and np.isfinite(r.steady_s) and r.rmse > 0]
+    fig, (ax, side) = plt.subplots(1, 2, figsize=(10, 5), dpi=110,
+                                   gridspec_kw={"width_ratios": (3, 1)})  # fmt: skip
+    labelled = []
+    for knob, color in KNOB_COLORS.items():
+        sel = [r for r in pts if r.knob == knob]
+        if not sel:
+            continue
+        ax.scatter([r.steady_s * 1e3 for r in sel], [r.rmse * 255 for r in sel], c=color,
+                   label=knob, s=36, zorder=3)  # fmt: skip
+        labelled += [(r, color) for r in sel]
+    front = sorted((r for r in pts if r.pareto), key=lambda r: r.steady_s)
+    if front:
+        ax.plot([r.steady_s * 1e3 for r in front], [r.rmse * 255 for r in front], "k--",
+                lw=1, label="Pareto front", zorder=2)  # fmt: skip
+        ax.scatter([r.steady_s * 1e3 for r in front], [r.rmse * 255 for r in front],
+                   facecolors="none", edgecolors="k", s=110, zorder=4)  # fmt: skip
+    plain_log_axes(ax)
+    ax.set_xlabel("steady frame time (ms, median)")
+    ax.set_ylabel("RMSE vs reference (1/255 levels)")
+    ax.set_title(f"{scene}: error against run time")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    # Points a few percent apart (the formats, 'as declared') cannot carry their names side
+    # by side: each gets a number, placed by adjustText, and the names go in a table beside.
+    side.axis("off")
+    rows = [f"{n:>2}  {r.knob}: {r.value}" for n, (r, _) in enumerate(labelled, 1)]
+    side.text(0.0, 1.0, "\n".join(rows), va="top", ha="left", family="monospace", fontsize=8,
+              transform=side.transAxes)  # fmt: skip
+    fig.tight_layout()
+    texts = [ax.text(r.steady_s * 1e3, r.rmse * 255, str(n), fontsize=7, color=color,
+                     zorder=5) for n, (r, color) in enumerate(labelled, 1)]  # fmt: skip
+    if texts:
+        adjust_text(texts, ax=ax, expand=(1.6, 1.8), max_move=None,
+                    arrowprops={"arrowstyle": "-", "lw": 0.5, "color": "0.4"})  # fmt: skip
+    return fig
+
+
+def plot_png(scene: str, results: Sequence[PointResult]) -> bytes | None:
+    """RMSE against steady time (log–log) with the Pareto front; None without matplotlib."""
+    try:
+        fig = plot_figure(scene, results)
+    except ImportError:
+        return None
+    import matplotlib.pyplot as plt
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    plt.close(fig)
+    return buf.getvalue()
