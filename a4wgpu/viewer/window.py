@@ -23,12 +23,10 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
-import os
 import signal
 import sys
 import threading
 import time
-import warnings
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, TextIO
@@ -43,13 +41,8 @@ from ..scene.parser import load_scene
 from ..shaders import interface
 from ..shaders.sources import source_dir
 from .camera_control import CameraController, normalize_key
+from .display import glfw_canvas
 from .watcher import FileWatcher
-
-NO_DISPLAY = (
-    "no display to open a window on (neither DISPLAY nor WAYLAND_DISPLAY is set). "
-    "Render offscreen instead: 'a4wgpu render SCENE -o image.png'; or run the viewer on a "
-    "virtual display: 'xvfb-run -a -s \"-screen 0 1024x768x24\" a4wgpu view SCENE'"
-)
 
 KEYS_HELP = """\
 a4wgpu view keys:
@@ -90,36 +83,6 @@ fn fs_main(@builtin(position) p: vec4<f32>) -> @location(0) vec4<f32> {
     return textureLoad(frame, vec2<i32>(p.xy), 0);
 }
 """
-
-
-def glfw_canvas() -> tuple[type, Any]:
-    """(RenderCanvas class, loop) of rendercanvas's glfw backend, or an A4Error saying why not.
-
-    The display is checked *before* glfw is imported: rendercanvas.auto (never used here)
-    aborts the whole process in C when glfw is installed and there is no display.
-    """
-    display = os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
-    if not display:
-        raise A4Error(NO_DISPLAY)
-    try:
-        import glfw
-    except ImportError as exc:
-        raise A4Error(
-            f"the window needs the glfw package ({exc}); install it with "
-            "'pip install glfw' (or pip install 'a4wgpu[window]'), or render offscreen with "
-            "'a4wgpu render SCENE'"
-        ) from None
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # glfw reports failure as a warning and a False
-        ok = glfw.init()
-    if not ok:
-        raise A4Error(
-            f"cannot open the display {display!r} (glfw failed to initialise); check that the "
-            "X server or Wayland compositor is running. " + NO_DISPLAY.split(". ", 1)[1]
-        )
-    from rendercanvas.glfw import RenderCanvas, loop
-
-    return RenderCanvas, loop
 
 
 class Viewer:
