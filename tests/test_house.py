@@ -1,8 +1,10 @@
-"""The package's own wiring: names that say what they are, one place for each number."""
+"""The package's own wiring: names that say what they are, one place for each number, modules
+small enough to have one job, and no references a reader cannot follow."""
 
 from __future__ import annotations
 
 import re
+import subprocess
 import sys
 from pathlib import Path
 
@@ -114,3 +116,43 @@ def test_unguarded_variants_compile(gpu):
         kinds = tuple((s, "cube" if s == "environment" else "constant") for s in slots)
         code = assemble_wgsl(Variant(shader, "wgsl", kinds, flags))
         gpu.device.create_shader_module(label=f"{shader} unguarded", code=code)  # naga validates
+
+
+MAX_MODULE_LINES = 600
+
+
+def test_no_module_is_over_600_lines():
+    sizes = {
+        path.relative_to(ROOT).as_posix(): len(path.read_text(encoding="utf-8").splitlines())
+        for path in (ROOT / "a4wgpu").rglob("*.py")
+    }
+    assert len(sizes) > 50  # the package itself was walked, not an empty folder
+    over = {name: n for name, n in sorted(sizes.items()) if n > MAX_MODULE_LINES}
+    assert not over, f"modules over {MAX_MODULE_LINES} lines (split them by job): {over}"
+
+
+# Written so that this file does not match itself: "[ ]" is a space, "[0-9]" a digit.
+STALE_REFERENCE = re.compile(r"SPEC[ ]§|[Ii]ssue [0-9]")
+
+
+def test_no_tracked_text_points_at_the_old_spec_or_at_issue_numbers():
+    """The design reference is docs/design.md; issue numbers mean nothing to a reader."""
+    listed = subprocess.run(
+        ["git", "ls-files", "-z"], cwd=ROOT, capture_output=True, check=True
+    ).stdout.split(b"\0")
+    names = [name.decode() for name in listed if name]
+    assert "tests/test_house.py" in names  # the listing is this repository's
+    hits = []
+    for name in names:
+        path = ROOT / name
+        if not path.is_file():
+            continue
+        data = path.read_bytes()
+        if b"\0" in data[:8000]:  # binary, by git's own rule
+            continue
+        for number, line in enumerate(data.decode("utf-8", "replace").splitlines(), 1):
+            if STALE_REFERENCE.search(line):
+                hits.append(f"{name}:{number}: {line.strip()[:100]}")
+    assert not hits, "stale references (write docs/design.md §N, or say what is meant):\n" + (
+        "\n".join(hits)
+    )
