@@ -104,6 +104,20 @@ def test_undeclared_texture(tmp_path):
     )
 
 
+@pytest.mark.parametrize(
+    ("element", "fix"),
+    [
+        ("<mesh></mesh>", "<mesh> is empty; name a declared or built-in mesh (e.g. Sphere)"),
+        ("<mesh>Sphere</mesh><material/>", "<material> is empty; name a declared material"),
+        ("<mesh>Sphere</mesh><parent> </parent>",
+         "<parent> is empty; name the object this one hangs from"),
+    ],
+)  # fmt: skip
+def test_empty_naming_element_says_what_it_should_name(tmp_path, element, fix):
+    text = scene(f"<object><name>O</name><data>{element}</data></object>")
+    assert message(tmp_path, text) == f"FILE:2: {fix}"
+
+
 def test_non_numeric_value(tmp_path):
     text = scene("<object><name>O</name><data>", "<translation>1 x 3</translation></data></object>")
     assert message(tmp_path, text) == "FILE:3: <translation>: 'x' is not a number"

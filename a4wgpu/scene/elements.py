@@ -114,6 +114,16 @@ def text_of(el: ET.Element) -> str:
     return (el.text or "").strip()
 
 
+# What an empty naming element should hold, for its error message.
+_WHAT_TO_NAME = {
+    "texture": "name a declared texture",
+    "mesh": "name a declared or built-in mesh (e.g. Sphere)",
+    "material": "name a declared material",
+    "parent": "name the object this one hangs from",
+    "file": "give a path relative to the scene file",
+}
+
+
 class ElementReader:
     """The values of a scene file's elements, each error naming the file and the line."""
 
@@ -153,7 +163,7 @@ class ElementReader:
 
     def empty(self, el: ET.Element) -> str:
         """Raises: an element that must name something (a texture, a mesh, a parent) is empty."""
-        raise self.error(f"<{el.tag}> is empty; name a declared texture", el)
+        raise self.error(f"<{el.tag}> is empty; {_WHAT_TO_NAME.get(el.tag, 'give its value')}", el)
 
     def floats(self, el: ET.Element, count: int | tuple[int, ...]) -> list[float]:
         """The whitespace-separated numbers of an element, exactly ``count`` of them, finite."""
