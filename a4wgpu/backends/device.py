@@ -34,7 +34,12 @@ def get_device() -> Any:
     """
     _private_runtime_dir()
     import wgpu
+    from wgpu.backends.wgpu_native._ffi import ffi
     from wgpu.backends.wgpu_native.extras import set_instance_extras
+
+    from .cffi_types import install
+
+    install(ffi)  # ~0.9 s less for a fresh process's first frame (see cffi_types.py)
 
     # Fails only when the instance exists already (an adapter was requested before us).
     with contextlib.suppress(Exception):
