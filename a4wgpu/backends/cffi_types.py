@@ -33,12 +33,7 @@ def _parse_small(parser: Any, csource: str) -> Any:
     from cffi import cparser
 
     csource, macros = cparser._preprocess(csource)
-    words = set(_IDENTIFIER.findall(csource))
-    typenames = [
-        name[8:]
-        for name in parser._declarations
-        if name.startswith("typedef ") and name[8:] in words
-    ]
+    typenames = sorted(_typedef_names(parser) & set(_IDENTIFIER.findall(csource)))
     common = cparser._common_type_names(csource) - set(typenames)
     lines = ['# 1 "<cdef automatic initialization code>"']
     lines += [f"typedef int {name};" for name in (*typenames, *sorted(common))]
@@ -55,6 +50,19 @@ def _parse_small(parser: Any, csource: str) -> Any:
         if cparser.lock is not None:
             cparser.lock.release()
     return ast, macros
+
+
+_TYPEDEFS: dict[int, tuple[int, frozenset[str]]] = {}
+
+
+def _typedef_names(parser: Any) -> frozenset[str]:
+    """The typedef names ``parser`` knows, recomputed when its declarations change in size."""
+    size = len(parser._declarations)
+    cached = _TYPEDEFS.get(id(parser))
+    if cached is None or cached[0] != size:
+        names = frozenset(k[8:] for k in parser._declarations if k.startswith("typedef "))
+        _TYPEDEFS[id(parser)] = cached = (size, names)
+    return cached[1]
 
 
 def fast_parse_type_and_quals(parser: Any, cdecl: str) -> tuple[Any, int]:
