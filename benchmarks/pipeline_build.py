@@ -53,7 +53,7 @@ def build_once(scene, material, backend: str, size) -> dict[str, float]:
     """Times (s) of one cold build of ``material``'s pipeline through ``backend``."""
     gpu = renderer()
     variant = gpu.variant(scene, material, backend)
-    gpu.pipelines.pop(variant, None)
+    gpu.pipelines.pop(variant)
     glsl_backend._translate.cache_clear()
     t0 = time.perf_counter()
     shader_backend(backend).source_text(variant)  # assemble / translate (cached for the next)

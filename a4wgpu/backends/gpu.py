@@ -2,11 +2,14 @@
 
 Draw state as the course framework: depth test less-equal with depth write, back-face culling,
 counter-clockwise front faces, clear to the scene background.  Pipelines are cached by variant
-key; meshes and textures are uploaded once per process and only when a drawn object needs them.
+key and the digest of the assembled shader source (an edited user shader is compiled again);
+meshes and textures are uploaded once per version of their file and only when a drawn object
+needs them.  Every cache is a bounded LRU with one slot per variant or file (``SlotCache``).
 """
 
 from __future__ import annotations
 
+import hashlib
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -16,7 +19,7 @@ import numpy as np
 
 from .. import limits
 from ..errors import A4Error
-from ..resources.loader import ResourceCache, decl_key
+from ..resources.loader import ResourceCache, SlotCache, decl_slot
 from ..resources.mesh import Mesh
 from ..resources.uv_frame import uv_derivatives
 from ..scene.model import MaterialDecl, Scene, SceneObject
@@ -40,6 +43,8 @@ ATTRIBUTE_FORMATS = {
     "vDPdu": ("float32x3", 12),  # DispMapped +DISPLACED_NORMALS: see resources/uv_frame.py
     "vDPdv": ("float32x3", 12),
 }
+#: GPU objects kept per cache (pipelines, meshes, textures): the least recently used beyond go.
+GPU_SLOTS = 64
 
 
 @dataclass
@@ -67,9 +72,9 @@ class GpuRenderer:
         self.wgpu = wgpu
         self.device = device or get_device()
         self.resources = resources or ResourceCache()
-        self.pipelines: dict[Variant, _Pipeline] = {}
-        self._buffers: dict[Any, tuple[list[Any], Any, int]] = {}
-        self._textures: dict[Any, Any] = {}
+        self.pipelines = SlotCache(GPU_SLOTS)  # variant -> (source digest, _Pipeline)
+        self._buffers = SlotCache(GPU_SLOTS)  # mesh slot + attributes -> (buffers, index, count)
+        self._textures = SlotCache(GPU_SLOTS)  # texture or cube map slot -> view
         u = wgpu.ShaderStage.VERTEX | wgpu.ShaderStage.FRAGMENT
         self._uniform_layout = self.device.create_bind_group_layout(
             entries=[{"binding": 0, "visibility": u, "buffer": {"type": "uniform"}}]
@@ -147,8 +152,12 @@ class GpuRenderer:
     # -- GPU objects, cached
 
     def pipeline(self, variant: Variant) -> _Pipeline:
-        if variant in self.pipelines:
-            return self.pipelines[variant]
+        """The variant's pipeline, built again when its assembled source changed."""
+        source = shader_backend(variant.backend).source_text(variant)
+        digest = hashlib.blake2b(source.encode("utf-8"), digest_size=16).digest()
+        return self.pipelines.get(variant, digest, lambda: self._build_pipeline(variant))
+
+    def _build_pipeline(self, variant: Variant) -> _Pipeline:
         wgpu = self.wgpu
         vs, vs_entry, fs, fs_entry = shader_backend(variant.backend).create_modules(
             self.device, variant
@@ -185,8 +194,7 @@ class GpuRenderer:
                 "targets": [{"format": variant.target_format}],
             },
         )
-        self.pipelines[variant] = _Pipeline(pipeline, material_layout)
-        return self.pipelines[variant]
+        return _Pipeline(pipeline, material_layout)
 
     def _material_entries(self, variant: Variant) -> list[dict[str, Any]]:
         wgpu = self.wgpu
@@ -220,11 +228,11 @@ class GpuRenderer:
     ) -> tuple[list[Any], Any, int]:
         """Vertex buffers (one per attribute, in ``attributes`` order) and the index buffer."""
         decl = scene.meshes[name]
-        key = (*decl_key(decl), attributes)
-        if key not in self._buffers:
-            mesh = self.resources.mesh(decl, tangents="vTangent" in attributes)
-            self._buffers[key] = self._upload_mesh(mesh, attributes)
-        return self._buffers[key]
+        slot, version = decl_slot(decl)
+        mesh = self.resources.mesh(decl, tangents="vTangent" in attributes)
+        return self._buffers.get(
+            (*slot, attributes), (version, id(mesh)), lambda: self._upload_mesh(mesh, attributes)
+        )
 
     def _upload_mesh(self, mesh: Mesh, attributes: tuple[str, ...]) -> tuple[list[Any], Any, int]:
         usage = self.wgpu.BufferUsage
@@ -249,20 +257,21 @@ class GpuRenderer:
 
     def texture_view(self, scene: Scene, slot: str, material: MaterialDecl) -> Any:
         if slot == "environment":
-            decl = scene.environment
-            assert decl is not None
-            key = decl_key(decl)
-            if key not in self._textures:
-                faces = self.resources.cubemap(decl)
-                self._textures[key] = self._upload(faces, layers=6).create_view(dimension="cube")
-            return self._textures[key]
-        name = material.inputs()[slot].texture
-        decl = scene.textures[name]
-        key = decl_key(decl)
-        if key not in self._textures:
-            pixels = self.resources.texture(decl)
-            self._textures[key] = self._upload(pixels[None], layers=1).create_view()
-        return self._textures[key]
+            cube = scene.environment
+            assert cube is not None
+            faces = self.resources.cubemap(cube)
+            where, version = decl_slot(cube)
+            return self._textures.get(
+                where,
+                (version, id(faces)),
+                lambda: self._upload(faces, layers=6).create_view(dimension="cube"),
+            )
+        decl = scene.textures[material.inputs()[slot].texture]
+        pixels = self.resources.texture(decl)
+        where, version = decl_slot(decl)
+        return self._textures.get(
+            where, (version, id(pixels)), lambda: self._upload(pixels[None], layers=1).create_view()
+        )
 
     def _upload(self, layers_pixels: np.ndarray, layers: int) -> Any:
         _, h, w, _ = layers_pixels.shape
@@ -405,60 +414,99 @@ class PreparedFrame:
             sample_count=sample_count,
             usage=usage.RENDER_ATTACHMENT,
         )
+        # Everything a frame records is made once here, so a frame allocates no GPU objects
+        # but its command encoder: views, attachments, the read-back buffer.
+        self.target_view = self.target.create_view()
+        self._msaa_view = self.msaa.create_view() if self.msaa else None
+        bg = scene.background
+        self._clear = (bg[0], bg[1], bg[2], 1.0)
+        self._depth_attachment = {
+            "view": self.depth.create_view(),
+            "depth_clear_value": 1.0,
+            "depth_load_op": "clear",
+            "depth_store_op": "store",
+        }
+        bpp, self._dtype = TARGET_FORMATS[target_format]
+        self._row_bytes = width * bpp
+        self._stride = -(-self._row_bytes // 256) * 256  # copies need 256-byte row alignment
+        buffer_usage = renderer.wgpu.BufferUsage
+        self._readback = self.device.create_buffer(
+            size=self._stride * height, usage=buffer_usage.COPY_DST | buffer_usage.MAP_READ
+        )
+        self._index_format = renderer.wgpu.IndexFormat.uint32
 
     def set_frame(self, frame: interface.FrameValues) -> None:
         """Replace the per-frame uniforms (camera, exposure, lights), e.g. from a viewer."""
         self.device.queue.write_buffer(self.frame_buffer, 0, interface.pack_frame(frame))
 
-    def encode(self, color_view: Any | None = None) -> Any:
-        """Record the frame into ``color_view`` (default: the offscreen target)."""
-        target_view = color_view or self.target.create_view()
-        bg = self.scene.background
+    def encode(self, color_view: Any | None = None, *, read_back: bool = False) -> Any:
+        """Record the frame into ``color_view`` (default: the offscreen target); with
+        ``read_back``, also its copy into the read-back buffer (then call ``map_image``)."""
+        target_view = color_view or self.target_view
         attachment: dict[str, Any] = {
-            "view": self.msaa.create_view() if self.msaa else target_view,
-            "clear_value": (bg[0], bg[1], bg[2], 1.0),
+            "view": self._msaa_view or target_view,
+            "clear_value": self._clear,
             "load_op": "clear",
             "store_op": "store",
         }
-        if self.msaa:
+        if self._msaa_view:
             attachment["resolve_target"] = target_view
         encoder = self.device.create_command_encoder()
         rpass = encoder.begin_render_pass(
-            color_attachments=[attachment],
-            depth_stencil_attachment={
-                "view": self.depth.create_view(),
-                "depth_clear_value": 1.0,
-                "depth_load_op": "clear",
-                "depth_store_op": "store",
-            },
+            color_attachments=[attachment], depth_stencil_attachment=self._depth_attachment
         )
         rpass.set_bind_group(0, self.frame_group)
+        pipeline = None
         for draw in self.draws:
-            rpass.set_pipeline(draw.pipeline.pipeline)
+            if draw.pipeline.pipeline is not pipeline:
+                pipeline = draw.pipeline.pipeline
+                rpass.set_pipeline(pipeline)
             rpass.set_bind_group(1, draw.object_group)
             rpass.set_bind_group(2, draw.material_group)
             for slot, buffer in enumerate(draw.buffers):
                 rpass.set_vertex_buffer(slot, buffer)
-            rpass.set_index_buffer(draw.index_buffer, self.renderer.wgpu.IndexFormat.uint32)
+            rpass.set_index_buffer(draw.index_buffer, self._index_format)
             rpass.draw_indexed(draw.index_count)
         rpass.end()
+        if read_back:
+            self._copy_out(encoder)
         return encoder.finish()
+
+    def _copy_out(self, encoder: Any) -> None:
+        encoder.copy_texture_to_buffer(
+            {"texture": self.target},
+            {
+                "buffer": self._readback,
+                "bytes_per_row": self._stride,
+                "rows_per_image": self.height,
+            },
+            (self.width, self.height, 1),
+        )
 
     def render(self) -> np.ndarray:
         """Draw and read back: (H, W, 4), row 0 at the top; uint8 for rgba8unorm, else float32
-        (the shader's values before any clamping)."""
-        self.device.queue.submit([self.encode()])
-        return self.read()
+        (the shader's values before any clamping).  One submit, one map of the read-back buffer."""
+        self.device.queue.submit([self.encode(read_back=True)])
+        return self.map_image()
 
     def read(self) -> np.ndarray:
-        bpp, dtype = TARGET_FORMATS[self.target_format]
-        data = self.device.queue.read_texture(
-            {"texture": self.target, "mip_level": 0, "origin": (0, 0, 0)},
-            {"offset": 0, "bytes_per_row": self.width * bpp},
-            (self.width, self.height, 1),
-        )
-        image = np.frombuffer(data, dtype=dtype).reshape(self.height, self.width, 4)
-        return image.astype(np.float32) if dtype == np.float16 else image.copy()
+        """Read back what the target holds now (e.g. after ``encode`` drew into it)."""
+        encoder = self.device.create_command_encoder()
+        self._copy_out(encoder)
+        self.device.queue.submit([encoder.finish()])
+        return self.map_image()
+
+    def map_image(self) -> np.ndarray:
+        """Map the read-back buffer once and copy its rows (without the row padding) out."""
+        self._readback.map_sync("READ")
+        try:
+            raw = np.frombuffer(self._readback.read_mapped(copy=False), np.uint8)
+            rows = raw.reshape(self.height, self._stride)[:, : self._row_bytes]
+            image = rows.copy().view(self._dtype)  # a copy: the mapping ends at unmap
+        finally:
+            self._readback.unmap()
+        image = image.reshape(self.height, self.width, 4)
+        return image.astype(np.float32) if self._dtype == np.float16 else image
 
 
 _RENDERER: GpuRenderer | None = None

@@ -58,9 +58,6 @@ a4wgpu view keys:
   H              print these keys
   Esc            close the window"""
 
-# Changes to these never need pipelines rebuilt (cube map faces live in watched folders).
-IMAGE_SUFFIXES = frozenset({".png", ".jpg", ".jpeg", ".bmp", ".tga", ".hdr", ".obj"})
-
 # Surface formats that store the shader's values unchanged, in order of preference.
 LINEAR_SURFACE_FORMATS = ("rgba8unorm", "bgra8unorm")
 
@@ -261,36 +258,28 @@ class Viewer:
         files = [self.scene_path.resolve()]
         files += [m.shader_file for m in self.scene.materials.values() if m.shader_file]
         # Image and OBJ files too: the resource caches key on mtime, so a reload re-decodes.
-        self._resource_files = {
+        resource_files = {
             d.file.resolve()
             for d in (*self.scene.textures.values(), *self.scene.meshes.values())
             if d.file is not None
         }
         cubes = [c.directory.resolve() for c in self.scene.cubemaps.values() if c.directory]
-        return trees + cubes, folders, files + sorted(self._resource_files)
+        return trees + cubes, folders, files + sorted(resource_files)
 
     def check_reload(self) -> bool:
         """Rebuild if a watched file changed since the last check; True when it rebuilt."""
         changed = self.watcher.poll()
         if not changed:
             return False
-        scene_file = self.scene_path.resolve()
-        shaders = any(
-            p != scene_file and p not in self._resource_files and p.suffix not in IMAGE_SUFFIXES
-            for p in changed
-        )
         what = ", ".join(sorted(p.name for p in changed)[:4]) + (" …" if len(changed) > 4 else "")
         print(f"a4wgpu: {what} changed; rebuilding", file=self.out)
-        return self.rebuild(shaders_changed=shaders)
+        return self.rebuild()
 
-    def rebuild(self, *, shaders_changed: bool = True) -> bool:
-        """Reload the scene and rebuild the frame; on failure report it and keep the old one."""
+    def rebuild(self) -> bool:
+        """Reload the scene and rebuild the frame (pipelines whose assembled source changed are
+        built again); on failure report it and keep the old one."""
         try:
             scene = self._load()
-            if shaders_changed:
-                # Pipelines are cached by variant (shader name and path, not text): drop them
-                # so the edited source is compiled.  The old frame keeps its own pipelines.
-                self.gpu.pipelines.clear()
             frame = self.gpu.prepare(
                 scene, self.frame.width, self.frame.height, backend=self.backend
             )

@@ -3,12 +3,15 @@
 A resource is built only when a drawn material or object asks for it (a declared but unused
 texture is never decoded).  The cache key is the declaration's content — a file's path, size
 and modification time, or a generator's type and parameters — so two scenes sharing a
-resource share one copy, and an edited file is reloaded.
+resource share one copy, and an edited file is reloaded.  The caches evict: a file has one slot
+(its path), so its new version replaces the old one, and the slots are a bounded LRU, so a long
+live-reload session or many generator parameters do not grow memory without bound.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections import OrderedDict
+from collections.abc import Callable, Hashable
 from pathlib import Path
 from typing import Any
 
@@ -34,36 +37,90 @@ def decl_key(decl: TextureDecl | CubeMapDecl | MeshDecl) -> tuple[Any, ...]:
     return (kind, "gen", decl.generator.type, decl.generator.params)
 
 
+def decl_slot(decl: TextureDecl | CubeMapDecl | MeshDecl) -> tuple[tuple[Any, ...], Any]:
+    """(slot, version) of a declaration: a file's slot is its path and its version its size and
+    modification time; a generator's slot is its type and parameters (one version)."""
+    key = decl_key(decl)
+    if key[1] == "file":
+        return key[:3], key[3:]
+    return key, None
+
+
+class SlotCache:
+    """Values by slot, one version each, the least recently used dropped beyond ``maxsize``.
+
+    ``get(slot, version, build)`` returns the cached value when the slot holds that version,
+    else builds it and replaces whatever the slot held (an edited file's old decode goes)."""
+
+    def __init__(self, maxsize: int) -> None:
+        self.maxsize = maxsize
+        self._items: OrderedDict[Hashable, tuple[Any, Any]] = OrderedDict()
+
+    def get(self, slot: Hashable, version: Any, build: Callable[[], Any]) -> Any:
+        found = self._items.get(slot)
+        if found is not None and found[0] == version:
+            self._items.move_to_end(slot)
+            return found[1]
+        value = build()
+        self._items[slot] = (version, value)
+        self._items.move_to_end(slot)
+        while len(self._items) > self.maxsize:
+            self._items.popitem(last=False)
+        return value
+
+    def __len__(self) -> int:
+        return len(self._items)
+
+    def pop(self, slot: Hashable) -> None:
+        """Forget ``slot`` (the next ``get`` builds it again)."""
+        self._items.pop(slot, None)
+
+    def clear(self) -> None:
+        self._items.clear()
+
+
+#: Decoded resources kept per cache (the least recently used beyond go; a scene needs a few).
+RESOURCE_SLOTS = 64
+
+
 class ResourceCache:
     """Process-wide cache of decoded resources; ``log`` records every decode/generation."""
 
-    def __init__(self) -> None:
-        self._items: dict[tuple[Any, ...], Any] = {}
+    def __init__(self, maxsize: int = RESOURCE_SLOTS) -> None:
+        self._items = SlotCache(maxsize)
         self.log: list[str] = []
 
-    def _get(self, key: tuple[Any, ...], label: str, build: Callable[[], Any]) -> Any:
-        if key not in self._items:
-            self._items[key] = build()
+    def _get(self, decl: Any, extra: tuple[Any, ...], label: str, build: Callable[[], Any]) -> Any:
+        slot, version = decl_slot(decl)
+
+        def logged() -> Any:
+            value = build()
             self.log.append(label)
-        return self._items[key]
+            return value
+
+        return self._items.get((*slot, *extra), version, logged)
+
+    def __len__(self) -> int:
+        return len(self._items)
 
     def mesh(self, decl: MeshDecl, *, tangents: bool = False) -> Mesh:
         """The mesh of ``decl``; with per-vertex tangents when ``tangents``."""
-        base = self._get(decl_key(decl), f"mesh {decl.name}", lambda: _build_mesh(decl))
+        base = self._get(decl, (), f"mesh {decl.name}", lambda: _build_mesh(decl))
         if not tangents:
             return base
         from .tangents import with_tangents
 
-        key = (*decl_key(decl), "tangents")
-        return self._get(key, f"mesh {decl.name} tangents", lambda: with_tangents(base))
+        return self._get(
+            decl, ("tangents",), f"mesh {decl.name} tangents", lambda: with_tangents(base)
+        )
 
     def texture(self, decl: TextureDecl) -> np.ndarray:
         """(H, W, 4) uint8, row 0 = v 0."""
-        return self._get(decl_key(decl), f"texture {decl.name}", lambda: _build_texture(decl))
+        return self._get(decl, (), f"texture {decl.name}", lambda: _build_texture(decl))
 
     def cubemap(self, decl: CubeMapDecl) -> np.ndarray:
         """(6, S, S, 4) uint8, layers +X −X +Y −Y +Z −Z."""
-        return self._get(decl_key(decl), f"cubemap {decl.name}", lambda: _build_cubemap(decl))
+        return self._get(decl, (), f"cubemap {decl.name}", lambda: _build_cubemap(decl))
 
 
 def _generate(registry: Registry, ref: GeneratorRef) -> Any:
