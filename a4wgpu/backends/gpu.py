@@ -20,9 +20,10 @@ import numpy as np
 from .. import limits
 from ..errors import A4Error
 from ..resources.loader import ResourceCache, SlotCache, decl_slot
+from ..resources.lod import lod_mesh
 from ..resources.mesh import Mesh
 from ..resources.uv_frame import uv_derivatives
-from ..scene.model import MaterialDecl, Scene, SceneObject
+from ..scene.model import MaterialDecl, MeshDecl, Scene, SceneObject
 from ..shaders import interface
 from ..shaders.providers import MATERIAL_UNIFORM_BINDING, SAMPLER_BINDING, TEXTURE_BINDINGS
 from ..shaders.variants import Variant, derive_variant
@@ -43,6 +44,8 @@ ATTRIBUTE_FORMATS = {
     "vDPdu": ("float32x3", 12),  # DispMapped +DISPLACED_NORMALS: see resources/uv_frame.py
     "vDPdv": ("float32x3", 12),
 }
+#: ``--lod``: the meshes as declared, or tessellated for their size on screen.
+LOD_MODES = ("declared", "auto")
 #: GPU objects kept per cache (pipelines, meshes, textures): the least recently used beyond go.
 GPU_SLOTS = 64
 
@@ -114,22 +117,48 @@ class GpuRenderer:
             width, height, lim["max-texture-dimension-2d"], lim["max-buffer-size"], bytes_per_pixel
         )
 
+    def mesh_decls(
+        self, scene: Scene, width: int, height: int, lod: str = "declared"
+    ) -> list[MeshDecl]:
+        """Each drawable's mesh, in draw order: as declared, or with ``lod="auto"``
+        re-tessellated for its size on screen (``resources/lod.py`` states the bound)."""
+        if lod not in LOD_MODES:
+            raise A4Error(f"unknown --lod {lod!r}; choose one of {', '.join(LOD_MODES)}")
+        decls = []
+        view = scene.camera.view_matrix()
+        proj = scene.camera.projection_matrix(width, height)
+        for obj in scene.drawables():
+            assert obj.mesh is not None
+            decl = scene.meshes[obj.mesh]
+            if lod == "auto":
+                shader = scene.material_of(obj).shader
+                decl = lod_mesh(decl, shader, obj, view, proj, width, height)
+            decls.append(decl)
+        return decls
+
     def preflight(
-        self, scene: Scene, backend: str, target_format: str, sample_count: int
+        self,
+        scene: Scene,
+        backend: str,
+        target_format: str,
+        sample_count: int,
+        meshes: list[MeshDecl] | None = None,
     ) -> list[Variant]:
         """Build every mesh, texture and cube map the frame draws and check them against the
         limits (``limits.py``) before any GPU object exists: a bad or oversized resource fails
         here, naming its file, not in a pipeline compile or a wgpu validation error.
+        ``meshes``: each drawable's mesh (default: as declared).
         Returns each drawable's variant, in draw order."""
         max_side = self.device.limits["max-texture-dimension-2d"]
         max_buffer = self.device.limits["max-buffer-size"]
         variants = []
-        for obj in scene.drawables():
+        drawables = scene.drawables()
+        if meshes is None:
+            meshes = [scene.meshes[obj.mesh] for obj in drawables if obj.mesh is not None]
+        for obj, decl in zip(drawables, meshes, strict=True):
             material = scene.material_of(obj)
             variant = self.variant(scene, material, backend, target_format, sample_count)
             variants.append(variant)
-            assert obj.mesh is not None
-            decl = scene.meshes[obj.mesh]
             with _located(decl):  # a generator's own errors, too, name the declaration
                 mesh = self.resources.mesh(decl, tangents="vTangent" in variant.attributes)
                 what = f"mesh {decl.name!r}"
@@ -224,10 +253,9 @@ class GpuRenderer:
         return entries
 
     def mesh_buffers(
-        self, scene: Scene, name: str, attributes: tuple[str, ...]
+        self, decl: MeshDecl, attributes: tuple[str, ...]
     ) -> tuple[list[Any], Any, int]:
         """Vertex buffers (one per attribute, in ``attributes`` order) and the index buffer."""
-        decl = scene.meshes[name]
         slot, version = decl_slot(decl)
         mesh = self.resources.mesh(decl, tangents="vTangent" in attributes)
         return self._buffers.get(
@@ -305,8 +333,10 @@ class GpuRenderer:
         backend: str = "wgsl",
         target_format: str = "rgba8unorm",
         sample_count: int = 1,
+        lod: str = "declared",
     ) -> PreparedFrame:
-        """Build everything the scene needs (pipelines, buffers, textures, bind groups)."""
+        """Build everything the scene needs (pipelines, buffers, textures, bind groups).
+        ``lod="auto"`` draws generated meshes tessellated for their size on screen."""
         if target_format not in TARGET_FORMATS:
             raise A4Error(
                 f"unknown target format {target_format!r}; choose one of "
@@ -317,19 +347,19 @@ class GpuRenderer:
         if sample_count > 1 and target_format == "rgba32float":
             raise A4Error("rgba32float targets do not support multisampling; use rgba16float")
         self.check_size(width, height, TARGET_FORMATS[target_format][0])
-        variants = self.preflight(scene, backend, target_format, sample_count)
+        meshes = self.mesh_decls(scene, width, height, lod)
+        variants = self.preflight(scene, backend, target_format, sample_count, meshes)
         draws = [
-            self._draw(scene, obj, variant)
-            for obj, variant in zip(scene.drawables(), variants, strict=True)
+            self._draw(scene, obj, variant, mesh)
+            for obj, variant, mesh in zip(scene.drawables(), variants, meshes, strict=True)
         ]
         frame = interface.frame_values(scene, width, height)
         return PreparedFrame(self, scene, width, height, target_format, sample_count, draws, frame)
 
-    def _draw(self, scene: Scene, obj: SceneObject, variant: Variant) -> _Draw:
+    def _draw(self, scene: Scene, obj: SceneObject, variant: Variant, mesh: MeshDecl) -> _Draw:
         material = scene.material_of(obj)
         pipe = self.pipeline(variant)
-        assert obj.mesh is not None
-        buffers, index_buffer, count = self.mesh_buffers(scene, obj.mesh, variant.attributes)
+        buffers, index_buffer, count = self.mesh_buffers(mesh, variant.attributes)
         object_group = self.device.create_bind_group(
             layout=self._uniform_layout,
             entries=[

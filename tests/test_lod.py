@@ -1,0 +1,167 @@
+"""Error-bounded tessellation (``lod="auto"``) against the declared tessellation and the true
+surface: the bound stated in a4wgpu/resources/lod.py and the README."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from a4wgpu.resources import lod
+from a4wgpu.resources.meshes import cylinder, sphere
+from a4wgpu.scene.parser import load_scene
+
+W, H = 160, 120
+
+SCENE = """<scene>
+  <mesh><name>Fine</name><data><generator type="MeshGenSphere">
+    <divLongitude>400</divLongitude><divLatitude>300</divLatitude></generator></data></mesh>
+  <material><name>Lit</name><data><type>Phong</type>
+    <diffuse><color>255 0 20 255</color></diffuse>
+    <specular><color>255 255 255 255</color></specular><shininess>50</shininess></data></material>
+  <material><name>Flat</name><data><type>Ambient</type>
+    <diffuse><color>255 255 255 255</color></diffuse></data></material>
+  <object><name>Big</name><data><mesh>Fine</mesh><material>Lit</material>
+    <scale>0.6 0.6 0.6</scale><translation>-0.5 0 0</translation></data></object>
+  <object><name>Marker</name><data><mesh>Sphere</mesh><material>Flat</material>
+    <scale>0.15 0.15 0.15</scale><translation>0.75 0.5 0</translation></data></object>
+  <object><name>Far</name><data><mesh>Sphere</mesh><material>Flat</material>
+    <scale>0.4 0.3 0.4</scale><translation>0.9 -0.5 -6</translation></data></object>
+  <object><name>Light</name><data type="SceneLight"><translation>1 2 3</translation>
+    <intensity>1 1 1</intensity></data></object>
+  <object><name>Camera</name><data type="SceneCamera"><translation>0 0 6</translation>
+    <perspective>0.01 0.01</perspective><zPlanes>0.02 100</zPlanes></data></object>
+</scene>"""
+
+
+@pytest.fixture(scope="module")
+def scene(tmp_path_factory):
+    path = tmp_path_factory.mktemp("lod") / "lod.xml"
+    path.write_text(SCENE)
+    return load_scene(path)
+
+
+def _dilate(mask: np.ndarray) -> np.ndarray:
+    out = mask.copy()
+    out[1:] |= mask[:-1]
+    out[:-1] |= mask[1:]
+    out[:, 1:] |= mask[:, :-1]
+    out[:, :-1] |= mask[:, 1:]
+    return out
+
+
+@pytest.mark.parametrize(("n_long", "n_lat"), [(3, 2), (8, 5), (15, 10), (30, 20), (120, 80)])
+def test_sphere_triangles_lie_within_the_stated_deviation(n_long, n_lat):
+    mesh = sphere(n_lat, n_long)
+    tri = mesh.positions.astype(np.float64)[mesh.indices]  # (T, 3, 3)
+    grid = [(a, b) for a in np.linspace(0, 1, 9) for b in np.linspace(0, 1, 9) if a + b <= 1]
+    weights = np.array([(1 - a - b, a, b) for a, b in grid])  # barycentric samples
+    points = np.einsum("sk,tkx->tsx", weights, tri)
+    deviation = 1.0 - np.linalg.norm(points, axis=-1).min()
+    bound = lod.sphere_deviation(n_long, n_lat)
+    assert deviation <= bound + 1e-6
+    assert deviation >= 0.4 * bound  # the bound is not loose by much
+
+
+@pytest.mark.parametrize("n_long", [3, 7, 40])
+def test_cylinder_side_lies_within_the_sagitta(n_long):
+    mesh = cylinder(1, n_long, 0.0)
+    tri = mesh.positions.astype(np.float64)[mesh.indices]
+    mid = 0.5 * (tri + np.roll(tri, 1, axis=1)).reshape(-1, 3)  # edge midpoints: the farthest
+    radial = np.hypot(mid[:, 0], mid[:, 2])
+    side = np.abs(mid[:, 1]) < 1 - 1e-6
+    deviation = 1.0 - radial[side].min()
+    assert deviation == pytest.approx(lod.cylinder_deviation(n_long), rel=1e-5)
+
+
+def test_levels_never_exceed_the_declared_divisions():
+    declared = {"divLongitude": 120, "divLatitude": 80}
+    for scale in (1e-3, 1.0, 50.0, 1e3, 1e6, 1e9):
+        for slack in (0.0, lod.LIT_SLACK, math.inf):
+            got = lod.lod_params("MeshGenSphere", declared, scale, slack=slack)
+            assert got["divLongitude"] <= 120 and got["divLatitude"] <= 80
+            dev = lod.sphere_deviation(got["divLongitude"], got["divLatitude"])
+            if got != declared:
+                assert dev * scale <= lod.LOD_PIXELS
+                assert dev <= lod.sphere_deviation(120, 80) + slack
+    tiny = lod.lod_params("MeshGenSphere", declared, 1e-3)
+    assert (tiny["divLongitude"], tiny["divLatitude"]) == (3, 2)  # a dot: the coarsest level
+    assert lod.lod_params("MeshGenSphere", declared, 1e9) == declared
+
+
+def _ray_distances(scene, obj):
+    """Per pixel, the distance of the pixel centre's ray from ``obj``'s centre (world units)."""
+    cam = scene.camera
+    inv = np.linalg.inv(cam.projection_matrix(W, H) @ cam.view_matrix())
+    x, y = np.meshgrid((np.arange(W) + 0.5) / W * 2 - 1, 1 - (np.arange(H) + 0.5) / H * 2)
+    ends = []
+    for depth in (0.0, 1.0):
+        clip = np.stack([x, y, np.full_like(x, depth), np.ones_like(x)], -1) @ inv.T
+        ends.append(clip[..., :3] / clip[..., 3:])
+    d = ends[1] - ends[0]
+    d /= np.linalg.norm(d, axis=-1, keepdims=True)
+    rel = obj.world[:3, 3] - ends[0]
+    return np.linalg.norm(rel - (rel * d).sum(-1, keepdims=True) * d, axis=-1)
+
+
+def test_auto_lod_against_the_declared_render_and_the_true_spheres(gpu, scene):
+    declared = gpu.prepare(scene, W, H)
+    auto = gpu.prepare(scene, W, H, lod="auto")
+    ref, img = declared.render().astype(int), auto.render().astype(int)
+    counts = [(d.index_count, a.index_count) for d, a in zip(declared.draws, auto.draws)]
+    assert all(a < d for d, a in counts)  # every object got coarser ...
+    assert counts[1][1] < counts[1][0] / 20  # ... the unlit marker much coarser
+    meshes = gpu.mesh_decls(scene, W, H, "auto")
+
+    # Silhouettes: a pixel covered by one render and not the other lies where the true
+    # sphere's outline passes within the LOD mesh's deviation of its centre.
+    covered_ref, covered = ref[..., :3].any(-1), img[..., :3].any(-1)
+    flips = covered_ref ^ covered
+    assert flips.any()
+    view, proj = scene.camera.view_matrix(), scene.camera.projection_matrix(W, H)
+    explained = np.zeros_like(flips)
+    for obj, decl in zip(scene.drawables(), meshes, strict=True):
+        params = decl.generator.kwargs()
+        dev = lod.sphere_deviation(params["divLongitude"], params["divLatitude"])
+        scale = lod.pixels_per_unit(obj.world, 1.0, view, proj, W, H)
+        assert dev * scale <= lod.LOD_PIXELS  # the stated bound, in pixels
+        radius_min = float(np.linalg.svd(obj.world[:3, :3], compute_uv=False).min())
+        radius_max = float(np.linalg.norm(obj.world[:3, :3], 2))
+        dist = _ray_distances(scene, obj)
+        # within the polytope's inscribed ball and the sphere (1e-4: float32 rasterisation)
+        explained |= (dist >= radius_min * (1 - dev) - 1e-4) & (dist <= radius_max + 1e-4)
+    assert not (flips & ~explained).any()
+
+    # Shading: every pixel both renders cover, off the declared silhouette, within 1/255.
+    band = _dilate(_dilate(covered_ref) & _dilate(~covered_ref))
+    inner = covered_ref & covered & ~band
+    assert inner.sum() > 0.9 * (covered_ref & ~band).sum()
+    assert np.abs(img - ref)[inner].max() <= 1
+
+
+def test_lod_meshes_are_cached_and_declared_only_shaders_keep_their_mesh(gpu, scene):
+    first = gpu.prepare(scene, W, H, lod="auto")
+    second = gpu.prepare(scene, W, H, lod="auto")
+    assert [d.index_buffer for d in first.draws] == [d.index_buffer for d in second.draws]
+    obj = scene.drawables()[1]
+    view, proj = scene.camera.view_matrix(), scene.camera.projection_matrix(W, H)
+    decl = scene.meshes[obj.mesh]
+    assert lod.lod_mesh(decl, "ReflectionMap", obj, view, proj, W, H) is decl
+    assert lod.lod_mesh(decl, "Ambient", obj, view, proj, W, H) is not decl
+
+
+def test_camera_inside_the_bounding_sphere_keeps_the_declared_mesh():
+    world = np.eye(4)
+    view = np.eye(4)  # camera at the sphere's centre
+    from a4wgpu.scene import transforms
+
+    proj = transforms.perspective(0.01, 0.01, 0.02, 100)
+    assert lod.pixels_per_unit(world, 1.0, view, proj, W, H) is None
+
+
+def test_unknown_lod_mode_is_refused(gpu, scene):
+    from a4wgpu.errors import A4Error
+
+    with pytest.raises(A4Error, match="unknown --lod 'fast'; choose one of declared, auto"):
+        gpu.prepare(scene, W, H, lod="fast")
