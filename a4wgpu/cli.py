@@ -37,6 +37,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
+        if getattr(args, "adapter", None):
+            from .backends.device import set_adapter
+
+            set_adapter(args.adapter)
         return int(args.run(args) or 0)
     except A4Error as exc:
         print(f"a4wgpu: error: {exc}", file=sys.stderr)

@@ -10,7 +10,9 @@ rendered through ``wgsl`` into rgba8unorm at the report size without MSAA):
 * ``texture`` — the ``size`` parameter of every generated 2D texture, × 0.25 … × 2;
 * ``format`` — rgba8unorm, rgba16float, rgba32float;
 * ``msaa`` — 1 or 4 samples (rgba32float cannot be multisampled, so MSAA runs on rgba8unorm);
-* ``backend`` — wgsl, glsl, numpy.
+* ``backend`` — wgsl, glsl, numpy;
+* ``lod`` — ``auto``: generated meshes tessellated for their size on screen (a4wgpu/resources/
+  lod.py), against the declared tessellation of the baseline.
 
 Knobs change **copies** of the scene's declarations (``dataclasses.replace``); the parsed scene
 is never mutated.
@@ -61,7 +63,7 @@ ONE_LEVEL = 1.0 / 255.0
 
 CSV_COLUMNS = (
     "scene", "knob", "value", "backend", "divisions", "width", "height", "texture_scale",
-    "target_format", "samples", "max_abs", "rmse", "share_over_1_255", "first_frame_s",
+    "target_format", "samples", "lod", "max_abs", "rmse", "share_over_1_255", "first_frame_s",
     "steady_median_s", "steady_min_s", "steady_frames", "pareto", "note",
 )  # fmt: skip
 
@@ -76,6 +78,7 @@ class Settings:
     texture_scale: float = 1.0
     target_format: str = "rgba8unorm"
     samples: int = 1
+    lod: str = "declared"
 
 
 @dataclass(frozen=True)
@@ -130,7 +133,7 @@ class PointResult:
             "scene": self.scene, "knob": self.knob, "value": self.value, "backend": s.backend,
             "divisions": "" if s.divisions is None else s.divisions, "width": s.size[0],
             "height": s.size[1], "texture_scale": s.texture_scale,
-            "target_format": s.target_format, "samples": s.samples,
+            "target_format": s.target_format, "samples": s.samples, "lod": s.lod,
             "max_abs": _num(self.max_abs), "rmse": _num(self.rmse),
             "share_over_1_255": _num(self.share_off), "first_frame_s": _num(self.first_s),
             "steady_median_s": _num(self.steady_s), "steady_min_s": _num(self.steady_min_s),
@@ -241,6 +244,7 @@ def sweep_points(scene: Scene, config: SweepConfig) -> list[tuple[str, str, Sett
         points.append(("msaa", f"{n}x", dataclasses.replace(base, samples=n)))
     for b in BACKENDS:
         points.append(("backend", b, dataclasses.replace(base, backend=b)))
+    points.append(("lod", "auto", dataclasses.replace(base, lod="auto")))
     # The baseline reappears in every sweep: measure it once, keep it under "baseline".
     seen: set[Settings] = set()
     out = []
@@ -312,8 +316,9 @@ def _time_gpu(scene: Scene, s: Settings, frames: int) -> tuple[np.ndarray, float
     start = time.perf_counter()
     fresh = GpuRenderer(device=shared.device)  # new pipelines, meshes, textures
     frame = fresh.prepare(
-        scene, *s.size, backend=s.backend, target_format=s.target_format, sample_count=s.samples
-    )
+        scene, *s.size, backend=s.backend, target_format=s.target_format, sample_count=s.samples,
+        lod=s.lod,
+    )  # fmt: skip
     image = frame.render()
     first = time.perf_counter() - start
     times = []
@@ -486,7 +491,7 @@ def csv_text(results: Sequence[PointResult]) -> str:
 
 KNOB_COLORS = {
     "baseline": "black", "divisions": "tab:blue", "size": "tab:orange", "texture": "tab:green",
-    "format": "tab:red", "msaa": "tab:purple", "backend": "tab:brown",
+    "format": "tab:red", "msaa": "tab:purple", "backend": "tab:brown", "lod": "tab:pink",
 }  # fmt: skip
 
 

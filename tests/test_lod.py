@@ -165,3 +165,31 @@ def test_unknown_lod_mode_is_refused(gpu, scene):
 
     with pytest.raises(A4Error, match="unknown --lod 'fast'; choose one of declared, auto"):
         gpu.prepare(scene, W, H, lod="fast")
+
+
+def test_cli_lod_and_adapter(gpu, scenes_dir, tmp_path):
+    import subprocess
+    import sys
+
+    from PIL import Image
+
+    from a4wgpu.cli import main
+
+    phong = scenes_dir / "TestScenePhong.xml"
+    out = tmp_path / "auto.png"
+    assert main(["render", str(phong), "--size", "64x48", "--lod", "auto", "-o", str(out)]) == 0
+    from a4wgpu import render
+
+    expected = render(load_scene(phong), (64, 48), lod="auto")
+    assert np.array_equal(np.asarray(Image.open(out).convert("RGBA")), expected)
+    proc = subprocess.run(
+        [sys.executable, "-m", "a4wgpu", "render", str(phong), "--size", "8x8", "--adapter",
+         "NoSuchCard", "-o", str(tmp_path / "x.png")],
+        capture_output=True, text=True, timeout=120,
+    )  # fmt: skip
+    assert proc.returncode == 2
+    assert proc.stderr.startswith(
+        "a4wgpu: error: --adapter NoSuchCard: no Vulkan adapter's name contains 'NoSuchCard' "
+        "(adapters: llvmpipe"
+    )
+    assert not (tmp_path / "x.png").exists()

@@ -39,7 +39,9 @@ def test_sweep_has_every_knob_once(scenes_dir):
     scene = load_scene(scenes_dir / "TestScenePhong.xml")
     points = sweep_points(scene, SweepConfig.full())
     knobs = {k for k, _, _ in points}
-    assert knobs == {"baseline", "divisions", "size", "texture", "format", "msaa", "backend"}
+    assert knobs == {
+        "baseline", "divisions", "size", "texture", "format", "msaa", "backend", "lod"
+    }  # fmt: skip
     settings = [s for _, _, s in points]
     assert len(settings) == len(set(settings))  # the baseline is measured once
     assert {s.backend for s in settings} == {"wgsl", "glsl", "numpy"}
@@ -80,6 +82,11 @@ def test_quick_report_end_to_end(gpu, scenes_dir, tmp_path, capsys):
     measured = [r for r in rows if not r["note"].startswith("skipped")]
     assert all(float(r["rmse"]) >= 0 and float(r["steady_median_s"]) > 0 for r in measured)
     assert any(r["pareto"] == "1" for r in rows)
+    # lod=auto: within a level of the declared tessellation's error against the reference
+    lod_row = next(r for r in rows if r["knob"] == "lod")
+    base_row = next(r for r in rows if r["knob"] == "baseline")
+    assert lod_row["lod"] == "auto" and base_row["lod"] == "declared"
+    assert abs(float(lod_row["rmse"]) - float(base_row["rmse"])) < 1 / 255
     # The numpy point is measured against its own supersampled, finer twin: close, not equal.
     numpy_row = next(r for r in rows if r["backend"] == "numpy")
     assert 0 < float(numpy_row["rmse"]) < 0.05

@@ -282,7 +282,7 @@ def pointer(viewer, kind, x, y, button=0, buttons=()):
 def offscreen(viewer):
     """The offscreen render (``a4wgpu render``'s path) of the viewer's scene and camera."""
     scene = dataclasses.replace(viewer.scene, camera=viewer.controller.camera())
-    return render(scene, SIZE, backend=viewer.backend)
+    return render(scene, SIZE, backend=viewer.backend, lod=viewer.lod)
 
 
 def assert_close(a, b, tolerance=1):
@@ -295,7 +295,7 @@ def test_presented_frame_matches_the_offscreen_render(open_viewer):
     assert viewer.surface_format in ("rgba8unorm", "bgra8unorm")  # linear, never -srgb
     shown = viewer.step(0.0, capture=True)
     assert shown.shape == (SIZE[1], SIZE[0], 4)
-    assert_close(shown, render(load_scene(PHONG), SIZE))
+    assert_close(shown, render(load_scene(PHONG), SIZE, lod="auto"))
     assert shown[..., :3].std() > 5  # not a blank frame
     # A moved camera and another exposure still match the offscreen render of that camera.
     key(viewer, "ArrowLeft")
@@ -359,7 +359,7 @@ def test_backend_key_h_and_screenshot(open_viewer, tmp_path):
     shown = viewer.step(0.0, capture=True)
     assert "W / S" in viewer.out.getvalue()
     if viewer.backend == "glsl":  # the GLSL backend exists: the window draws with it
-        assert_close(shown, render(load_scene(PHONG), SIZE, backend="glsl"))
+        assert_close(shown, render(load_scene(PHONG), SIZE, backend="glsl", lod="auto"))
         key(viewer, "b")
         viewer.step(0.0)
         assert viewer.backend == "wgsl"
@@ -406,7 +406,7 @@ def test_shader_edit_reloads_and_a_broken_one_keeps_the_last_frame(open_viewer, 
     scene, shader = user_scene
     viewer = open_viewer(scene)
     first = viewer.step(0.0, capture=True)
-    assert_close(first, render(load_scene(PHONG), SIZE))  # the copy draws as the original
+    assert_close(first, render(load_scene(PHONG), SIZE, lod="auto"))  # as the original
 
     original = shader.read_text()
     edit(shader, original.replace("frame.exposure * color", "0.5 * frame.exposure * color"))
@@ -454,7 +454,7 @@ def test_resized_window_renders_at_the_new_size(open_viewer):
         time.sleep(0.02)
     assert shown.shape[:2] == (100, 200)
     scene = dataclasses.replace(viewer.scene, camera=viewer.controller.camera())
-    assert_close(shown, render(scene, (200, 100)))
+    assert_close(shown, render(scene, (200, 100), lod="auto"))
 
 
 def test_glsl_user_shader_edit_reloads(open_viewer, tmp_path):
@@ -481,3 +481,27 @@ def test_glsl_user_shader_edit_reloads(open_viewer, tmp_path):
     edit(frag, original.replace("gl_FragColor = vec4(", "gl_FragColor = vec4(undeclared + "))
     np.testing.assert_array_equal(viewer.step(0.0, capture=True), darker)
     assert "MyPhong.frag" in viewer.err.getvalue() and not viewer.closed
+
+
+def test_lod_is_on_by_default_follows_the_camera_and_l_toggles_it(open_viewer):
+    viewer = open_viewer()
+    assert viewer.lod == "auto" and "declared" not in viewer._title_text(0.0)
+    viewer.step(0.0)
+    coarse = [d.index_count for d in viewer.frame.draws]
+    declared = [d.index_count for d in viewer.gpu.prepare(viewer.scene, *SIZE).draws]
+    assert all(c <= d for c, d in zip(coarse, declared)) and sum(coarse) < sum(declared)
+    key(viewer, "w")  # fly towards the spheres: they grow on screen, so do their meshes
+    viewer.step(1.5)
+    key(viewer, "w", down=False)
+    near = viewer.step(0.0, capture=True)
+    finer = [d.index_count for d in viewer.frame.draws]
+    assert sum(finer) > sum(coarse)
+    assert_close(near, offscreen(viewer))  # as the offscreen render of that camera, LOD on
+    key(viewer, "l")
+    shown = viewer.step(0.0, capture=True)
+    assert viewer.lod == "declared" and "declared meshes" in viewer.title
+    assert [d.index_count for d in viewer.frame.draws] == declared
+    assert_close(shown, offscreen(viewer))
+    key(viewer, "l")
+    viewer.step(0.0)
+    assert viewer.lod == "auto" and "level of detail auto" in viewer.out.getvalue()

@@ -1,4 +1,5 @@
-"""The one wgpu device of the process, on the Vulkan lavapipe adapter (SPEC §8)."""
+"""The one wgpu device of the process: on the Vulkan lavapipe adapter by default, or on a
+hardware Vulkan adapter chosen with ``--adapter gpu|NAME`` (``set_adapter``)."""
 
 from __future__ import annotations
 
@@ -9,7 +10,28 @@ from collections.abc import Iterator
 from functools import cache
 from typing import Any
 
-from ..errors import DeviceError
+from ..errors import A4Error, DeviceError
+
+#: ``--adapter`` values besides a device name: the CPU rasteriser, or the first hardware GPU.
+ADAPTER_CHOICES = ("lavapipe", "gpu")
+_adapter_choice = os.environ.get("A4WGPU_ADAPTER", "lavapipe")
+
+
+def set_adapter(choice: str) -> None:
+    """Choose the adapter before the device exists: ``lavapipe`` (default, the CPU rasteriser
+    the suite and the stated bounds are measured on), ``gpu`` (the first hardware Vulkan
+    adapter) or a name (a case-insensitive part of the adapter's device name, e.g. ``H100``)."""
+    global _adapter_choice
+    choice = choice.strip()
+    if not choice:
+        raise A4Error("--adapter needs lavapipe, gpu or part of an adapter's name")
+    if get_device.cache_info().currsize and choice != _adapter_choice:
+        raise A4Error(
+            f"the GPU device was created on --adapter {_adapter_choice} already; choose the "
+            "adapter before the first render"
+        )
+    _adapter_choice = choice
+
 
 INSTALL_HINT = (
     "install Mesa's lavapipe Vulkan driver: on Debian/Ubuntu run "
@@ -44,13 +66,7 @@ def get_device() -> Any:
     # Fails only when the instance exists already (an adapter was requested before us).
     with contextlib.suppress(Exception):
         set_instance_extras(backends=["Vulkan"])
-    try:
-        adapter = wgpu.gpu.request_adapter_sync(power_preference="high-performance")
-    except Exception as exc:
-        reason = " ".join(str(exc).split())  # wgpu's text spans lines: keep one paragraph
-        raise DeviceError(f"no Vulkan adapter found ({reason}); {INSTALL_HINT}") from None
-    if adapter is None:
-        raise DeviceError(f"no Vulkan adapter found; {INSTALL_HINT}")
+    adapter = _choose_adapter(wgpu, _adapter_choice)
     backend = adapter.info.get("backend_type", "")
     if backend != "Vulkan":
         raise DeviceError(
@@ -59,6 +75,49 @@ def get_device() -> Any:
             f"fallback lacks rgba32float targets and windows); {INSTALL_HINT}"
         )
     return adapter.request_device_sync(required_limits={})
+
+
+def _choose_adapter(wgpu: Any, choice: str) -> Any:
+    try:
+        if choice == "lavapipe":  # wgpu's fallback adapter is the CPU one
+            adapter = wgpu.gpu.request_adapter_sync(
+                power_preference="low-power", force_fallback_adapter=True
+            )
+        elif choice == "gpu":
+            adapter = wgpu.gpu.request_adapter_sync(power_preference="high-performance")
+        else:
+            adapter = None
+    except Exception as exc:
+        reason = " ".join(str(exc).split())  # wgpu's text spans lines: keep one paragraph
+        raise DeviceError(f"no Vulkan adapter found ({reason}); {INSTALL_HINT}") from None
+    if choice == "lavapipe":
+        if adapter is None:
+            raise DeviceError(f"no Vulkan adapter found; {INSTALL_HINT}")
+        return adapter
+    if choice == "gpu":
+        if adapter is not None and adapter.info.get("adapter_type") != "CPU":
+            return adapter
+        raise DeviceError(
+            f"--adapter gpu: no hardware Vulkan adapter found (adapters: {_names(wgpu)}); install "
+            "the GPU's Vulkan driver, or use --adapter lavapipe"
+        )
+    for candidate in wgpu.gpu.enumerate_adapters_sync():
+        info = candidate.info
+        text = f"{info.get('device', '')} {info.get('description', '')} {info.get('vendor', '')}"
+        if choice.lower() in text.lower() and info.get("backend_type") == "Vulkan":
+            return candidate
+    raise DeviceError(
+        f"--adapter {choice}: no Vulkan adapter's name contains {choice!r} (adapters: "
+        f"{_names(wgpu)}); use lavapipe, gpu or part of one of these names"
+    )
+
+
+def _names(wgpu: Any) -> str:
+    found = [
+        f"{a.info.get('device', '?')} [{a.info.get('backend_type', '?')}]"
+        for a in wgpu.gpu.enumerate_adapters_sync()
+    ]
+    return "; ".join(found) or "none"
 
 
 def adapter_description() -> str:

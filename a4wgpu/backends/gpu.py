@@ -9,6 +9,7 @@ needs them.  Every cache is a bounded LRU with one slot per variant or file (``S
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -20,7 +21,7 @@ import numpy as np
 from .. import limits
 from ..errors import A4Error
 from ..resources.loader import ResourceCache, SlotCache, decl_slot
-from ..resources.lod import lod_mesh
+from ..resources.lod import scene_meshes
 from ..resources.mesh import Mesh
 from ..resources.uv_frame import uv_derivatives
 from ..scene.model import MaterialDecl, MeshDecl, Scene, SceneObject
@@ -64,6 +65,8 @@ class _Draw:
     index_count: int
     object_group: Any
     material_group: Any
+    attributes: tuple[str, ...] = ()
+    mesh: MeshDecl | None = None
 
 
 class GpuRenderer:
@@ -124,17 +127,9 @@ class GpuRenderer:
         re-tessellated for its size on screen (``resources/lod.py`` states the bound)."""
         if lod not in LOD_MODES:
             raise A4Error(f"unknown --lod {lod!r}; choose one of {', '.join(LOD_MODES)}")
-        decls = []
-        view = scene.camera.view_matrix()
-        proj = scene.camera.projection_matrix(width, height)
-        for obj in scene.drawables():
-            assert obj.mesh is not None
-            decl = scene.meshes[obj.mesh]
-            if lod == "auto":
-                shader = scene.material_of(obj).shader
-                decl = lod_mesh(decl, shader, obj, view, proj, width, height)
-            decls.append(decl)
-        return decls
+        if lod == "auto":
+            return scene_meshes(scene, width, height)
+        return [scene.meshes[obj.mesh] for obj in scene.drawables() if obj.mesh is not None]
 
     def preflight(
         self,
@@ -354,7 +349,9 @@ class GpuRenderer:
             for obj, variant, mesh in zip(scene.drawables(), variants, meshes, strict=True)
         ]
         frame = interface.frame_values(scene, width, height)
-        return PreparedFrame(self, scene, width, height, target_format, sample_count, draws, frame)
+        return PreparedFrame(
+            self, scene, width, height, target_format, sample_count, draws, frame, lod
+        )
 
     def _draw(self, scene: Scene, obj: SceneObject, variant: Variant, mesh: MeshDecl) -> _Draw:
         material = scene.material_of(obj)
@@ -381,7 +378,10 @@ class GpuRenderer:
             view = self.texture_view(scene, slot, material)
             entries.append({"binding": TEXTURE_BINDINGS[slot], "resource": view})
         material_group = self.device.create_bind_group(layout=pipe.material_layout, entries=entries)
-        return _Draw(pipe, buffers, index_buffer, count, object_group, material_group)
+        return _Draw(
+            pipe, buffers, index_buffer, count, object_group, material_group,
+            variant.attributes, mesh,
+        )  # fmt: skip
 
 
 @contextmanager
@@ -410,8 +410,10 @@ class PreparedFrame:
         sample_count: int,
         draws: list[_Draw],
         frame: interface.FrameValues,
+        lod: str = "declared",
     ):
         self.renderer = renderer
+        self.lod = lod
         self.device = renderer.device
         self.scene = scene
         self.width, self.height = width, height
@@ -468,6 +470,22 @@ class PreparedFrame:
     def set_frame(self, frame: interface.FrameValues) -> None:
         """Replace the per-frame uniforms (camera, exposure, lights), e.g. from a viewer."""
         self.device.queue.write_buffer(self.frame_buffer, 0, interface.pack_frame(frame))
+
+    def update_lod(self, camera: Any) -> int:
+        """With ``lod="auto"``, re-choose each generated mesh's tessellation for ``camera``
+        (a viewer's moved camera); the meshes come from the renderer's caches.  Returns how
+        many draws changed mesh."""
+        if self.lod != "auto":
+            return 0
+        scene = dataclasses.replace(self.scene, camera=camera)
+        changed = 0
+        for draw, mesh in zip(self.draws, scene_meshes(scene, self.width, self.height)):
+            if mesh != draw.mesh:
+                buffers, index, count = self.renderer.mesh_buffers(mesh, draw.attributes)
+                draw.buffers, draw.index_buffer, draw.index_count = buffers, index, count
+                draw.mesh = mesh
+                changed += 1
+        return changed
 
     def encode(self, color_view: Any | None = None, *, read_back: bool = False) -> Any:
         """Record the frame into ``color_view`` (default: the offscreen target); with

@@ -33,6 +33,21 @@ def add_scene_options(parser: argparse.ArgumentParser) -> None:
     )  # fmt: skip
 
 
+def add_gpu_options(parser: argparse.ArgumentParser, lod: str = "declared") -> None:
+    """--lod and --adapter, for every command that renders on the GPU."""
+    parser.add_argument(
+        "--lod", choices=("declared", "auto"), default=lod,
+        help="mesh tessellation: as declared, or 'auto' — generated meshes tessellated for their "
+        "size on screen (silhouettes within 0.25 px of the true surface, shading within 1/255 "
+        f"of the declared mesh; default: {lod})",
+    )  # fmt: skip
+    parser.add_argument(
+        "--adapter", default="lavapipe", metavar="lavapipe|gpu|NAME",
+        help="Vulkan adapter: lavapipe (the CPU rasteriser, default), gpu (the first hardware "
+        "GPU) or part of an adapter's name",
+    )  # fmt: skip
+
+
 def bundled_scenes() -> list[Path]:
     """The test scenes shipped with the package, by name."""
     return sorted(source_dir("scenes").glob("*.xml"))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import functools
 import re
 import sys
 
@@ -16,7 +17,8 @@ from ..outputs.compare import (
     render_backend,
 )
 from ..outputs.files import write_png
-from . import add_scene_options, load, parse_size, scene_paths
+from ..render import render
+from . import add_gpu_options, add_scene_options, load, parse_size, scene_paths
 
 EXIT_OVER_TOLERANCE = 1
 
@@ -76,6 +78,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )  # fmt: skip
     p.add_argument("--size", type=parse_size, default=(400, 300), metavar="WxH",
                    help="render size (default 400x300)")  # fmt: skip
+    add_gpu_options(p)
     add_scene_options(p)
     p.set_defaults(run=run)
 
@@ -88,7 +91,8 @@ def run(args: argparse.Namespace) -> int:
     for path in paths:
         try:
             scene = load(path, args)
-            renders = [render_backend(scene, args.size, b) for b in args.backends]
+            with_lod = functools.partial(render, lod=args.lod)
+            renders = [render_backend(scene, args.size, b, with_lod) for b in args.backends]
         except A4Error as exc:
             failures += 1
             print(f"a4wgpu: error: {exc}", file=sys.stderr)

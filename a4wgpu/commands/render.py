@@ -11,7 +11,7 @@ from ..backends import BACKENDS
 from ..errors import A4Error, DeviceError
 from ..outputs.files import write_npy, write_png
 from ..render import render
-from . import add_scene_options, load, parse_size, scene_paths
+from . import add_gpu_options, add_scene_options, load, parse_size, scene_paths
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -35,6 +35,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )  # fmt: skip
     p.add_argument("--backend", choices=BACKENDS, default="wgsl", help="default: wgsl")
     p.add_argument("--samples", type=int, choices=(1, 4), default=1, help="MSAA sample count")
+    add_gpu_options(p)
     add_scene_options(p)
     p.set_defaults(run=run)
 
@@ -67,12 +68,12 @@ def run(args: argparse.Namespace) -> int:
             for warning in scene.warnings:
                 print(f"a4wgpu: warning: {path}: {warning}", file=sys.stderr)
             image = render(scene, (width, height), backend=args.backend,
-                           sample_count=args.samples)  # fmt: skip
+                           sample_count=args.samples, lod=args.lod)  # fmt: skip
             png = write_png(_output_for(args, path, len(paths)), image)
             message = f"{png}  ({width}x{height}, {args.backend}"
             if args.save_float:
                 floats = render(scene, (width, height), backend=args.backend,
-                                target_format="rgba32float")  # fmt: skip
+                                target_format="rgba32float", lod=args.lod)  # fmt: skip
                 npy = write_npy(_float_output_for(args, path, len(paths)), floats)
                 message += f", float32 in {npy}"
             print(f"{message}, {time.perf_counter() - start:.2f} s)")

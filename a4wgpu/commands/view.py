@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from ..backends import GPU_BACKENDS
-from . import add_scene_options, parse_size
+from . import add_gpu_options, add_scene_options, parse_size
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -13,7 +13,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "view", help="open SCENE in a window with camera controls and live shader reload",
         description="Show SCENE in a window drawn by the same renderer as 'a4wgpu render'. "
         "Keys: W/S/A/D/Space/Shift move, arrows and Q/E turn, left drag rotates, O orbit, "
-        "F fly, scroll zooms, B backend, +/- exposure, R reset, P screenshot, H help. Saving a "
+        "F fly, scroll zooms, B backend, L level of detail, +/- exposure, R reset, P screenshot, "
+        "H help. Saving a "
         "shader or the scene rebuilds the next frame. Needs a display (X11 or Wayland).",
     )  # fmt: skip
     p.add_argument("scene", metavar="SCENE", help="scene XML file")
@@ -22,6 +23,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--backend", choices=GPU_BACKENDS, default="wgsl", help="default: wgsl")
     p.add_argument("--screenshot-dir", metavar="DIR", default=".",
                    help="where P saves PNG screenshots (default: the current folder)")  # fmt: skip
+    add_gpu_options(p, lod="auto")
     add_scene_options(p)
     p.set_defaults(run=run)
 
@@ -32,7 +34,7 @@ def run(args: argparse.Namespace) -> int:
 
     viewer = Viewer(
         args.scene, size=args.size, backend=args.backend, asset_path=args.asset_path,
-        shader_dir=args.shader_dir, screenshot_dir=args.screenshot_dir,
+        shader_dir=args.shader_dir, screenshot_dir=args.screenshot_dir, lod=args.lod,
     )  # fmt: skip
     viewer.run()
     return 0

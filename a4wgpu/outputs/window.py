@@ -52,6 +52,7 @@ a4wgpu view keys:
   O / F          orbit about the origin / fly about the eye
   scroll         zoom
   B              cycle backend (wgsl, glsl)
+  L              level of detail: auto (meshes tessellated for their size) / as declared
   + / -          exposure up / down (a quarter stop)
   R              reset camera and exposure
   P              save a PNG screenshot
@@ -170,8 +171,10 @@ class Viewer:
         clock: Callable[[], float] = time.perf_counter,
         out: TextIO | None = None,
         err: TextIO | None = None,
+        lod: str = "auto",
     ):
         self.out = out or sys.stdout
+        self.lod = lod
         self.err = err or sys.stderr
         self.scene_path = Path(scene_path)
         self.asset_path = list(asset_path)
@@ -201,7 +204,7 @@ class Viewer:
         self.scene = self._load()
         self._warn(self.scene)
         width, height = size
-        self.frame = self.gpu.prepare(self.scene, width, height, backend=backend)
+        self.frame = self.gpu.prepare(self.scene, width, height, backend=backend, lod=lod)
         self.controller = CameraController(self.scene.camera)
         self.watcher = FileWatcher(*self._watch_lists())
 
@@ -281,7 +284,7 @@ class Viewer:
         try:
             scene = self._load()
             frame = self.gpu.prepare(
-                scene, self.frame.width, self.frame.height, backend=self.backend
+                scene, self.frame.width, self.frame.height, backend=self.backend, lod=self.lod
             )
         except Exception as exc:
             self._report(exc, "still showing the last good frame; save a fix to retry")
@@ -317,12 +320,29 @@ class Viewer:
             self.last_error = str(exc)
             return self.backend
         try:
-            frame = self.gpu.prepare(self.scene, self.frame.width, self.frame.height, backend=new)
+            frame = self.gpu.prepare(
+                self.scene, self.frame.width, self.frame.height, backend=new, lod=self.lod
+            )
         except Exception as exc:
             self._report(exc, f"the {new} backend failed on this scene; staying on {self.backend}")
             return self.backend
         self.backend, self.frame = new, frame
         print(f"a4wgpu: backend {new}", file=self.out)
+        self._update_title(force=True)
+        return new
+
+    def toggle_lod(self) -> str:
+        """Switch between ``auto`` and ``declared`` tessellation; returns the new mode."""
+        new = "declared" if self.lod == "auto" else "auto"
+        try:
+            frame = self.gpu.prepare(
+                self.scene, self.frame.width, self.frame.height, backend=self.backend, lod=new
+            )
+        except Exception as exc:
+            self._report(exc, f"staying on --lod {self.lod}")
+            return self.lod
+        self.lod, self.frame = new, frame
+        print(f"a4wgpu: level of detail {new}", file=self.out)
         self._update_title(force=True)
         return new
 
@@ -353,6 +373,8 @@ class Viewer:
                 self._update_title(force=True)
             elif key == "b":
                 self.cycle_backend()
+            elif key == "l":
+                self.toggle_lod()
             elif key == "p":
                 self._screenshot_wanted = True  # taken after the next draw, as shown
             elif key == "h":
@@ -471,6 +493,7 @@ class Viewer:
         if (width, height) != (self.frame.width, self.frame.height):
             self._resize(width, height)
         self.frame.set_frame(self.frame_values())
+        self.frame.update_lod(self.controller.camera())
         surface = self.context.get_current_texture()
         queue = self.gpu.device.queue
         queue.submit([self.frame.encode(), self._blit(surface.create_view())])
@@ -488,7 +511,9 @@ class Viewer:
 
     def _resize(self, width: int, height: int) -> None:
         try:
-            self.frame = self.gpu.prepare(self.scene, width, height, backend=self.backend)
+            self.frame = self.gpu.prepare(
+                self.scene, width, height, backend=self.backend, lod=self.lod
+            )
         except Exception as exc:
             self._report(exc, f"keeping the {self.frame.width}x{self.frame.height} frame")
 
@@ -514,7 +539,8 @@ class Viewer:
 
     def _title_text(self, fps: float) -> str:
         e = self.controller.exposure
-        return f"{self.scene.name} — {self.backend} — exposure {e:.2f} — {fps:.0f} fps"
+        lod = "" if self.lod == "auto" else " — declared meshes"
+        return f"{self.scene.name} — {self.backend}{lod} — exposure {e:.2f} — {fps:.0f} fps"
 
     def _update_title(self, force: bool = False) -> None:
         now = time.perf_counter()

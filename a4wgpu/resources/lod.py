@@ -28,7 +28,7 @@ import math
 
 import numpy as np
 
-from ..scene.model import MeshDecl, SceneObject
+from ..scene.model import MeshDecl, Scene, SceneObject
 from .registry import MESHES
 
 #: The stated bound: silhouette deviation from the true surface, in pixels.
@@ -142,3 +142,31 @@ def lod_mesh(
         return decl
     ref = dataclasses.replace(gen, params=tuple(sorted(params.items())))
     return dataclasses.replace(decl, generator=ref)
+
+
+def scene_meshes(scene: Scene, width: int, height: int) -> list[MeshDecl]:
+    """Each drawable's mesh for a ``width``×``height`` image, in draw order (``lod_mesh``)."""
+    view = scene.camera.view_matrix()
+    proj = scene.camera.projection_matrix(width, height)
+    out = []
+    for obj in scene.drawables():
+        assert obj.mesh is not None
+        shader = scene.material_of(obj).shader
+        out.append(lod_mesh(scene.meshes[obj.mesh], shader, obj, view, proj, width, height))
+    return out
+
+
+def lod_scene(scene: Scene, width: int, height: int) -> Scene:
+    """A copy of ``scene`` whose objects draw their ``scene_meshes`` (for backends that take a
+    scene, such as numpy); the parsed scene is not changed."""
+    meshes = dict(scene.meshes)
+    objects = list(scene.objects)
+    drawn = [i for i, o in enumerate(objects) if o.mesh is not None]
+    for i, decl in zip(drawn, scene_meshes(scene, width, height), strict=True):
+        if decl is scene.meshes[objects[i].mesh]:  # type: ignore[index]
+            continue
+        params = decl.generator.kwargs() if decl.generator else {}
+        name = f"{decl.name}@lod{params.get('divLongitude')}x{params.get('divLatitude')}"
+        meshes[name] = dataclasses.replace(decl, name=name)
+        objects[i] = dataclasses.replace(objects[i], mesh=name)
+    return dataclasses.replace(scene, meshes=meshes, objects=tuple(objects))
