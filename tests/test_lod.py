@@ -193,3 +193,13 @@ def test_cli_lod_and_adapter(gpu, scenes_dir, tmp_path):
         "(adapters: llvmpipe"
     )
     assert not (tmp_path / "x.png").exists()
+
+
+def test_the_readme_states_the_bounds_the_code_uses():
+    from pathlib import Path
+
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    assert f"Silhouette: within {lod.LOD_PIXELS} px of the true surface" in readme
+    assert "at most 2·10⁻⁴" in readme and lod.LIT_SLACK == 2e-4
+    assert sorted(lod.UNLIT) == ["Ambient"]
+    assert sorted(lod.DECLARED_ONLY) == ["DispMapped", "ReflectionMap"]

@@ -6,6 +6,7 @@ import argparse
 import functools
 import re
 import sys
+from typing import TYPE_CHECKING, Any
 
 from ..backends import BACKENDS
 from ..errors import A4Error
@@ -17,8 +18,12 @@ from ..outputs.compare import (
     render_backend,
 )
 from ..outputs.files import write_png
-from ..render import render
 from . import add_gpu_options, add_scene_options, load, parse_size, scene_paths
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from ..scene.model import Scene
 
 EXIT_OVER_TOLERANCE = 1
 
@@ -50,6 +55,12 @@ def parse_tolerance(text: str) -> float:
             f"expected a tolerance such as 1/255 or 0.004, got {text!r}"
         )
     return value
+
+
+def _render(scene: Scene, size: tuple[int, int], **kwargs: Any) -> np.ndarray:
+    from ..render import render  # looked up at each call, as render_backend does
+
+    return render(scene, size, **kwargs)
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -91,7 +102,7 @@ def run(args: argparse.Namespace) -> int:
     for path in paths:
         try:
             scene = load(path, args)
-            with_lod = functools.partial(render, lod=args.lod)
+            with_lod = functools.partial(_render, lod=args.lod)
             renders = [render_backend(scene, args.size, b, with_lod) for b in args.backends]
         except A4Error as exc:
             failures += 1
