@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import os
 import time
+from pathlib import Path
 
 from a4wgpu.backends.device import adapter_description
 from a4wgpu.backends.gpu import renderer
@@ -42,25 +43,30 @@ def main() -> None:
     parser.add_argument("--size", type=parse_size, default=(800, 600), metavar="WxH")
     parser.add_argument("--backend", choices=("wgsl", "glsl"), default="wgsl")
     parser.add_argument("--seconds", type=float, default=3.0, help="per scene (default 3)")
+    parser.add_argument("--lod", choices=("auto", "declared"), default="auto",
+                        help="level of detail (default auto, as the viewer)")  # fmt: skip
     args = parser.parse_args()
     width, height = args.size
     gpu = renderer()
     print(
-        f"{adapter_description()}, {args.backend}, window {width}x{height}, vsync off, "
+        f"{adapter_description()}, {args.backend}, --lod {args.lod}, window {width}x{height}, "
+        "vsync off, "
         f"no fps cap; {os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f}"
     )
     print(f"{'':<24} {'window':>19}   {'offscreen (render)':>19}")
     print(f"{'scene':<24} {'fps':>8} {'CPU ms':>10}   {'fps':>8} {'CPU ms':>10}")
-    for path in bundled_scenes():
+    course = Path(__file__).resolve().parent / "scenes" / "CourseCookTorrance.xml"
+    for path in [*bundled_scenes(), course]:
         viewer = Viewer(
             path, size=(width, height), backend=args.backend, gpu=gpu, max_fps=10_000,
             vsync=False, watch_interval=float("inf"),  # others' edits must not rebuild mid-run
+            lod=args.lod,
         )  # fmt: skip
         try:
             win_fps, win_cpu = measure(args.seconds, viewer.step)
         finally:
             viewer.close()
-        prepared = gpu.prepare(viewer.scene, width, height, backend=args.backend)
+        prepared = gpu.prepare(viewer.scene, width, height, backend=args.backend, lod=args.lod)
         off_fps, off_cpu = measure(args.seconds, prepared.render)
         print(
             f"{path.stem:<24} {win_fps:>8.1f} {win_cpu:>10.1f}   {off_fps:>8.1f} {off_cpu:>10.1f}"
