@@ -203,3 +203,13 @@ def test_the_readme_states_the_bounds_the_code_uses():
     assert "at most 2·10⁻⁴" in readme and lod.LIT_SLACK == 2e-4
     assert sorted(lod.UNLIT) == ["Ambient"]
     assert sorted(lod.DECLARED_ONLY) == ["DispMapped", "ReflectionMap"]
+
+
+def test_the_adapter_is_chosen_before_the_device(gpu):
+    from a4wgpu.backends import device
+    from a4wgpu.errors import A4Error
+
+    device.set_adapter("lavapipe")  # the one in use: fine
+    with pytest.raises(A4Error, match="created on --adapter lavapipe already; choose the adapter"):
+        device.set_adapter("gpu")
+    assert gpu.device.adapter.info["adapter_type"] == "CPU"  # the suite runs on lavapipe
