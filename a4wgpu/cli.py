@@ -83,6 +83,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parse_args(parser, argv)
     try:
+        if getattr(args, "adapter", None):
+            from .backends.device import set_adapter
+
+            set_adapter(args.adapter)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", A4Warning)  # each command prints scene warnings
             return int(args.run(args) or 0)

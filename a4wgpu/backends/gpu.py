@@ -2,11 +2,15 @@
 
 Draw state as the course framework: depth test less-equal with depth write, back-face culling,
 counter-clockwise front faces, clear to the scene background.  Pipelines are cached by variant
-key; meshes and textures are uploaded once per process and only when a drawn object needs them.
+key and the digest of the assembled shader source (an edited user shader is compiled again);
+meshes and textures are uploaded once per version of their file and only when a drawn object
+needs them.  Every cache is a bounded LRU with one slot per variant or file (``SlotCache``).
 """
 
 from __future__ import annotations
 
+import dataclasses
+import hashlib
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -16,10 +20,11 @@ import numpy as np
 
 from .. import limits
 from ..errors import A4Error
-from ..resources.loader import ResourceCache, decl_key
+from ..resources.loader import ResourceCache, SlotCache, decl_slot
+from ..resources.lod import scene_meshes
 from ..resources.mesh import Mesh
 from ..resources.uv_frame import uv_derivatives
-from ..scene.model import MaterialDecl, Scene, SceneObject
+from ..scene.model import MaterialDecl, MeshDecl, Scene, SceneObject
 from ..shaders import interface
 from ..shaders.providers import MATERIAL_UNIFORM_BINDING, SAMPLER_BINDING, TEXTURE_BINDINGS
 from ..shaders.variants import Variant, derive_variant
@@ -40,6 +45,10 @@ ATTRIBUTE_FORMATS = {
     "vDPdu": ("float32x3", 12),  # DispMapped +DISPLACED_NORMALS: see resources/uv_frame.py
     "vDPdv": ("float32x3", 12),
 }
+#: ``--lod``: the meshes as declared, or tessellated for their size on screen.
+LOD_MODES = ("declared", "auto")
+#: GPU objects kept per cache (pipelines, meshes, textures): the least recently used beyond go.
+GPU_SLOTS = 64
 
 
 @dataclass
@@ -56,6 +65,8 @@ class _Draw:
     index_count: int
     object_group: Any
     material_group: Any
+    attributes: tuple[str, ...] = ()
+    mesh: MeshDecl | None = None
 
 
 class GpuRenderer:
@@ -75,9 +86,9 @@ class GpuRenderer:
         self.shader_backends = dict(shader_backends or {})
         self.device = device or get_device()
         self.resources = resources or ResourceCache()
-        self.pipelines: dict[Variant, _Pipeline] = {}
-        self._buffers: dict[Any, tuple[list[Any], Any, int]] = {}
-        self._textures: dict[Any, Any] = {}
+        self.pipelines = SlotCache(GPU_SLOTS)  # variant -> (source digest, _Pipeline)
+        self._buffers = SlotCache(GPU_SLOTS)  # mesh slot + attributes -> (buffers, index, count)
+        self._textures = SlotCache(GPU_SLOTS)  # texture or cube map slot -> view
         u = wgpu.ShaderStage.VERTEX | wgpu.ShaderStage.FRAGMENT
         self._uniform_layout = self.device.create_bind_group_layout(
             entries=[{"binding": 0, "visibility": u, "buffer": {"type": "uniform"}}]
@@ -121,22 +132,40 @@ class GpuRenderer:
             width, height, lim["max-texture-dimension-2d"], lim["max-buffer-size"], bytes_per_pixel
         )
 
+    def mesh_decls(
+        self, scene: Scene, width: int, height: int, lod: str = "declared"
+    ) -> list[MeshDecl]:
+        """Each drawable's mesh, in draw order: as declared, or with ``lod="auto"``
+        re-tessellated for its size on screen (``resources/lod.py`` states the bound)."""
+        if lod not in LOD_MODES:
+            raise A4Error(f"unknown --lod {lod!r}; choose one of {', '.join(LOD_MODES)}")
+        if lod == "auto":
+            return scene_meshes(scene, width, height)
+        return [scene.meshes[obj.mesh] for obj in scene.drawables() if obj.mesh is not None]
+
     def preflight(
-        self, scene: Scene, backend: str, target_format: str, sample_count: int
+        self,
+        scene: Scene,
+        backend: str,
+        target_format: str,
+        sample_count: int,
+        meshes: list[MeshDecl] | None = None,
     ) -> list[Variant]:
         """Build every mesh, texture and cube map the frame draws and check them against the
         limits (``limits.py``) before any GPU object exists: a bad or oversized resource fails
         here, naming its file, not in a pipeline compile or a wgpu validation error.
+        ``meshes``: each drawable's mesh (default: as declared).
         Returns each drawable's variant, in draw order."""
         max_side = self.device.limits["max-texture-dimension-2d"]
         max_buffer = self.device.limits["max-buffer-size"]
         variants = []
-        for obj in scene.drawables():
+        drawables = scene.drawables()
+        if meshes is None:
+            meshes = [scene.meshes[obj.mesh] for obj in drawables if obj.mesh is not None]
+        for obj, decl in zip(drawables, meshes, strict=True):
             material = scene.material_of(obj)
             variant = self.variant(scene, material, backend, target_format, sample_count)
             variants.append(variant)
-            assert obj.mesh is not None
-            decl = scene.meshes[obj.mesh]
             with _located(decl):  # a generator's own errors, too, name the declaration
                 mesh = self.resources.mesh(decl, tangents="vTangent" in variant.attributes)
                 what = f"mesh {decl.name!r}"
@@ -159,8 +188,12 @@ class GpuRenderer:
     # -- GPU objects, cached
 
     def pipeline(self, variant: Variant) -> _Pipeline:
-        if variant in self.pipelines:
-            return self.pipelines[variant]
+        """The variant's pipeline, built again when its assembled source changed."""
+        source = self.shader_backend(variant.backend).source_text(variant)
+        digest = hashlib.blake2b(source.encode("utf-8"), digest_size=16).digest()
+        return self.pipelines.get(variant, digest, lambda: self._build_pipeline(variant))
+
+    def _build_pipeline(self, variant: Variant) -> _Pipeline:
         wgpu = self.wgpu
         vs, vs_entry, fs, fs_entry = self.shader_backend(variant.backend).create_modules(
             self.device, variant
@@ -197,8 +230,7 @@ class GpuRenderer:
                 "targets": [{"format": variant.target_format}],
             },
         )
-        self.pipelines[variant] = _Pipeline(pipeline, material_layout)
-        return self.pipelines[variant]
+        return _Pipeline(pipeline, material_layout)
 
     def _material_entries(self, variant: Variant) -> list[dict[str, Any]]:
         wgpu = self.wgpu
@@ -228,15 +260,14 @@ class GpuRenderer:
         return entries
 
     def mesh_buffers(
-        self, scene: Scene, name: str, attributes: tuple[str, ...]
+        self, decl: MeshDecl, attributes: tuple[str, ...]
     ) -> tuple[list[Any], Any, int]:
         """Vertex buffers (one per attribute, in ``attributes`` order) and the index buffer."""
-        decl = scene.meshes[name]
-        key = (*decl_key(decl), attributes)
-        if key not in self._buffers:
-            mesh = self.resources.mesh(decl, tangents="vTangent" in attributes)
-            self._buffers[key] = self._upload_mesh(mesh, attributes)
-        return self._buffers[key]
+        slot, version = decl_slot(decl)
+        mesh = self.resources.mesh(decl, tangents="vTangent" in attributes)
+        return self._buffers.get(
+            (*slot, attributes), (version, id(mesh)), lambda: self._upload_mesh(mesh, attributes)
+        )
 
     def _upload_mesh(self, mesh: Mesh, attributes: tuple[str, ...]) -> tuple[list[Any], Any, int]:
         usage = self.wgpu.BufferUsage
@@ -261,20 +292,21 @@ class GpuRenderer:
 
     def texture_view(self, scene: Scene, slot: str, material: MaterialDecl) -> Any:
         if slot == "environment":
-            decl = scene.environment
-            assert decl is not None
-            key = decl_key(decl)
-            if key not in self._textures:
-                faces = self.resources.cubemap(decl)
-                self._textures[key] = self._upload(faces, layers=6).create_view(dimension="cube")
-            return self._textures[key]
-        name = material.inputs()[slot].texture
-        decl = scene.textures[name]
-        key = decl_key(decl)
-        if key not in self._textures:
-            pixels = self.resources.texture(decl)
-            self._textures[key] = self._upload(pixels[None], layers=1).create_view()
-        return self._textures[key]
+            cube = scene.environment
+            assert cube is not None
+            faces = self.resources.cubemap(cube)
+            where, version = decl_slot(cube)
+            return self._textures.get(
+                where,
+                (version, id(faces)),
+                lambda: self._upload(faces, layers=6).create_view(dimension="cube"),
+            )
+        decl = scene.textures[material.inputs()[slot].texture]
+        pixels = self.resources.texture(decl)
+        where, version = decl_slot(decl)
+        return self._textures.get(
+            where, (version, id(pixels)), lambda: self._upload(pixels[None], layers=1).create_view()
+        )
 
     def _upload(self, layers_pixels: np.ndarray, layers: int) -> Any:
         _, h, w, _ = layers_pixels.shape
@@ -308,8 +340,10 @@ class GpuRenderer:
         backend: str = "wgsl",
         target_format: str = "rgba8unorm",
         sample_count: int = 1,
+        lod: str = "declared",
     ) -> PreparedFrame:
-        """Build everything the scene needs (pipelines, buffers, textures, bind groups)."""
+        """Build everything the scene needs (pipelines, buffers, textures, bind groups).
+        ``lod="auto"`` draws generated meshes tessellated for their size on screen."""
         if target_format not in TARGET_FORMATS:
             raise A4Error(
                 f"unknown target format {target_format!r}; choose one of "
@@ -320,19 +354,21 @@ class GpuRenderer:
         if sample_count > 1 and target_format == "rgba32float":
             raise A4Error("rgba32float targets do not support multisampling; use rgba16float")
         self.check_size(width, height, TARGET_FORMATS[target_format][0])
-        variants = self.preflight(scene, backend, target_format, sample_count)
+        meshes = self.mesh_decls(scene, width, height, lod)
+        variants = self.preflight(scene, backend, target_format, sample_count, meshes)
         draws = [
-            self._draw(scene, obj, variant)
-            for obj, variant in zip(scene.drawables(), variants, strict=True)
+            self._draw(scene, obj, variant, mesh)
+            for obj, variant, mesh in zip(scene.drawables(), variants, meshes, strict=True)
         ]
         frame = interface.frame_values(scene, width, height)
-        return PreparedFrame(self, scene, width, height, target_format, sample_count, draws, frame)
+        return PreparedFrame(
+            self, scene, width, height, target_format, sample_count, draws, frame, lod
+        )
 
-    def _draw(self, scene: Scene, obj: SceneObject, variant: Variant) -> _Draw:
+    def _draw(self, scene: Scene, obj: SceneObject, variant: Variant, mesh: MeshDecl) -> _Draw:
         material = scene.material_of(obj)
         pipe = self.pipeline(variant)
-        assert obj.mesh is not None
-        buffers, index_buffer, count = self.mesh_buffers(scene, obj.mesh, variant.attributes)
+        buffers, index_buffer, count = self.mesh_buffers(mesh, variant.attributes)
         object_group = self.device.create_bind_group(
             layout=self._uniform_layout,
             entries=[
@@ -359,7 +395,10 @@ class GpuRenderer:
             view = self.texture_view(scene, slot, material)
             entries.append({"binding": TEXTURE_BINDINGS[slot], "resource": view})
         material_group = self.device.create_bind_group(layout=pipe.material_layout, entries=entries)
-        return _Draw(pipe, buffers, index_buffer, count, object_group, material_group)
+        return _Draw(
+            pipe, buffers, index_buffer, count, object_group, material_group,
+            variant.attributes, mesh,
+        )  # fmt: skip
 
 
 @contextmanager
@@ -388,8 +427,10 @@ class PreparedFrame:
         sample_count: int,
         draws: list[_Draw],
         frame: interface.FrameValues,
+        lod: str = "declared",
     ):
         self.renderer = renderer
+        self.lod = lod
         self.device = renderer.device
         self.scene = scene
         self.width, self.height = width, height
@@ -422,60 +463,115 @@ class PreparedFrame:
             sample_count=sample_count,
             usage=usage.RENDER_ATTACHMENT,
         )
+        # Everything a frame records is made once here, so a frame allocates no GPU objects
+        # but its command encoder: views, attachments, the read-back buffer.
+        self.target_view = self.target.create_view()
+        self._msaa_view = self.msaa.create_view() if self.msaa else None
+        bg = scene.background
+        self._clear = (bg[0], bg[1], bg[2], 1.0)
+        self._depth_attachment = {
+            "view": self.depth.create_view(),
+            "depth_clear_value": 1.0,
+            "depth_load_op": "clear",
+            "depth_store_op": "store",
+        }
+        bpp, self._dtype = TARGET_FORMATS[target_format]
+        self._row_bytes = width * bpp
+        self._stride = -(-self._row_bytes // 256) * 256  # copies need 256-byte row alignment
+        buffer_usage = renderer.wgpu.BufferUsage
+        self._readback = self.device.create_buffer(
+            size=self._stride * height, usage=buffer_usage.COPY_DST | buffer_usage.MAP_READ
+        )
+        self._index_format = renderer.wgpu.IndexFormat.uint32
 
     def set_frame(self, frame: interface.FrameValues) -> None:
         """Replace the per-frame uniforms (camera, exposure, lights), e.g. from a viewer."""
         self.device.queue.write_buffer(self.frame_buffer, 0, interface.pack_frame(frame))
 
-    def encode(self, color_view: Any | None = None) -> Any:
-        """Record the frame into ``color_view`` (default: the offscreen target)."""
-        target_view = color_view or self.target.create_view()
-        bg = self.scene.background
+    def update_lod(self, camera: Any) -> int:
+        """With ``lod="auto"``, re-choose each generated mesh's tessellation for ``camera``
+        (a viewer's moved camera); the meshes come from the renderer's caches.  Returns how
+        many draws changed mesh."""
+        if self.lod != "auto":
+            return 0
+        scene = dataclasses.replace(self.scene, camera=camera)
+        changed = 0
+        for draw, mesh in zip(self.draws, scene_meshes(scene, self.width, self.height)):
+            if mesh != draw.mesh:
+                buffers, index, count = self.renderer.mesh_buffers(mesh, draw.attributes)
+                draw.buffers, draw.index_buffer, draw.index_count = buffers, index, count
+                draw.mesh = mesh
+                changed += 1
+        return changed
+
+    def encode(self, color_view: Any | None = None, *, read_back: bool = False) -> Any:
+        """Record the frame into ``color_view`` (default: the offscreen target); with
+        ``read_back``, also its copy into the read-back buffer (then call ``map_image``)."""
+        target_view = color_view or self.target_view
         attachment: dict[str, Any] = {
-            "view": self.msaa.create_view() if self.msaa else target_view,
-            "clear_value": (bg[0], bg[1], bg[2], 1.0),
+            "view": self._msaa_view or target_view,
+            "clear_value": self._clear,
             "load_op": "clear",
             "store_op": "store",
         }
-        if self.msaa:
+        if self._msaa_view:
             attachment["resolve_target"] = target_view
         encoder = self.device.create_command_encoder()
         rpass = encoder.begin_render_pass(
-            color_attachments=[attachment],
-            depth_stencil_attachment={
-                "view": self.depth.create_view(),
-                "depth_clear_value": 1.0,
-                "depth_load_op": "clear",
-                "depth_store_op": "store",
-            },
+            color_attachments=[attachment], depth_stencil_attachment=self._depth_attachment
         )
         rpass.set_bind_group(0, self.frame_group)
+        pipeline = None
         for draw in self.draws:
-            rpass.set_pipeline(draw.pipeline.pipeline)
+            if draw.pipeline.pipeline is not pipeline:
+                pipeline = draw.pipeline.pipeline
+                rpass.set_pipeline(pipeline)
             rpass.set_bind_group(1, draw.object_group)
             rpass.set_bind_group(2, draw.material_group)
             for slot, buffer in enumerate(draw.buffers):
                 rpass.set_vertex_buffer(slot, buffer)
-            rpass.set_index_buffer(draw.index_buffer, self.renderer.wgpu.IndexFormat.uint32)
+            rpass.set_index_buffer(draw.index_buffer, self._index_format)
             rpass.draw_indexed(draw.index_count)
         rpass.end()
+        if read_back:
+            self._copy_out(encoder)
         return encoder.finish()
+
+    def _copy_out(self, encoder: Any) -> None:
+        encoder.copy_texture_to_buffer(
+            {"texture": self.target},
+            {
+                "buffer": self._readback,
+                "bytes_per_row": self._stride,
+                "rows_per_image": self.height,
+            },
+            (self.width, self.height, 1),
+        )
 
     def render(self) -> np.ndarray:
         """Draw and read back: (H, W, 4), row 0 at the top; uint8 for rgba8unorm, else float32
-        (the shader's values before any clamping)."""
-        self.device.queue.submit([self.encode()])
-        return self.read()
+        (the shader's values before any clamping).  One submit, one map of the read-back buffer."""
+        self.device.queue.submit([self.encode(read_back=True)])
+        return self.map_image()
 
     def read(self) -> np.ndarray:
-        bpp, dtype = TARGET_FORMATS[self.target_format]
-        data = self.device.queue.read_texture(
-            {"texture": self.target, "mip_level": 0, "origin": (0, 0, 0)},
-            {"offset": 0, "bytes_per_row": self.width * bpp},
-            (self.width, self.height, 1),
-        )
-        image = np.frombuffer(data, dtype=dtype).reshape(self.height, self.width, 4)
-        return image.astype(np.float32) if dtype == np.float16 else image.copy()
+        """Read back what the target holds now (e.g. after ``encode`` drew into it)."""
+        encoder = self.device.create_command_encoder()
+        self._copy_out(encoder)
+        self.device.queue.submit([encoder.finish()])
+        return self.map_image()
+
+    def map_image(self) -> np.ndarray:
+        """Map the read-back buffer once and copy its rows (without the row padding) out."""
+        self._readback.map_sync("READ")
+        try:
+            raw = np.frombuffer(self._readback.read_mapped(copy=False), np.uint8)
+            rows = raw.reshape(self.height, self._stride)[:, : self._row_bytes]
+            image = rows.copy().view(self._dtype)  # a copy: the mapping ends at unmap
+        finally:
+            self._readback.unmap()
+        image = image.reshape(self.height, self.width, 4)
+        return image.astype(np.float32) if self._dtype == np.float16 else image
 
 
 _RENDERER: GpuRenderer | None = None

@@ -23,7 +23,7 @@ from ..errors import A4Error
 from ..io.files import check_writable, folder_option, refuse_shared, write_png
 from ..io.progress import progress
 from ..scene.parser import load_scene
-from . import add_scene_options, load, parse_size, scene_paths
+from . import add_gpu_options, add_scene_options, load, parse_size, scene_paths
 
 EXIT_OVER_TOLERANCE = 1
 
@@ -134,6 +134,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "filter (the default when a GPU backend is compared), exact is the float64 bilinear "
         "reference (the default otherwise)",
     )  # fmt: skip
+    add_gpu_options(p)
     add_scene_options(p)
     p.set_defaults(run=run)
 
@@ -147,14 +148,20 @@ def numpy_filter(args: argparse.Namespace) -> str:
     return "unorm8" if gpu else "exact"
 
 
-def _render_fn(filtering: str):
+def _render_fn(filtering: str, lod: str):
+    """The render function of a run: ``api.render`` with ``--lod`` (looked up now, so a test may
+    replace it), and numpy with the chosen texture filter."""
     from ..api import render
 
     def render_fn(scene, size, *, backend, target_format):
         if backend != "numpy":
-            return render(scene, size, backend=backend, target_format=target_format)
+            return render(scene, size, backend=backend, target_format=target_format, lod=lod)
         from ..backends.numpy import render_numpy
 
+        if lod == "auto":
+            from ..resources.lod import lod_scene
+
+            scene = lod_scene(scene, *size)
         return render_numpy(scene, *size, target_format=target_format, filtering=filtering)
 
     return render_fn
@@ -182,7 +189,7 @@ def run(args: argparse.Namespace) -> int:
     paths = scene_paths(args.scenes)
     diffs = diff_paths(args, paths)
     filtering = numpy_filter(args)
-    render_fn = _render_fn(filtering)
+    render_fn = _render_fn(filtering, args.lod)
     rows = []
     failures = 0
     timings = []

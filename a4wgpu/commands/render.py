@@ -11,7 +11,7 @@ from ..api import render
 from ..backends import BACKENDS
 from ..errors import A4Error, DeviceError
 from ..io.files import check_writable, output_targets, write_npy, write_png
-from . import add_scene_options, list_scenes, load, parse_size, scene_paths
+from . import add_gpu_options, add_scene_options, list_scenes, load, parse_size, scene_paths
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -40,6 +40,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )  # fmt: skip
     p.add_argument("--backend", choices=BACKENDS, default="wgsl", help="default: wgsl")
     p.add_argument("--samples", type=int, choices=(1, 4), default=1, help="MSAA sample count")
+    add_gpu_options(p)
     add_scene_options(p)
     p.set_defaults(run=run)
 
@@ -71,12 +72,12 @@ def run(args: argparse.Namespace) -> int:
             for warning in scene.warnings:
                 print(f"a4wgpu: warning: {path}: {warning}", file=sys.stderr)
             image = render(scene, (width, height), backend=args.backend,
-                           sample_count=args.samples)  # fmt: skip
+                           sample_count=args.samples, lod=args.lod)  # fmt: skip
             png = write_png(png_path, image)
             message = f"{png}  ({width}x{height}, {args.backend}"
             if args.save_float:
                 floats = render(scene, (width, height), backend=args.backend,
-                                target_format="rgba32float")  # fmt: skip
+                                target_format="rgba32float", lod=args.lod)  # fmt: skip
                 npy = write_npy(npy_path, floats)
                 message += f", float32 in {npy}"
             print(f"{message}, {time.perf_counter() - start:.2f} s)")

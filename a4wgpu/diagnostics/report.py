@@ -10,7 +10,9 @@ rendered through ``wgsl`` into rgba8unorm at the report size without MSAA):
 * ``texture`` — the ``size`` parameter of every generated 2D texture, × 0.25 … × 2;
 * ``format`` — rgba8unorm, rgba16float, rgba32float;
 * ``msaa`` — 1 or 4 samples (rgba32float cannot be multisampled, so MSAA runs on rgba8unorm);
-* ``backend`` — wgsl, glsl, numpy.
+* ``backend`` — wgsl, glsl, numpy;
+* ``lod`` — ``auto``: generated meshes tessellated for their size on screen
+  (a4wgpu/resources/lod.py), against the declared tessellation of the baseline.
 
 Knobs change **copies** of the scene's declarations (``dataclasses.replace``); the parsed scene
 is never mutated.

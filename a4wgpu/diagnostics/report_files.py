@@ -70,7 +70,7 @@ def csv_text(results: Sequence[PointResult]) -> str:
 
 KNOB_COLORS = {
     "baseline": "black", "divisions": "tab:blue", "size": "tab:orange", "texture": "tab:green",
-    "format": "tab:red", "msaa": "tab:purple", "backend": "tab:brown",
+    "format": "tab:red", "msaa": "tab:purple", "backend": "tab:brown", "lod": "tab:pink",
 }  # fmt: skip
 
 

@@ -25,7 +25,7 @@ QUICK_FRAMES = 15
 
 CSV_COLUMNS = (
     "scene", "knob", "value", "backend", "divisions", "width", "height", "texture_scale",
-    "target_format", "samples", "max_abs", "rmse", "share_over_1_255", "first_frame_s",
+    "target_format", "samples", "lod", "max_abs", "rmse", "share_over_1_255", "first_frame_s",
     "steady_median_s", "steady_min_s", "steady_frames", "pareto", "note", "flip",
 )  # fmt: skip
 
@@ -40,6 +40,7 @@ class Settings:
     texture_scale: float = 1.0
     target_format: str = "rgba8unorm"
     samples: int = 1
+    lod: str = "declared"
 
 
 @dataclass(frozen=True)
@@ -97,7 +98,7 @@ class PointResult:
             "scene": self.scene, "knob": self.knob, "value": self.value, "backend": s.backend,
             "divisions": "" if s.divisions is None else s.divisions, "width": s.size[0],
             "height": s.size[1], "texture_scale": s.texture_scale,
-            "target_format": s.target_format, "samples": s.samples,
+            "target_format": s.target_format, "samples": s.samples, "lod": s.lod,
             "max_abs": _num(self.max_abs), "rmse": _num(self.rmse),
             "share_over_1_255": _num(self.share_off), "first_frame_s": _num(self.first_s),
             "steady_median_s": _num(self.steady_s), "steady_min_s": _num(self.steady_min_s),
@@ -208,6 +209,7 @@ def sweep_points(scene: Scene, config: SweepConfig) -> list[tuple[str, str, Sett
         points.append(("msaa", f"{n}x", dataclasses.replace(base, samples=n)))
     for b in BACKENDS:
         points.append(("backend", b, dataclasses.replace(base, backend=b)))
+    points.append(("lod", "auto", dataclasses.replace(base, lod="auto")))
     # The baseline reappears in every sweep: measure it once, keep it under "baseline".
     seen: set[Settings] = set()
     out = []
@@ -287,8 +289,9 @@ def _time_gpu(scene: Scene, s: Settings, frames: int) -> tuple[np.ndarray, float
     start = time.perf_counter()
     fresh = GpuRenderer(device=shared.device)  # new pipelines, meshes, textures
     frame = fresh.prepare(
-        scene, *s.size, backend=s.backend, target_format=s.target_format, sample_count=s.samples
-    )
+        scene, *s.size, backend=s.backend, target_format=s.target_format, sample_count=s.samples,
+        lod=s.lod,
+    )  # fmt: skip
     image = frame.render()
     first = time.perf_counter() - start
     times = []

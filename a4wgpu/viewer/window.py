@@ -55,14 +55,12 @@ a4wgpu view keys:
   O / F          orbit about the origin / fly about the eye
   scroll         zoom
   B              cycle backend (wgsl, glsl)
+  L              level of detail: auto (meshes tessellated for their size) / as declared
   + / -          exposure up / down (a quarter stop)
   R              reset camera and exposure
   P              save a PNG screenshot
   H              print these keys
   Esc            close the window"""
-
-# Changes to these never need pipelines rebuilt (cube map faces live in watched folders).
-IMAGE_SUFFIXES = frozenset({".png", ".jpg", ".jpeg", ".bmp", ".tga", ".hdr", ".obj"})
 
 # Surface formats that store the shader's values unchanged, in order of preference.
 LINEAR_SURFACE_FORMATS = ("rgba8unorm", "bgra8unorm")
@@ -108,8 +106,10 @@ class Viewer:
         clock: Callable[[], float] = time.perf_counter,
         out: TextIO | None = None,
         err: TextIO | None = None,
+        lod: str = "auto",
     ):
         self.out = out or sys.stdout
+        self.lod = lod
         self.err = err or sys.stderr
         self.scene_path = Path(scene_path)
         self.asset_path = list(asset_path)
@@ -135,7 +135,7 @@ class Viewer:
         self.scene = self._load()
         self._warn(self.scene)
         width, height = size
-        self.frame = self.gpu.prepare(self.scene, width, height, backend=backend)
+        self.frame = self.gpu.prepare(self.scene, width, height, backend=backend, lod=lod)
         self.controller = CameraController(self.scene.camera)
         self.watcher = FileWatcher(*self._watch_lists())
 
@@ -196,38 +196,30 @@ class Viewer:
         files = [self.scene_path.resolve()]
         files += [m.shader_file for m in self.scene.materials.values() if m.shader_file]
         # Image and OBJ files too: the resource caches key on mtime, so a reload re-decodes.
-        self._resource_files = {
+        resource_files = {
             d.file.resolve()
             for d in (*self.scene.textures.values(), *self.scene.meshes.values())
             if d.file is not None
         }
         cubes = [c.directory.resolve() for c in self.scene.cubemaps.values() if c.directory]
-        return trees + cubes, folders, files + sorted(self._resource_files)
+        return trees + cubes, folders, files + sorted(resource_files)
 
     def check_reload(self) -> bool:
         """Rebuild if a watched file changed since the last check; True when it rebuilt."""
         changed = self.watcher.poll()
         if not changed:
             return False
-        scene_file = self.scene_path.resolve()
-        shaders = any(
-            p != scene_file and p not in self._resource_files and p.suffix not in IMAGE_SUFFIXES
-            for p in changed
-        )
         what = ", ".join(sorted(p.name for p in changed)[:4]) + (" …" if len(changed) > 4 else "")
         print(f"a4wgpu: {what} changed; rebuilding", file=self.out)
-        return self.rebuild(shaders_changed=shaders)
+        return self.rebuild()
 
-    def rebuild(self, *, shaders_changed: bool = True) -> bool:
-        """Reload the scene and rebuild the frame; on failure report it and keep the old one."""
+    def rebuild(self) -> bool:
+        """Reload the scene and rebuild the frame (pipelines whose assembled source changed are
+        built again); on failure report it and keep the old one."""
         try:
             scene = self._load()
-            if shaders_changed:
-                # Pipelines are cached by variant (shader name and path, not text): drop them
-                # so the edited source is compiled.  The old frame keeps its own pipelines.
-                self.gpu.pipelines.clear()
             frame = self.gpu.prepare(
-                scene, self.frame.width, self.frame.height, backend=self.backend
+                scene, self.frame.width, self.frame.height, backend=self.backend, lod=self.lod
             )
         except Exception as exc:
             self._report(exc, "still showing the last good frame; save a fix to retry")
@@ -258,12 +250,30 @@ class Viewer:
         any other exception is a bug and propagates."""
         new = GPU_BACKENDS[(GPU_BACKENDS.index(self.backend) + 1) % len(GPU_BACKENDS)]
         try:
-            frame = self.gpu.prepare(self.scene, self.frame.width, self.frame.height, backend=new)
+            frame = self.gpu.prepare(
+                self.scene, self.frame.width, self.frame.height, backend=new, lod=self.lod
+            )
         except A4Error as exc:
             self._report(exc, f"the {new} backend failed on this scene; staying on {self.backend}")
             return self.backend
         self.backend, self.frame = new, frame
         print(f"a4wgpu: backend {new}", file=self.out)
+        self._update_title(force=True)
+        return new
+
+    def toggle_lod(self) -> str:
+        """Switch between ``auto`` and ``declared`` tessellation; returns the new mode (an
+        ``A4Error``, such as a mesh over the size limits, is reported and the mode stays)."""
+        new = "declared" if self.lod == "auto" else "auto"
+        try:
+            frame = self.gpu.prepare(
+                self.scene, self.frame.width, self.frame.height, backend=self.backend, lod=new
+            )
+        except A4Error as exc:
+            self._report(exc, f"staying on --lod {self.lod}")
+            return self.lod
+        self.lod, self.frame = new, frame
+        print(f"a4wgpu: level of detail {new}", file=self.out)
         self._update_title(force=True)
         return new
 
@@ -295,6 +305,8 @@ class Viewer:
                 self._update_title(force=True)
             elif key == "b":
                 self.cycle_backend()
+            elif key == "l":
+                self.toggle_lod()
             elif key == "p":
                 self._screenshot_wanted = True  # taken after the next draw, as shown
             elif key == "h":
@@ -411,6 +423,7 @@ class Viewer:
         if (width, height) != (self.frame.width, self.frame.height):
             self._resize(width, height)
         self.frame.set_frame(self.frame_values())
+        self.frame.update_lod(self.controller.camera())
         surface = self.context.get_current_texture()
         queue = self.gpu.device.queue
         queue.submit([self.frame.encode(), self._blit(surface.create_view())])
@@ -435,7 +448,9 @@ class Viewer:
 
     def _resize(self, width: int, height: int) -> None:
         try:
-            self.frame = self.gpu.prepare(self.scene, width, height, backend=self.backend)
+            self.frame = self.gpu.prepare(
+                self.scene, width, height, backend=self.backend, lod=self.lod
+            )
         except Exception as exc:
             self._report(exc, f"keeping the {self.frame.width}x{self.frame.height} frame")
 
@@ -461,7 +476,8 @@ class Viewer:
 
     def _title_text(self, fps: float) -> str:
         e = self.controller.exposure
-        return f"{self.scene.name} — {self.backend} — exposure {e:.2f} — {fps:.0f} fps"
+        lod = "" if self.lod == "auto" else " — declared meshes"
+        return f"{self.scene.name} — {self.backend}{lod} — exposure {e:.2f} — {fps:.0f} fps"
 
     def _update_title(self, force: bool = False) -> None:
         now = time.perf_counter()
