@@ -5,11 +5,11 @@
 
 (pygfx is the optional ``bench`` extra: ``pip install -e '.[bench]'``.)
 
-The scene is benchmarks/scenes/CourseCookTorrance.xml: two r=0.5 spheres at x=±0.5
+The scene is the course's scenes/TestSceneCookTorrance.xml: two r=0.5 spheres at x=±0.5
 (Cook-Torrance, Blinn-Phong shininess 50), two r=0.1 light-marker spheres, every sphere
 MeshGenSphere 120×80 (≈ 77k triangles), camera at z=10 with a 28.07° vertical field of view.
 pygfx draws the same geometry (``sphere_geometry(r, 120, 80)``), a MeshStandardMaterial
-(roughness 0.3) and a MeshPhongMaterial (shininess 50), MeshBasicMaterial markers, the same two
+(roughness 0.2) and a MeshPhongMaterial (shininess 50), MeshBasicMaterial markers, the same two
 point lights and ambient — the same work, not the same pixels (their shading models differ).
 
 Measured, each in its own process so that neither library's state helps the other:
@@ -36,7 +36,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-SCENE = ROOT / "benchmarks" / "scenes" / "CourseCookTorrance.xml"
+SCENE = ROOT / "scenes" / "TestSceneCookTorrance.xml"
 EMPTY_SCENE = """<scene><object><name>Camera</name><data type="SceneCamera">
 <translation>0 0 10</translation></data></object></scene>"""
 FOV_DEG = 28.072486935852954  # 2·atan(0.005 / 0.02): the scene's near-plane size and distance
@@ -123,10 +123,10 @@ def _pygfx_scene(size: tuple[int, int], adapter: str):
     renderer = gfx.WgpuRenderer(canvas, pixel_ratio=1)  # no supersampling: the same pixels
     scene = gfx.Scene()
     scene.add(gfx.AmbientLight("#fff", 0.05))
-    blue = (30 / 255, 130 / 255, 1)
+    red = (1, 0, 20 / 255)  # the course's 255 0 20
     spheres = [
-        ((-0.5, 0, 0), 0.5, gfx.MeshStandardMaterial(color=blue, roughness=0.3)),
-        ((0.5, 0, 0), 0.5, gfx.MeshPhongMaterial(color=(1, 0, 20 / 255), shininess=50)),
+        ((-0.5, 0, 0), 0.5, gfx.MeshStandardMaterial(color=red, roughness=0.2)),
+        ((0.5, 0, 0), 0.5, gfx.MeshPhongMaterial(color=red, shininess=50)),
         ((0.75, 1.5, 0), 0.1, gfx.MeshBasicMaterial(color=(1, 1, 1))),
         ((-0.75, -1.5, 2), 0.1, gfx.MeshBasicMaterial(color=(1, 1, 1))),
     ]  # fmt: skip

@@ -14,7 +14,6 @@ from __future__ import annotations
 import argparse
 import os
 import time
-from pathlib import Path
 
 from a4wgpu.backends.device import adapter_description
 from a4wgpu.backends.gpu import renderer
@@ -55,8 +54,7 @@ def main() -> None:
     )
     print(f"{'':<24} {'window':>19}   {'offscreen (render)':>19}")
     print(f"{'scene':<24} {'fps':>8} {'CPU ms':>10}   {'fps':>8} {'CPU ms':>10}")
-    course = Path(__file__).resolve().parent / "scenes" / "CourseCookTorrance.xml"
-    for path in [*bundled_scenes(), course]:
+    for path in bundled_scenes():
         viewer = Viewer(
             path, size=(width, height), backend=args.backend, gpu=gpu, max_fps=10_000,
             vsync=False, watch_interval=float("inf"),  # others' edits must not rebuild mid-run
