@@ -69,6 +69,20 @@ class _Draw:
     mesh: MeshDecl | None = None
 
 
+def vertex_arrays(mesh: Mesh, attributes: tuple[str, ...]) -> list[np.ndarray]:
+    """The contiguous float32 vertex arrays of ``attributes`` (a variant's vertex layout), in
+    that order: what the GPU backends upload and the exported web page carries."""
+    named = {
+        "vPosition": mesh.positions,
+        "vNormal": mesh.normals,
+        "vUV": mesh.uvs,
+        "vTangent": mesh.tangents,
+    }
+    if "vDPdu" in attributes:
+        named["vDPdu"], named["vDPdv"] = uv_derivatives(mesh)
+    return [np.ascontiguousarray(named[a], dtype=np.float32) for a in attributes]
+
+
 class GpuRenderer:
     """Renders scenes on the process's wgpu device; one instance is shared (``renderer()``)."""
 
@@ -271,20 +285,9 @@ class GpuRenderer:
 
     def _upload_mesh(self, mesh: Mesh, attributes: tuple[str, ...]) -> tuple[list[Any], Any, int]:
         usage = self.wgpu.BufferUsage
-        named = {
-            "vPosition": mesh.positions,
-            "vNormal": mesh.normals,
-            "vUV": mesh.uvs,
-            "vTangent": mesh.tangents,
-        }
-        if "vDPdu" in attributes:
-            named["vDPdu"], named["vDPdv"] = uv_derivatives(mesh)
-        arrays = [named[a] for a in attributes]
         buffers = [
-            self.device.create_buffer_with_data(
-                data=np.ascontiguousarray(a, dtype=np.float32), usage=usage.VERTEX
-            )
-            for a in arrays
+            self.device.create_buffer_with_data(data=a, usage=usage.VERTEX)
+            for a in vertex_arrays(mesh, attributes)
         ]
         indices = np.ascontiguousarray(mesh.indices, dtype=np.uint32).ravel()
         index_buffer = self.device.create_buffer_with_data(data=indices, usage=usage.INDEX)

@@ -21,11 +21,9 @@ from typing import Any
 import numpy as np
 
 from .. import limits
-from ..backends.gpu import ATTRIBUTE_FORMATS, _located
+from ..backends.gpu import ATTRIBUTE_FORMATS, _located, vertex_arrays
 from ..backends.wgsl import WGSL
 from ..resources.loader import ResourceCache, decl_key
-from ..resources.mesh import Mesh
-from ..resources.uv_frame import uv_derivatives
 from ..scene.model import Scene
 from ..shaders import interface
 from ..shaders.providers import MATERIAL_UNIFORM_BINDING, SAMPLER_BINDING, TEXTURE_BINDINGS
@@ -77,19 +75,6 @@ class Bundle:
     @property
     def data_base64(self) -> str:
         return base64.b64encode(self.data).decode("ascii")
-
-
-def vertex_arrays(mesh: Mesh, attributes: tuple[str, ...]) -> list[np.ndarray]:
-    """The float32 vertex arrays of ``attributes``, as ``GpuRenderer`` uploads them."""
-    named = {
-        "vPosition": mesh.positions,
-        "vNormal": mesh.normals,
-        "vUV": mesh.uvs,
-        "vTangent": mesh.tangents,
-    }
-    if "vDPdu" in attributes:
-        named["vDPdu"], named["vDPdv"] = uv_derivatives(mesh)
-    return [np.ascontiguousarray(named[a], dtype=np.float32) for a in attributes]
 
 
 def material_entries(variant: Variant) -> list[dict[str, Any]]:
