@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import shutil
 from pathlib import Path
 
 import pytest
@@ -12,6 +13,17 @@ os.environ.setdefault("RENDERCANVAS_FORCE_OFFSCREEN", "1")
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENES = ROOT / "scenes"
+
+
+@pytest.fixture(scope="session")
+def glslang() -> str:
+    """glslangValidator, the reference compiler the GLSL tests are checked against; the suite
+    needs it (``make test`` installs Debian's glslang-tools), so a missing one fails."""
+    path = shutil.which("glslangValidator")
+    if path is None:
+        pytest.fail("glslangValidator is not installed: apt-get install glslang-tools "
+                    "(make test installs it)")  # fmt: skip
+    return path
 
 
 @pytest.fixture(scope="session")

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import os
 import re
-import shutil
 import subprocess
 from pathlib import Path
 
@@ -157,11 +156,7 @@ def test_translation_snapshot(shader):
 # --- glslangValidator accepts the translated text ------------------------------------------------
 
 
-NO_GLSLANG = "glslangValidator not installed (Debian: apt-get install glslang-tools; CI has it)"
-
-
-@pytest.mark.skipif(shutil.which("glslangValidator") is None, reason=NO_GLSLANG)
-def test_glslang_validator_accepts_translations(tmp_path):
+def test_glslang_validator_accepts_translations(tmp_path, glslang):
     variants = [default_variant(s) for s in SHADERS] + [textured_variant(s) for s in SHADERS]
     variants.append(default_variant("NormalMapped", frozenset({"TANGENTS"})))
     variants.append(textured_variant_with("DispMapped", frozenset({"DISPLACED_NORMALS"})))
@@ -481,16 +476,15 @@ def test_naga_validation_error_names_the_function(gpu, tmp_path, monkeypatch):
     assert f"Mine.frag:{line}:6: in this function a value of another type is assigned or " \
         "initialised (GLSL converts only int to float by itself); use a constructor " \
         "(vec3(...)) or a swizzle" in str(info.value)  # fmt: skip
-    # glslangValidator, where installed, finds the line and the column itself
-    if shutil.which("glslangValidator"):
-        monkeypatch.setenv("A4WGPU_GLSLANG", "1")
-        with pytest.raises(ShaderError) as info:
-            GLSL.create_modules(gpu.device, _user_shader(tmp_path, text))
-        assert str(info.value) == (
-            f"{tmp_path / 'Mine.frag'}:{text.splitlines().index('    vec2 q = ks;') + 1}:12: "
-            "cannot convert vec3 to vec2; GLSL 1.20 converts only int to float by itself; write "
-            "vec2(...) or pick the components you mean with a swizzle"
-        )
+    # glslangValidator (the suite has it) finds the line and the column itself
+    monkeypatch.setenv("A4WGPU_GLSLANG", "1")
+    with pytest.raises(ShaderError) as info:
+        GLSL.create_modules(gpu.device, _user_shader(tmp_path, text))
+    assert str(info.value) == (
+        f"{tmp_path / 'Mine.frag'}:{text.splitlines().index('    vec2 q = ks;') + 1}:12: "
+        "cannot convert vec3 to vec2; GLSL 1.20 converts only int to float by itself; write "
+        "vec2(...) or pick the components you mean with a swizzle"
+    )
 
 
 def test_user_glsl_shader_renders_from_scene_folder(gpu, tmp_path):

@@ -9,7 +9,6 @@ exact-message tests give the message a student sees, at the faulty construct's f
 from __future__ import annotations
 
 import math
-import shutil
 from pathlib import Path
 
 import numpy as np
@@ -61,10 +60,7 @@ void main() {
 """
 FRAG_HEAD = "#version 120\nvarying vec3 fPos;\nvarying vec3 fN;\nvarying vec2 fUV;\n"
 
-needs_glslang = pytest.mark.skipif(
-    shutil.which("glslangValidator") is None,
-    reason="glslangValidator (glslang-tools, installed by scripts/setup.sh --test) gives these",
-)
+needs_glslang = pytest.mark.usefixtures("glslang")  # glslangValidator gives these
 
 
 def write(folder: Path, frag: str, vert: str = VERT, diffuse: str = COLOR) -> Path:

@@ -40,11 +40,8 @@ SCENE = """<?xml version="1.0" encoding="UTF-8"?>
 </scene>
 """
 
-pytestmark = pytest.mark.skipif(
-    shutil.which("glslangValidator") is None,
-    reason="glslangValidator (Debian glslang-tools, installed by scripts/setup.sh --test) is "
-    "the reference this corpus is checked against",
-)
+# glslangValidator is the reference this corpus is checked against: required, never skipped
+pytestmark = pytest.mark.usefixtures("glslang")
 
 
 def stages(name: str) -> dict[str, Path]:

@@ -98,7 +98,8 @@ def test_metrics_and_messages(graded):
 
 
 def test_dask_local_cluster_gives_the_same_report(graded, tmp_path):
-    distributed = pytest.importorskip("distributed")
+    import distributed  # the test extra has it: the cluster path is always tested
+
     klass, report, results = graded
     with distributed.LocalCluster(
         n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None

@@ -8,7 +8,6 @@ import importlib.util
 import re
 
 import numpy as np
-import pytest
 
 from a4wgpu.cli import main
 from a4wgpu.diagnostics.sweep import (
@@ -118,8 +117,6 @@ def _clustered_points():
 
 
 def test_plot_labels_do_not_overlap_and_ticks_are_plain():
-    pytest.importorskip("matplotlib")
-    pytest.importorskip("adjustText")
     import matplotlib.pyplot as plt
 
     from a4wgpu.diagnostics.report_files import plot_figure

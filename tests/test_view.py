@@ -200,8 +200,9 @@ def xvfb():
     """A private Xvfb server for the session; yields its DISPLAY (e.g. ':5')."""
     exe = shutil.which("Xvfb")
     if exe is None:
-        pytest.skip("Xvfb is not installed (apt-get install xvfb; make test installs it)")
-    pytest.importorskip("glfw", reason="the window tests need pip 'glfw'")
+        pytest.fail("Xvfb is not installed: apt-get install xvfb (make test installs it)")
+    import glfw
+
     read_fd, write_fd = os.pipe()
     proc = subprocess.Popen(
         [exe, "-displayfd", str(write_fd), "-screen", "0", "800x600x24", "-nolisten", "tcp"],
