@@ -72,7 +72,8 @@ def main() -> int:
             )
     base = rates["local 1"]
     w, h = args.size
-    print(f"{args.submissions} submissions x 7 renders = {renders} renders at {w}x{h}, "
+    each = renders // args.submissions  # every shader on each bundled scene that uses it
+    print(f"{args.submissions} submissions x {each} renders = {renders} renders at {w}x{h}, "
           f"{os.cpu_count()} cores, load average {load_before:.1f} before, "
           f"{os.getloadavg()[0]:.1f} after (other work skews the ratios)")  # fmt: skip
     print(f"{'runner':<16} {'renders/s':>10} {'vs 1 worker':>12}")
