@@ -609,3 +609,22 @@ def test_lod_is_on_by_default_follows_the_camera_and_l_toggles_it(open_viewer):
     key(viewer, "l")
     viewer.step(0.0)
     assert viewer.lod == "auto" and "level of detail auto" in viewer.out.getvalue()
+
+
+def test_view_checks_the_screenshot_folder_before_opening_a_window(tmp_path, capsys, monkeypatch):
+    """A screenshot folder that cannot be written is an error at start, not when P is pressed
+    (no display is needed to see it: the window is never opened)."""
+    from a4wgpu.cli import main
+
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    blocker = tmp_path / "notes.txt"
+    blocker.write_text("a file, not a folder")
+    assert main(["view", str(PHONG), "--screenshot-dir", str(blocker)]) == 2
+    assert capsys.readouterr().err == (
+        f"a4wgpu: error: --screenshot-dir {blocker} is an existing file; --screenshot-dir "
+        "takes a folder\n"
+    )
+    assert main(["view", str(PHONG), "--screenshot-dir", str(blocker / "shots")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("a4wgpu: error: ") and f"Not a directory: {blocker}" in err, err

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 
 from ..backends import GPU_BACKENDS
+from ..io.files import check_writable, folder_option
 from . import add_gpu_options, add_scene_options, parse_size, resolve_scene
 
 
@@ -29,6 +30,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    # The screenshot folder is checked before the window opens, not when P is pressed.
+    shots = folder_option("--screenshot-dir", args.screenshot_dir)
+    check_writable([shots / "screenshot.png"], "--screenshot-dir")
     # Imported here so that 'a4wgpu render' never loads glfw.
     from ..viewer.window import Viewer
 
