@@ -14,11 +14,13 @@ from __future__ import annotations
 import argparse
 import statistics
 import sys
-import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+import floor  # noqa: E402  (the benchmarks' one median_time)
 
 from a4wgpu.api import render  # noqa: E402
 from a4wgpu.backends.gpu import renderer  # noqa: E402
@@ -28,13 +30,8 @@ from a4wgpu.scene.parser import load_scene  # noqa: E402
 
 
 def median_time(fn, frames: int) -> float:
-    fn()  # warm-up: JIT, mesh and texture generation are not part of a frame
-    times = []
-    for _ in range(frames):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
+    # one warm-up call: JIT, mesh and texture generation are not part of a frame
+    return floor.median_time(fn, frames, warmup=1)
 
 
 def main() -> int:
