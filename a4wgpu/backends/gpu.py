@@ -83,6 +83,21 @@ def vertex_arrays(mesh: Mesh, attributes: tuple[str, ...]) -> list[np.ndarray]:
     return [np.ascontiguousarray(named[a], dtype=np.float32) for a in attributes]
 
 
+def material_bindings(variant: Variant) -> list[dict[str, Any]]:
+    """Group 2 of a variant as ``{"binding", "type"}`` entries: the uniform block, the sampler
+    when a texture is bound, and a ``2d``/``cube`` texture per textured slot — the layout of
+    the renderer's bind group and of the exported web page's."""
+    entries: list[dict[str, Any]] = [{"binding": MATERIAL_UNIFORM_BINDING, "type": "uniform"}]
+    if variant.texture_slots:
+        entries.append({"binding": SAMPLER_BINDING, "type": "sampler"})
+    for slot, kind in variant.providers:
+        if kind != "constant":
+            entries.append(
+                {"binding": TEXTURE_BINDINGS[slot], "type": "cube" if kind == "cube" else "2d"}
+            )
+    return entries
+
+
 class GpuRenderer:
     """Renders scenes on the process's wgpu device; one instance is shared (``renderer()``)."""
 
@@ -247,31 +262,17 @@ class GpuRenderer:
         return _Pipeline(pipeline, material_layout)
 
     def _material_entries(self, variant: Variant) -> list[dict[str, Any]]:
-        wgpu = self.wgpu
-        stages = wgpu.ShaderStage.VERTEX | wgpu.ShaderStage.FRAGMENT
-        entries: list[dict[str, Any]] = [
-            {
-                "binding": MATERIAL_UNIFORM_BINDING,
-                "visibility": stages,
-                "buffer": {"type": "uniform"},
-            },
+        stages = self.wgpu.ShaderStage.VERTEX | self.wgpu.ShaderStage.FRAGMENT
+        layouts = {
+            "uniform": {"buffer": {"type": "uniform"}},
+            "sampler": {"sampler": {"type": "filtering"}},
+            "2d": {"texture": {"sample_type": "float", "view_dimension": "2d"}},
+            "cube": {"texture": {"sample_type": "float", "view_dimension": "cube"}},
+        }
+        return [
+            {"binding": e["binding"], "visibility": stages, **layouts[e["type"]]}
+            for e in material_bindings(variant)
         ]
-        if variant.texture_slots:
-            entries.append(
-                {"binding": SAMPLER_BINDING, "visibility": stages, "sampler": {"type": "filtering"}}
-            )
-        for slot, kind in variant.providers:
-            if kind == "constant":
-                continue
-            view = "cube" if kind == "cube" else "2d"
-            entries.append(
-                {
-                    "binding": TEXTURE_BINDINGS[slot],
-                    "visibility": stages,
-                    "texture": {"sample_type": "float", "view_dimension": view},
-                }
-            )
-        return entries
 
     def mesh_buffers(
         self, decl: MeshDecl, attributes: tuple[str, ...]

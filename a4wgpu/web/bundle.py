@@ -21,12 +21,12 @@ from typing import Any
 import numpy as np
 
 from .. import limits
-from ..backends.gpu import ATTRIBUTE_FORMATS, _located, vertex_arrays
+from ..backends.gpu import ATTRIBUTE_FORMATS, _located, material_bindings, vertex_arrays
 from ..backends.wgsl import WGSL
 from ..resources.loader import ResourceCache, decl_key
 from ..scene.model import Scene
 from ..shaders import interface
-from ..shaders.providers import MATERIAL_UNIFORM_BINDING, SAMPLER_BINDING, TEXTURE_BINDINGS
+from ..shaders.providers import TEXTURE_BINDINGS
 from ..shaders.variants import Variant, derive_variant
 from ..shaders.wgsl import assemble_wgsl
 from ..viewer import camera_control as cc
@@ -75,20 +75,6 @@ class Bundle:
     @property
     def data_base64(self) -> str:
         return base64.b64encode(self.data).decode("ascii")
-
-
-def material_entries(variant: Variant) -> list[dict[str, Any]]:
-    """Group 2 of a variant, as ``GpuRenderer._material_entries``: the uniform block, the
-    sampler when a texture is bound, and a texture binding per textured slot."""
-    entries: list[dict[str, Any]] = [{"binding": MATERIAL_UNIFORM_BINDING, "type": "uniform"}]
-    if variant.texture_slots:
-        entries.append({"binding": SAMPLER_BINDING, "type": "sampler"})
-    for slot, kind in variant.providers:
-        if kind != "constant":
-            entries.append(
-                {"binding": TEXTURE_BINDINGS[slot], "type": "cube" if kind == "cube" else "2d"}
-            )
-    return entries
 
 
 def controls() -> dict[str, Any]:
@@ -169,7 +155,7 @@ def build_bundle(
                         }
                         for a in variant.attributes
                     ],
-                    "material": material_entries(variant),
+                    "material": material_bindings(variant),
                 }
             )
         assert obj.mesh is not None
