@@ -173,14 +173,22 @@ def compare_renders(renders: Sequence[Renders]) -> list[PairMetrics]:
     return [compare_pair(a, b) for a, b in itertools.combinations(renders, 2)]
 
 
-def diff_image(a: Renders, b: Renders, amplify: float = 32.0) -> np.ndarray:
-    """(H, W, 4) uint8: |a − b| per RGB channel on rgba8, times ``amplify`` (one level off
-    shows as 32/255 by default); pixels covered by only one backend are magenta, pixels covered
-    by neither are black."""
-    d = np.abs(a.rgba8[..., :3].astype(np.float64) - b.rgba8[..., :3].astype(np.float64))
-    out = np.zeros(a.rgba8.shape, dtype=np.uint8)
+DIFF_AMPLIFY = 32.0  # one level off shows as 32/255
+
+
+def amplified_difference(a: np.ndarray, b: np.ndarray, amplify: float = DIFF_AMPLIFY) -> np.ndarray:
+    """(H, W, 4) uint8, opaque: |a − b| per RGB channel of two rgba8 images, times
+    ``amplify``."""
+    d = np.abs(a[..., :3].astype(np.float64) - b[..., :3].astype(np.float64))
+    out = np.full(a.shape, 255, dtype=np.uint8)
     out[..., :3] = np.clip(np.round(d * amplify), 0, 255).astype(np.uint8)
-    out[..., 3] = 255
+    return out
+
+
+def diff_image(a: Renders, b: Renders, amplify: float = DIFF_AMPLIFY) -> np.ndarray:
+    """:func:`amplified_difference` of two renders' rgba8 images; pixels covered by only one
+    backend are magenta, pixels covered by neither are black."""
+    out = amplified_difference(a.rgba8, b.rgba8, amplify)
     one_side = a.covered ^ b.covered
     out[one_side, :3] = (255, 0, 255)
     out[~(a.covered | b.covered), :3] = 0

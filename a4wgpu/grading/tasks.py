@@ -23,7 +23,6 @@ OK, DIFFERS, NO_COMPILE, TIMED_OUT, CRASHED, MISSING = (
 )  # fmt: skip
 VERDICTS = (OK, DIFFERS, NO_COMPILE, TIMED_OUT, CRASHED, MISSING)
 LEVEL4 = 4.0 / 255.0
-DIFF_AMPLIFY = 32.0  # as ``a4wgpu compare --diff``: one level shows as 32/255
 METRICS = ("max_abs", "rmse", "share_over_4", "flip_mean")
 
 
@@ -86,6 +85,7 @@ def execute(task: dict[str, Any], started: Callable[[], None] = lambda: None) ->
     """Run ``task``: the reference render (cached), then ``started()`` — from there on the time
     limit counts — then the submission's render and the metrics."""
     from ..api import render
+    from ..diagnostics.compare import amplified_difference
     from ..errors import A4Error, DeviceError
     from ..io.files import png_bytes
     from ..scene.parser import load_scene
@@ -119,7 +119,7 @@ def execute(task: dict[str, Any], started: Callable[[], None] = lambda: None) ->
     result["images"] = {
         "reference": png_bytes(ref),
         "submission": png_bytes(image),
-        "difference": png_bytes(difference_image(ref, image)),
+        "difference": png_bytes(amplified_difference(ref, image)),  # as compare --diff
     }
     return result
 
@@ -146,11 +146,3 @@ def flip_mean(reference: np.ndarray, test: np.ndarray) -> float:
     from ..diagnostics.compare import flip_error
 
     return flip_error(reference, test)[1]
-
-
-def difference_image(ref: np.ndarray, img: np.ndarray) -> np.ndarray:
-    """|ref − img| per RGB channel × DIFF_AMPLIFY, opaque."""
-    d = np.abs(ref[..., :3].astype(np.float64) - img[..., :3].astype(np.float64))
-    out = np.full(ref.shape, 255, dtype=np.uint8)
-    out[..., :3] = np.clip(np.round(d * DIFF_AMPLIFY), 0, 255).astype(np.uint8)
-    return out
