@@ -13,7 +13,6 @@ and the claim that WGSL and the translated GLSL render bit for bit the same.
 from __future__ import annotations
 
 import re
-import shutil
 import subprocess
 from pathlib import Path
 
@@ -62,9 +61,7 @@ def flag_sets(text: str) -> list[tuple[str, ...]]:
     return [(), *((f,) for f in flags)]
 
 
-def test_glslang_validator_accepts_every_reference_file_as_glsl_120(tmp_path):
-    glslang = shutil.which("glslangValidator")
-    assert glslang, "glslangValidator is missing: apt-get install glslang-tools (make test does)"
+def test_glslang_validator_accepts_every_reference_file_as_glsl_120(tmp_path, glslang):
     runs = []
     for path in FILES:
         text = path.read_text(encoding="utf-8")
@@ -82,15 +79,15 @@ def test_glslang_validator_accepts_every_reference_file_as_glsl_120(tmp_path):
         assert proc.returncode == 0 and "WARNING" not in out, f"{name}:\n{out}"
 
 
-def test_glslang_reports_a_wrong_file_at_its_own_line(tmp_path):
+def test_glslang_reports_a_wrong_file_at_its_own_line(tmp_path, glslang):
     """The harness above can fail: a GLSL 1.30 built-in at line 3 is refused there."""
     text = (
         "#version 120\nvarying vec2 uv;\n"
         "void main() { gl_FragColor = texelFetch(texDiffuse, ivec2(0), 0); }\n"
     )
     (tmp_path / "bad.frag").write_text(with_prelude(text, True, ()), encoding="utf-8")
-    proc = subprocess.run(["glslangValidator", "bad.frag"], cwd=tmp_path, capture_output=True,
-                          text=True, check=False)  # fmt: skip
+    proc = subprocess.run([glslang, "bad.frag"], cwd=tmp_path, capture_output=True, text=True,
+                          check=False)  # fmt: skip
     assert proc.returncode != 0 and "0:3:" in proc.stdout, proc.stdout
 
 
