@@ -139,10 +139,10 @@ def _build_mesh(decl: MeshDecl) -> Mesh:
 
 
 def _build_texture(decl: TextureDecl) -> np.ndarray:
-    from . import textures
+    from .images import load_image
 
     if decl.file is not None:
-        return textures.load_image(decl.file)
+        return load_image(decl.file)
     assert decl.generator is not None
     return _generate(TEXTURES, decl.generator)
 

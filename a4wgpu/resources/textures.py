@@ -1,5 +1,5 @@
-"""2D textures: the procedural texture generators, and ``load_image`` (from ``images.py``) for
-image files (docs/design.md §2, §5, §6).
+"""2D textures: the procedural texture generators (docs/design.md §2, §5, §6); image files are
+read by ``images.py``.
 
 Conventions (shared by every backend):
 
@@ -23,7 +23,6 @@ from functools import lru_cache
 import numpy as np
 
 from ..errors import A4Error
-from .images import load_image
 from .noise import fractal_noise3
 from .registry import TEXTURES, Param
 
@@ -31,7 +30,6 @@ __all__ = [
     "checker_board",
     "decode_normals",
     "encode_normals",
-    "load_image",
     "normal_from_height",
     "planet_color",
     "planet_height",
