@@ -10,6 +10,14 @@ ROOT = Path(__file__).resolve().parents[1]
 REF = ROOT / "glsl_ref"
 STUDENT = ROOT / "tests" / "students" / "ambient_per_light"
 MAIN_CALL = "gl_FragColor = vec4(exposure * color, 1.0);"
+#: frank's shader names this; tests/fault_injection/sitecustomize.py crashes naga's process on it.
+CRASH_MARKER = "frankCrashesTheCompiler"
+FAULT_INJECTION = {
+    "PYTHONPATH": os.pathsep.join(
+        filter(None, [str(ROOT / "tests" / "fault_injection"), os.environ.get("PYTHONPATH")])
+    ),
+    "A4WGPU_TEST_CRASH": CRASH_MARKER,
+}
 
 
 def _ref(shader: str, ext: str) -> str:
@@ -46,7 +54,7 @@ EXPECTED = {  # (submission, shader) → verdict on TestSceneCookTorrance
     # 65535 times too bright
     ("dave_endless_loop", "CookTorrance"): "differs",
     ("erin_huge_array", "CookTorrance"): "timed out",  # a 10⁶-element array: lavapipe spins
-    ("frank_crash", "CookTorrance"): "crashed",  # 5 000 nested parentheses overflow naga
+    ("frank_crash", "CookTorrance"): "crashed",  # tests/fault_injection: SIGSEGV in naga
     ("heidi_links", "CookTorrance"): "does not compile",  # .vert links outside
     ("ivan_latin1", "CookTorrance"): "does not compile",  # not UTF-8
     ("kate_100mb", "Phong"): "does not compile",  # a 100 MB .frag is never read
@@ -70,9 +78,9 @@ def build_class(root: Path, outside: Path) -> Path:
     huge = "float big[1000000];\n    big[numLights] = 1.0;\n    color += vec3(big[0]);"
     _put(root / "erin_huge_array", "CookTorrance.vert", _ref("CookTorrance", "vert"))
     _put(root / "erin_huge_array", "CookTorrance.frag", _ct_with(huge))
-    nest = f"color *= {'(' * 5000}1.0{')' * 5000};"  # glslang takes it; naga overflows
+    crash = f"float {CRASH_MARKER} = 1.0;\n    color *= {CRASH_MARKER};"
     _put(root / "frank_crash", "CookTorrance.vert", _ref("CookTorrance", "vert"))
-    _put(root / "frank_crash", "CookTorrance.frag", _ct_with(nest))
+    _put(root / "frank_crash", "CookTorrance.frag", _ct_with(crash))
     _put(root / "grace_missing", "README.txt", "I could not get it to work, sorry\n")
     # links leading outside: a shader file, and a folder of shaders (never entered)
     secret = _put(outside, "secret.vert", _ref("CookTorrance", "vert"))

@@ -10,7 +10,7 @@ import shutil
 from pathlib import Path
 
 import pytest
-from grading_class import CAROL_LINE, EXPECTED, build_class
+from grading_class import CAROL_LINE, EXPECTED, FAULT_INJECTION, build_class
 
 from a4wgpu.cli import main
 from a4wgpu.grading.submissions import COURSE_SHADERS, read_limited
@@ -18,6 +18,15 @@ from a4wgpu.grading.submissions import COURSE_SHADERS, read_limited
 ROOT = Path(__file__).resolve().parents[1]
 SCENE = ROOT / "scenes" / "TestSceneCookTorrance.xml"
 ARGS = ["--scenes", str(SCENE), "--size", "40x30", "--time-limit", "8", "-q"]
+
+
+@pytest.fixture(scope="module", autouse=True)
+def fault_injection():
+    """Sandboxes and Dask workers started in this module crash on frank's shader."""
+    with pytest.MonkeyPatch.context() as mp:
+        for name, value in FAULT_INJECTION.items():
+            mp.setenv(name, value)
+        yield
 
 
 @pytest.fixture(scope="module")

@@ -328,3 +328,52 @@ def test_wgpu_errors_other_than_lost_pass_through():
         "the GPU ran out of memory (Out of memory); try a smaller --size, fewer or smaller "
         "textures, or --samples 1"
     )
+
+
+def _deep_fragment(statements: str) -> str:
+    return (
+        "#version 120\nvarying vec3 worldPos;\nvarying vec3 worldNormal;\nvarying vec2 uv;\n"
+        f"void main() {{\n{statements}\n"
+        "gl_FragColor = vec4(getDiffuseColor(uv).rgb * x * y, 1.0);\n}\n"
+    )
+
+
+def test_deeply_nested_glsl_compiles_without_crashing(tmp_path):
+    # Both crashed naga on the main thread's stack (SIGSEGV); glslangValidator accepts both.
+    nested = "float x = " + "(" * 6000 + "uv.x" + ")" * 6000 + ";"
+    chain = "float y = " + " + ".join(["uv.y"] * 30000) + ";"
+    frag = tmp_path / "Deep.frag"
+    frag.write_text(_deep_fragment(f"{nested}\n{chain}"))
+    run = subprocess.run(
+        [sys.executable, "-m", "a4wgpu", "translate", str(frag), "--no-wgsl"],
+        capture_output=True, text=True, timeout=120,
+    )  # fmt: skip
+    assert (run.returncode, run.stderr) == (0, "")
+    assert "layout(location=0) out vec4" in run.stdout
+
+
+PREFIX = "float y = 1.0; float x = "  # 25 columns
+
+
+@pytest.mark.parametrize(
+    ("statement", "column", "what"),
+    [  # main's '{' is the first level; the 50 000th '(' the 50 001st
+        (PREFIX + "(" * 50000 + "1.0" + ")" * 50000 + ";", len(PREFIX) + 50000,
+         "brackets nested over 50000 deep"),
+        # 'float x =' are tokens 1-3, then "1.0+1.0...": token 200 001 is the 99 999th '+'
+        (PREFIX + "+".join(["1.0"] * 100001) + ";", len(PREFIX) + 4 * 99999,
+         "a statement of over 200000 tokens"),
+    ],
+    ids=["nesting", "statement"],
+)  # fmt: skip
+def test_glsl_too_deep_for_naga_is_refused(monkeypatch, statement, column, what):
+    from a4wgpu.shaders.glsl import Source, translate_stage
+
+    monkeypatch.setenv("A4WGPU_GLSLANG", "0")  # glslang refuses the first itself (its stack)
+    text = _deep_fragment(statement)
+    with pytest.raises(A4Error) as info:
+        translate_stage(Source("deep.frag", text), "fragment", attributes=(), providers=())
+    assert str(info.value) == (
+        f"deep.frag:6:{column}: {what}: more than a4wgpu's GLSL compiler (naga) can parse; split "
+        "the expression into several statements with temporaries"
+    )

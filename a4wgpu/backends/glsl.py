@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import re
 import sys
+import threading
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
@@ -79,13 +80,38 @@ class GlslBackend:
 _WARNED: set[tuple[Variant, str]] = set()
 
 
+#: Stack for naga's GLSL front end, which recurses once per nesting level of an expression
+#: (and per term of a long ``a + b + …`` chain): on the main thread's 8 MiB it overflows
+#: (SIGSEGV, no message) near 4 000 levels, which glslangValidator accepts.  Only the pages
+#: touched are committed.
+NAGA_STACK_BYTES = 512 * 1024 * 1024
+
+
 def compile_stage(device: Any, tr: Translation, variant: Variant | None = None) -> Any:
     """naga's shader module of a translated stage; its errors as a ShaderError at the 1.20
-    file:line:col."""
-    try:
-        return device.create_shader_module(label=_LABELS[tr.stage], code=tr.text)
-    except Exception as exc:  # wgpu.GPUValidationError
-        raise naga_error(tr, str(exc), variant) from None
+    file:line:col.  naga runs on a thread with ``NAGA_STACK_BYTES`` of stack."""
+    outcome: list[Any] = []
+
+    def create() -> None:
+        try:
+            outcome.append(device.create_shader_module(label=_LABELS[tr.stage], code=tr.text))
+        except Exception as exc:  # wgpu.GPUValidationError
+            outcome.append(exc)
+
+    with _STACK_LOCK:  # stack_size applies to threads started after it: set, start, restore
+        previous = threading.stack_size(NAGA_STACK_BYTES)
+        try:
+            worker = threading.Thread(target=create, name="a4wgpu-naga")
+            worker.start()
+        finally:
+            threading.stack_size(previous)
+    worker.join()
+    if isinstance(outcome[0], Exception):
+        raise naga_error(tr, str(outcome[0]), variant) from None
+    return outcome[0]
+
+
+_STACK_LOCK = threading.Lock()
 
 
 def naga_error(tr: Translation, message: str, variant: Variant | None = None) -> ShaderError:

@@ -185,11 +185,30 @@ def _check_const_initializers(st: Stage) -> None:
                 j += 1
 
 
+#: Deepest bracket nesting and longest statement (in tokens) handed to naga, whose GLSL parser
+#: recurses once per level and per term of an operator chain: twice these ran within the
+#: stack it gets (backends/glsl.py NAGA_STACK_BYTES); beyond, it would crash the process.
+MAX_NESTING = 50_000
+MAX_STATEMENT = 200_000
+
+
 def _check_dialect(items: list) -> None:
-    """Refuse what GLSL 1.20 does not have but a 450 compiler would take (as glslang does)."""
+    """Refuse what GLSL 1.20 does not have but a 450 compiler would take (as glslang does), and
+    what is too deep for naga."""
+    depth = statement = 0
     for tok in items:
         if not isinstance(tok, Token) or tok.trivia:
             continue
+        depth += tok.text in ("(", "[", "{")
+        depth -= tok.text in (")", "]", "}")
+        statement = 0 if tok.text in (";", "{", "}") else statement + 1
+        if depth > MAX_NESTING or statement > MAX_STATEMENT:
+            what = f"brackets nested over {MAX_NESTING} deep" if depth > MAX_NESTING else \
+                f"a statement of over {MAX_STATEMENT} tokens"  # fmt: skip
+            raise tok_error(
+                tok, f"{what}: more than a4wgpu's GLSL compiler (naga) can parse",
+                "split the expression into several statements with temporaries",
+            )  # fmt: skip
         if tok.kind == "id" and tok.text in RESERVED_120:
             fix = "use if/else instead" if tok.text in ("switch", "case", "default") else \
                 "use another name"  # fmt: skip
