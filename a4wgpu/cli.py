@@ -11,7 +11,7 @@ import os
 import sys
 import traceback
 import warnings
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 from . import __version__
 from .errors import A4Error, A4Warning
@@ -88,7 +88,8 @@ def main(argv: Sequence[str] | None = None) -> int:
 
             set_adapter(args.adapter)
         with warnings.catch_warnings():
-            warnings.simplefilter("ignore", A4Warning)  # each command prints scene warnings
+            warnings.simplefilter("always", A4Warning)
+            warnings.showwarning = _scene_warning_printer(warnings.showwarning)
             return int(args.run(args) or 0)
     except BrokenPipeError:
         return _quiet_broken_pipe()
@@ -107,6 +108,22 @@ def main(argv: Sequence[str] | None = None) -> int:
             file=sys.stderr,
         )
         return EXIT_INTERNAL_ERROR
+
+
+def _scene_warning_printer(show: Callable[..., None]) -> Callable[..., None]:
+    """A ``warnings.showwarning`` that prints each scene warning (A4Warning) once per command as
+    ``a4wgpu: warning: …`` (compare loads a scene once per backend) and
+    leaves other warnings to ``show``."""
+    printed: set[str] = set()
+
+    def showwarning(message, category, filename, lineno, file=None, line=None):
+        if not issubclass(category, A4Warning):
+            return show(message, category, filename, lineno, file, line)
+        if str(message) not in printed:
+            printed.add(str(message))
+            print(f"a4wgpu: warning: {message}", file=sys.stderr)
+
+    return showwarning
 
 
 def _quiet_broken_pipe() -> int:

@@ -41,4 +41,4 @@ class ShaderError(A4Error):
 class A4Warning(UserWarning):
     """Something in a scene that renders but is likely not what was meant (two cameras, more
     lights than the shaders take).  Raised through ``warnings.warn`` by ``load_scene``; the
-    command line prints these itself, once, as ``a4wgpu: warning: …``."""
+    command line prints each once per command as ``a4wgpu: warning: …``."""

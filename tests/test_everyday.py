@@ -242,17 +242,31 @@ def test_scene_warnings_reach_api_users(tmp_path):
     assert "2 cameras" in scene.warnings[0]
 
 
-def test_scene_warnings_print_once_on_the_command_line(capsys, tmp_path):
+@pytest.mark.parametrize(
+    "command",
+    [
+        ["render", "{scene}", "--size", "8x8", "--backend", "numpy", "-o", "{tmp}/"],
+        ["compare", "{scene}", "--size", "8x8", "--backends", "wgsl,glsl,numpy"],  # 3 loads
+        ["plan", "{scene}"],
+        ["stress", "{scene}", "--size", "8x8", "--backends", "numpy"],
+        ["export", "{scene}", "-o", "{tmp}/web/"],
+        ["grade", "{tmp}/class", "--scenes", "{scene}", "--size", "8x8", "-o", "{tmp}/g", "-q"],
+    ],
+    ids=lambda argv: argv[0],
+)
+def test_scene_warnings_print_once_on_the_command_line(gpu, capsys, tmp_path, command):
     text = PHONG.read_text().replace("</scene>", (
         '<object><name>Cam2</name><data type="SceneCamera"><translation>0 0 9</translation>'
         "</data></object></scene>"))  # fmt: skip
     scene_file = tmp_path / "two_cameras.xml"
     scene_file.write_text(text)
+    (tmp_path / "class").mkdir()
+    argv = [a.format(scene=scene_file, tmp=tmp_path) for a in command]
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # a warnings.warn escaping the CLI would raise here
-        code, _, err = run_cli(capsys, "render", str(scene_file), "--size", "8x8", "--backend",
-                               "numpy", "-o", f"{tmp_path}/")  # fmt: skip
-    assert code == 0
+        code, _, err = run_cli(capsys, *argv)
+    assert code == 0, err
+    assert f"a4wgpu: warning: {scene_file}: 2 cameras; using the first, 'Camera'\n" in err
     assert err.count("2 cameras") == 1
 
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
 from . import add_scene_options, load, parse_size
@@ -36,8 +35,6 @@ def run(args: argparse.Namespace) -> int:
     from ..web.export import export_page
 
     scene = load(args.scene, args)
-    for warning in scene.warnings:
-        print(f"a4wgpu: warning: {args.scene}: {warning}", file=sys.stderr)
     page = export_page(scene, args.output, args.size)
     folder = page.parent
     size = sum(f.stat().st_size for f in _written(page)) / 1e6

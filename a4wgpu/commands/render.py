@@ -69,8 +69,6 @@ def run(args: argparse.Namespace) -> int:
         try:
             start = time.perf_counter()
             scene = load(path, args)
-            for warning in scene.warnings:
-                print(f"a4wgpu: warning: {path}: {warning}", file=sys.stderr)
             image = render(scene, (width, height), backend=args.backend,
                            sample_count=args.samples, lod=args.lod)  # fmt: skip
             png = write_png(png_path, image)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import sys
 
 from ..io.files import check_writable, folder_option
 from . import add_scene_options, load, scene_paths
@@ -39,8 +38,6 @@ def run(args: argparse.Namespace) -> int:
     scenes = []
     for path in scene_paths(args.scenes):
         scene = load(path, args)
-        for warning in scene.warnings:
-            print(f"a4wgpu: warning: {path}: {warning}", file=sys.stderr)
         scenes.append(scene)
     report = run_report(scenes, out, quick=args.quick)
     points = len(report.results)

@@ -27,6 +27,7 @@ import signal
 import sys
 import threading
 import time
+import warnings
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, TextIO
@@ -34,7 +35,7 @@ from typing import Any, TextIO
 import numpy as np
 
 from ..backends import GPU_BACKENDS, shader_backend
-from ..errors import A4Error, ShaderError
+from ..errors import A4Error, A4Warning, ShaderError
 from ..io.files import write_png
 from ..scene.model import Scene
 from ..scene.parser import load_scene
@@ -180,7 +181,11 @@ class Viewer:
     # -- files
 
     def _load(self) -> Scene:
-        return load_scene(self.scene_path, asset_path=self.asset_path, shader_dir=self.shader_dir)
+        with warnings.catch_warnings():  # _warn prints them, again after every reload
+            warnings.simplefilter("ignore", A4Warning)
+            return load_scene(
+                self.scene_path, asset_path=self.asset_path, shader_dir=self.shader_dir
+            )
 
     def _warn(self, scene: Scene) -> None:
         for warning in scene.warnings:
