@@ -11,8 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
-from collections.abc import Iterator, Mapping
-from contextlib import contextmanager
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -20,7 +19,7 @@ import numpy as np
 
 from .. import limits
 from ..errors import A4Error
-from ..resources.loader import ResourceCache, SlotCache, decl_slot
+from ..resources.loader import ResourceCache, SlotCache, decl_slot, located
 from ..resources.lod import scene_meshes
 from ..resources.mesh import Mesh
 from ..resources.uv_frame import uv_derivatives
@@ -195,7 +194,7 @@ class GpuRenderer:
             material = scene.material_of(obj)
             variant = self.variant(scene, material, backend, target_format, sample_count)
             variants.append(variant)
-            with _located(decl):  # a generator's own errors, too, name the declaration
+            with located(decl):  # a generator's own errors, too, name the declaration
                 mesh = self.resources.mesh(decl, tangents="vTangent" in variant.attributes)
                 what = f"mesh {decl.name!r}"
                 limits.check_mesh_buffers(mesh.vertex_count, mesh.triangle_count, what, max_buffer)
@@ -203,13 +202,13 @@ class GpuRenderer:
                 if slot == "environment":
                     cube = scene.environment
                     assert cube is not None
-                    with _located(cube):
+                    with located(cube):
                         faces = self.resources.cubemap(cube)
                         what = f"a face of cube map {cube.name!r}"
                         limits.check_texture(faces.shape[1:], what, max_side, cube=True)
                 else:
                     tex = scene.textures[material.inputs()[slot].texture]
-                    with _located(tex):
+                    with located(tex):
                         pixels = self.resources.texture(tex)
                         limits.check_texture(pixels.shape, f"texture {tex.name!r}", max_side)
         return variants
@@ -403,19 +402,6 @@ class GpuRenderer:
             pipe, buffers, index_buffer, count, object_group, material_group,
             variant.attributes, mesh,
         )  # fmt: skip
-
-
-@contextmanager
-def _located(decl: Any) -> Iterator[None]:
-    """Give an A4Error raised inside the resource's file (or its declaration's line)."""
-    try:
-        yield
-    except A4Error as exc:
-        if exc.file is not None:
-            raise
-        file = getattr(decl, "file", None) or getattr(decl, "directory", None)
-        where = {"file": file} if file else {"file": decl.origin.file, "line": decl.origin.line}
-        raise A4Error(exc.detail, **where) from None
 
 
 class PreparedFrame:

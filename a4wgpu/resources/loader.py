@@ -11,15 +11,30 @@ live-reload session or many generator parameters do not grow memory without boun
 from __future__ import annotations
 
 from collections import OrderedDict
-from collections.abc import Callable, Hashable
+from collections.abc import Callable, Hashable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from ..errors import A4Error
 from ..scene.model import CubeMapDecl, GeneratorRef, MeshDecl, TextureDecl
 from .mesh import Mesh
 from .registry import CUBEMAPS, MESHES, TEXTURES, Registry
+
+
+@contextmanager
+def located(decl: TextureDecl | CubeMapDecl | MeshDecl) -> Iterator[None]:
+    """Give an A4Error raised inside the resource's file (or its declaration's line)."""
+    try:
+        yield
+    except A4Error as exc:
+        if exc.file is not None:
+            raise
+        file = getattr(decl, "file", None) or getattr(decl, "directory", None)
+        where = {"file": file} if file else {"file": decl.origin.file, "line": decl.origin.line}
+        raise A4Error(exc.detail, **where) from None
 
 
 def _file_key(path: Path) -> tuple[str, int, int]:

@@ -21,9 +21,9 @@ from typing import Any
 import numpy as np
 
 from .. import limits
-from ..backends.gpu import ATTRIBUTE_FORMATS, _located, material_bindings, vertex_arrays
+from ..backends.gpu import ATTRIBUTE_FORMATS, material_bindings, vertex_arrays
 from ..backends.wgsl import WGSL
-from ..resources.loader import ResourceCache, decl_key
+from ..resources.loader import ResourceCache, decl_key, located
 from ..scene.model import Scene
 from ..shaders import interface
 from ..shaders.providers import TEXTURE_BINDINGS
@@ -115,7 +115,7 @@ def build_bundle(
             decl = scene.textures[material.inputs()[slot].texture]
         key = decl_key(decl)
         if key not in textures:
-            with _located(decl):
+            with located(decl):
                 if slot == "environment":
                     pixels = resources.cubemap(decl)
                     what = f"a face of cube map {decl.name!r}"
@@ -162,7 +162,7 @@ def build_bundle(
         decl = scene.meshes[obj.mesh]
         mesh_key = (*decl_key(decl), variant.attributes)
         if mesh_key not in meshes:
-            with _located(decl):
+            with located(decl):
                 mesh = resources.mesh(decl, tangents="vTangent" in variant.attributes)
                 what = f"mesh {decl.name!r}"
                 limits.check_mesh_buffers(
