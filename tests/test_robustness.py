@@ -377,3 +377,18 @@ def test_glsl_too_deep_for_naga_is_refused(monkeypatch, statement, column, what)
         f"deep.frag:6:{column}: {what}: more than a4wgpu's GLSL compiler (naga) can parse; split "
         "the expression into several statements with temporaries"
     )
+
+
+def test_naga_rust_debug_text_stays_out_of_the_error(tmp_path):
+    # glslang takes mat2(vec4); naga refuses it and logs Rust debug text first
+    frag = tmp_path / "Mat.frag"
+    frag.write_text(_deep_fragment("mat2 m = mat2(vec4(1.0));\nfloat x = m[0][0], y = 1.0;"))
+    run = subprocess.run(
+        [sys.executable, "-m", "a4wgpu", "translate", str(frag), "--no-wgsl"],
+        capture_output=True, text=True, timeout=120,
+    )  # fmt: skip
+    assert run.returncode == 2
+    assert run.stderr.startswith("a4wgpu: error: naga rejected the translated fragment shader")
+    # naga names the function, not the line: main, at line 5
+    assert f"{frag}:5:6: Composing 0's component type is not expected\n" in run.stderr
+    assert "Value(" not in run.stderr and "Matrix component" not in run.stderr

@@ -8,10 +8,11 @@ original 1.20 file, line and column.
 
 from __future__ import annotations
 
+import logging
 import re
 import sys
 import threading
-from functools import lru_cache
+from functools import cache, lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -90,6 +91,7 @@ NAGA_STACK_BYTES = 512 * 1024 * 1024
 def compile_stage(device: Any, tr: Translation, variant: Variant | None = None) -> Any:
     """naga's shader module of a translated stage; its errors as a ShaderError at the 1.20
     file:line:col.  naga runs on a thread with ``NAGA_STACK_BYTES`` of stack."""
+    _quiet_naga_thread()
     outcome: list[Any] = []
 
     def create() -> None:
@@ -101,7 +103,7 @@ def compile_stage(device: Any, tr: Translation, variant: Variant | None = None) 
     with _STACK_LOCK:  # stack_size applies to threads started after it: set, start, restore
         previous = threading.stack_size(NAGA_STACK_BYTES)
         try:
-            worker = threading.Thread(target=create, name="a4wgpu-naga")
+            worker = threading.Thread(target=create, name=_NAGA_THREAD)
             worker.start()
         finally:
             threading.stack_size(previous)
@@ -112,6 +114,15 @@ def compile_stage(device: Any, tr: Translation, variant: Variant | None = None) 
 
 
 _STACK_LOCK = threading.Lock()
+_NAGA_THREAD = "a4wgpu-naga"
+
+
+@cache
+def _quiet_naga_thread() -> None:
+    """naga logs a rejected module's Rust debug text ("Matrix component[0] type Value(…)") on
+    wgpu's logger before raising; the ShaderError says it in GLSL terms at the file's line, so
+    drop what the naga thread logs.  (After wgpu's import, which installs its own logger.)"""
+    logging.getLogger("wgpu").addFilter(lambda record: record.threadName != _NAGA_THREAD)
 
 
 def naga_error(tr: Translation, message: str, variant: Variant | None = None) -> ShaderError:
