@@ -1,0 +1,63 @@
+"""How far another adapter's renders are from lavapipe's: each ``SCENE.png`` in the folders
+given (made elsewhere, e.g. on a machine with a GPU by ``a4wgpu render --adapter gpu -o DIR/``)
+against lavapipe's render of the bundled scene of that name at the PNG's size, here.
+
+    .venv/bin/python benchmarks/adapter_diff.py DIR [DIR ...] [--lod declared|auto]
+
+Per scene, on the pixels lavapipe covers: the largest difference in levels of 255 (silhouette
+pixels included, where a rasteriser's sub-pixel precision decides coverage), the largest more
+than two pixels from a silhouette, the share of those pixels off by more than one level, and
+the mean FLIP error of the whole images.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+from PIL import Image
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from lod_tradeoff import off_silhouette  # noqa: E402
+
+from a4wgpu.api import render  # noqa: E402
+from a4wgpu.commands import bundled_scene  # noqa: E402
+from a4wgpu.diagnostics.compare import flip_mean, render_backend  # noqa: E402
+from a4wgpu.scene.parser import load_scene  # noqa: E402
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("folders", nargs="+", type=Path)
+    parser.add_argument("--lod", default="declared", choices=("declared", "auto"))
+    args = parser.parse_args()
+    print(f"{'folder':12s} {'scene':24s} {'size':>9s} {'max':>4s} {'inner':>5s} "
+          f"{'>1 inner':>8s} {'FLIP':>6s}")  # fmt: skip
+    for folder in args.folders:
+        for png in sorted(folder.glob("*.png")):
+            path = bundled_scene(png.stem)
+            if path is None:
+                continue
+            other = np.asarray(Image.open(png).convert("RGB")).astype(int)
+            h, w = other.shape[:2]
+
+            def render_fn(scene, size, **kw):
+                return render(scene, size, lod=args.lod, **kw)
+
+            ours = render_backend(load_scene(path), (w, h), "wgsl", render_fn)
+            ref = ours.rgba8[..., :3].astype(int)
+            diff = np.abs(other - ref).max(-1)
+            inner = off_silhouette(ours.covered)
+            print(f"{folder.name:12s} {png.stem:24s} {f'{w}x{h}':>9s} "
+                  f"{int(diff[ours.covered].max()):4d} {int(diff[inner].max()):5d} "
+                  f"{(diff[inner] > 1).mean():8.2%} "
+                  f"{flip_mean(ours.rgba8[..., :3], other.astype(np.uint8)):6.4f}")  # fmt: skip
+
+
+if __name__ == "__main__":
+    main()
