@@ -3,6 +3,10 @@ given (made elsewhere, e.g. on a machine with a GPU by ``a4wgpu render --adapter
 against lavapipe's render of the bundled scene of that name at the PNG's size, here.
 
     .venv/bin/python benchmarks/adapter_diff.py DIR [DIR ...] [--lod declared|auto]
+                                                [--against lavapipe|exact|unorm8]
+
+``--against exact`` takes the numpy float64 reference with exact bilinear texture filtering
+instead of lavapipe, ``unorm8`` the same with lavapipe's 8-bit filter emulated.
 
 Per scene, on the pixels lavapipe covers: the largest difference in levels of 255 (silhouette
 pixels included, where a rasteriser's sub-pixel precision decides coverage), the largest more
@@ -25,8 +29,8 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from lod_tradeoff import off_silhouette  # noqa: E402
 
-from a4wgpu.api import render  # noqa: E402
 from a4wgpu.commands import bundled_scene  # noqa: E402
+from a4wgpu.commands.compare import render_function  # noqa: E402
 from a4wgpu.diagnostics.compare import flip_mean, render_backend  # noqa: E402
 from a4wgpu.scene.parser import load_scene  # noqa: E402
 
@@ -35,7 +39,11 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("folders", nargs="+", type=Path)
     parser.add_argument("--lod", default="declared", choices=("declared", "auto"))
+    parser.add_argument("--against", default="lavapipe", choices=("lavapipe", "exact", "unorm8"))
     args = parser.parse_args()
+    backend = "wgsl" if args.against == "lavapipe" else "numpy"
+    render_fn = render_function("unorm8" if backend == "wgsl" else args.against, args.lod)
+    print(f"against {args.against} ({backend})")
     print(f"{'folder':12s} {'scene':24s} {'size':>9s} {'max':>4s} {'inner':>5s} "
           f"{'>1 inner':>8s} {'FLIP':>6s}")  # fmt: skip
     for folder in args.folders:
@@ -45,11 +53,7 @@ def main() -> None:
                 continue
             other = np.asarray(Image.open(png).convert("RGB")).astype(int)
             h, w = other.shape[:2]
-
-            def render_fn(scene, size, **kw):
-                return render(scene, size, lod=args.lod, **kw)
-
-            ours = render_backend(load_scene(path), (w, h), "wgsl", render_fn)
+            ours = render_backend(load_scene(path), (w, h), backend, render_fn)
             ref = ours.rgba8[..., :3].astype(int)
             diff = np.abs(other - ref).max(-1)
             inner = off_silhouette(ours.covered)

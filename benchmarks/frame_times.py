@@ -31,7 +31,7 @@ from floor import RawClear, median_time  # noqa: E402
 
 from a4wgpu.backends.device import get_device, set_adapter  # noqa: E402
 from a4wgpu.backends.gpu import renderer  # noqa: E402
-from a4wgpu.commands import bundled_scenes, parse_size  # noqa: E402
+from a4wgpu.commands import parse_size, scene_paths  # noqa: E402
 from a4wgpu.scene.parser import load_scene  # noqa: E402
 
 EMPTY_SCENE = """<scene><object><name>Camera</name><data type="SceneCamera">
@@ -64,7 +64,7 @@ def main() -> None:
     parser.add_argument("--adapter", default="lavapipe")
     parser.add_argument("--lod", default="declared", choices=("declared", "auto"))
     args = parser.parse_args()
-    paths = [Path(s) for s in args.scenes] or bundled_scenes()
+    paths = scene_paths(args.scenes)  # file names, bare bundled names, or all bundled
     set_adapter(args.adapter)
     device = get_device()
     gpu = renderer()

@@ -7,7 +7,10 @@ import dataclasses
 import itertools
 import re
 import sys
+from collections.abc import Callable
 from pathlib import Path
+
+import numpy as np
 
 from ..backends import BACKENDS, GPU_BACKENDS
 from ..backends.numpy.sampling import FILTERS
@@ -148,7 +151,7 @@ def numpy_filter(args: argparse.Namespace) -> str:
     return "unorm8" if gpu else "exact"
 
 
-def _render_fn(filtering: str, lod: str):
+def render_function(filtering: str, lod: str) -> Callable[..., np.ndarray]:
     """The render function of a run: ``api.render`` with ``--lod`` (looked up now, so a test may
     replace it), and numpy with the chosen texture filter."""
     from ..api import render
@@ -189,7 +192,7 @@ def run(args: argparse.Namespace) -> int:
     paths = scene_paths(args.scenes)
     diffs = diff_paths(args, paths)
     filtering = numpy_filter(args)
-    render_fn = _render_fn(filtering, args.lod)
+    render_fn = render_function(filtering, args.lod)
     rows = []
     failures = 0
     timings = []
