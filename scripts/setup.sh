@@ -1,8 +1,9 @@
 #!/bin/sh
 # Installs what a4wgpu needs on a fresh Debian/Ubuntu machine, only what is missing:
 #   - Mesa's lavapipe Vulkan driver (mesa-vulkan-drivers) when no Vulkan ICD is found,
-#   - with --test also Xvfb (window tests), glslang-tools (glslangValidator) and Chromium
-#     (the browser tests: the exported page and the Tint gate),
+#   - with --test also Xvfb (window tests), glslang-tools (glslangValidator), Chromium
+#     (the browser tests: the exported page and the Tint gate) and Node.js with the npm package
+#     naga-wasm in ./node_modules (what `a4wgpu translate` shows of naga's WGSL),
 #   - a .venv with the package (editable) and its test dependencies.
 # As root it installs system packages itself; otherwise it prints the exact command to run.
 set -eu
@@ -22,6 +23,8 @@ if [ "$want_test" = 1 ]; then
     command -v Xvfb >/dev/null 2>&1 || need xvfb xauth
     command -v glslangValidator >/dev/null 2>&1 || need glslang-tools
     command -v chromium >/dev/null 2>&1 || need chromium
+    command -v node >/dev/null 2>&1 || need nodejs
+    command -v npm >/dev/null 2>&1 || need npm
 fi
 if [ -n "$missing" ]; then
     if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
@@ -47,4 +50,10 @@ if [ ! -f "$stamp" ] || [ pyproject.toml -nt "$stamp" ]; then
     .venv/bin/python -m pip install -q --upgrade pip >/dev/null
     .venv/bin/python -m pip install -q -e ".[test]"
     touch "$stamp"
+fi
+# naga-wasm declares node >= 24.12 but runs on the 20 of this machine; its engines warning is
+# silenced.
+if [ "$want_test" = 1 ] && [ ! -f node_modules/naga-wasm/dist/node.js ]; then
+    echo "setup: installing naga-wasm into node_modules"
+    npm install --no-save --no-audit --no-fund --loglevel=error naga-wasm@30.1.0 >/dev/null
 fi

@@ -569,8 +569,9 @@ def test_translate_prints_naga_wgsl_where_naga_wasm_is_installed(capsys):
     from a4wgpu.cli import main
     from a4wgpu.commands.translate import _naga_wasm
 
-    if _naga_wasm() is None:
-        pytest.skip("Node.js with the npm package naga-wasm is not installed (optional)")
+    if _naga_wasm() is None:  # optional for users; the suite needs it (make test installs it)
+        pytest.fail("Node.js with the npm package naga-wasm is not installed: npm install "
+                    "naga-wasm@30.1.0 here (make test installs it)")  # fmt: skip
     assert main(["translate", str(GLSL_REF / "CookTorrance.frag")]) == 0
     out = capsys.readouterr().out
     assert "// ===== WGSL made by naga-wasm (fragment) =====" in out
