@@ -3,7 +3,9 @@ surface: the bound stated in a4wgpu/resources/lod.py and the README."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -147,8 +149,46 @@ def test_lod_meshes_are_cached_and_declared_only_shaders_keep_their_mesh(gpu, sc
     obj = scene.drawables()[1]
     view, proj = scene.camera.view_matrix(), scene.camera.projection_matrix(W, H)
     decl = scene.meshes[obj.mesh]
-    assert lod.lod_mesh(decl, "ReflectionMap", obj, view, proj, W, H) is decl
-    assert lod.lod_mesh(decl, "Ambient", obj, view, proj, W, H) is not decl
+    flat = scene.material_of(obj)
+    mirror = dataclasses.replace(flat, shader="ReflectionMap")
+    assert lod.lod_mesh(decl, mirror, obj, view, proj, W, H) is decl
+    assert lod.lod_mesh(decl, flat, obj, view, proj, W, H) is not decl
+    # a user's shader may light per vertex: its mesh is kept
+    users = dataclasses.replace(flat, shader="Toon", shader_file=Path("Toon.vert"))
+    assert lod.lod_mesh(decl, users, obj, view, proj, W, H) is decl
+
+
+PLANES = """<scene>
+  <texture><name>Map</name><data><generator type="TexGenPlanetColor"/></data></texture>
+  <mesh><name>Floor</name><data><generator type="MeshGenPlane">
+    <divLongitude>120</divLongitude><divLatitude>80</divLatitude></generator></data></mesh>
+  <material><name>Shiny</name><data><type>CookTorrance</type>
+    <diffuse><color>200 30 30 255</color></diffuse><roughness>0.2</roughness></data></material>
+  <material><name>Mapped</name><data><type>Phong</type><diffuse><texture>Map</texture></diffuse>
+    <shininess>50</shininess></data></material>
+  <object><name>Wall</name><data><mesh>Floor</mesh><material>Shiny</material>
+    <rotation>90 0 0</rotation><translation>0 0.5 -2</translation></data></object>
+  <object><name>Ground</name><data><mesh>Floor</mesh><material>Mapped</material>
+    <scale>2 1 2</scale><translation>0 -0.7 0</translation></data></object>
+  <object><name>Light</name><data type="SceneLight"><translation>0.3 0.6 0.5</translation>
+    </data></object>
+  <object><name>Camera</name><data type="SceneCamera"><translation>0 0.8 3</translation>
+    </data></object>
+</scene>"""
+
+
+def test_untextured_planes_are_drawn_as_one_cell(gpu, tmp_path):
+    path = tmp_path / "planes.xml"
+    path.write_text(PLANES)
+    scene = load_scene(path)
+    declared, auto = gpu.prepare(scene, W, H), gpu.prepare(scene, W, H, lod="auto")
+    counts = [(d.index_count // 3, a.index_count // 3) for d, a in zip(declared.draws, auto.draws)]
+    assert counts == [(19200, 2), (19200, 19200)]  # the textured ground keeps its mesh
+    ref, img = declared.render().astype(int), auto.render().astype(int)
+    covered = ref[..., :3].any(-1)
+    assert covered.mean() > 0.2  # a quarter of the image: wall and ground
+    assert (covered == img[..., :3].any(-1)).all()  # flat: the same coverage
+    assert np.abs(img - ref).max() <= 1
 
 
 def test_camera_inside_the_bounding_sphere_keeps_the_declared_mesh():

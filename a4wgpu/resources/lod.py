@@ -7,7 +7,11 @@ units) from it: for a chord of angle ``α`` on a circle of radius r, the sagitta
 ``r(1 − cos(α/2))``.  On MeshGenSphere (radius 1, ``N`` = divLongitude, ``M`` = divLatitude)
 a cell spans ``2π/N`` by ``π/M`` and its two triangles fit in a cap of angular radius
 ``ρ = ½·√((2π/N)² + (π/M)²)`` (the half diagonal), so ``δ ≤ 1 − cos ρ``; on MeshGenCylinder
-the side is exact along y and ``δ = 1 − cos(π/N)`` around it (caps share the side's polygon).
+the side is exact along y and ``δ = 1 − cos(π/N)`` around it (caps share the side's polygon);
+MeshGenPlane is exact at any division (``δ = 0``: positions, normal and uv are affine over the
+square), so it is drawn as one cell where its material reads no texture (a textured one keeps
+its mesh: the rounding of uv interpolated over other triangles moves lavapipe's 8-bit filtered
+lookups by up to 2 levels where neighbouring texels differ a lot).
 An object-space displacement ``δ`` moves the image of a point at depth ``z`` by at most
 ``δ·s·f·(1 + t)/z`` pixels, ``s`` the world matrix's largest stretch, ``f`` the focal length in
 pixels and ``t`` the tangent of the image corner's off-axis angle (the ``x·δz/z²`` term of a
@@ -18,7 +22,9 @@ inside or near the bounding sphere.  The coarser mesh deviates from the declared
 its own ``δ`` (both lie inside the surface, the declared one closer), so the rendered
 silhouettes differ by less than ``LOD_PIXELS``.  Per-fragment shading reads interpolated
 normals that are exact at the vertices, so the shading error falls with the square of the cell
-size; tests/test_lod.py checks it against the declared render.
+size; tests/test_lod.py checks it against the declared render.  All of this holds for the
+built-in shaders, which shade per fragment: a user's shader (which may light per vertex) keeps
+its declared mesh, and so does MeshGenTeapot (no deviation bound derived for its patches).
 """
 
 from __future__ import annotations
@@ -28,7 +34,7 @@ import math
 
 import numpy as np
 
-from ..scene.model import MeshDecl, Scene, SceneObject
+from ..scene.model import MaterialDecl, MeshDecl, Scene, SceneObject
 from .registry import MESHES
 
 #: The stated bound: silhouette deviation from the true surface, in pixels.
@@ -47,7 +53,7 @@ DECLARED_ONLY = frozenset({"ReflectionMap", "DispMapped"})
 #: Levels tried, as fractions of the declared divisions (finest first).
 _LEVELS = tuple(2.0 ** (-j / 4) for j in range(0, 33))
 #: Object-space bounding radius of each generator that has divisions (about its origin).
-_BOUNDS = {"MeshGenSphere": 1.0, "MeshGenCylinder": math.sqrt(2.0)}
+_BOUNDS = {"MeshGenSphere": 1.0, "MeshGenCylinder": math.sqrt(2.0), "MeshGenPlane": math.sqrt(2.0)}
 
 
 def sphere_deviation(div_longitude: int, div_latitude: int) -> float:
@@ -111,12 +117,14 @@ def lod_params(
             best_n = cand
         # The side is straight along y: one row renders the same positions, normals and uvs.
         return {**params, "divLongitude": best_n, "divLatitude": 1}
+    if kind == "MeshGenPlane":  # flat: every division renders the same surface
+        return {**params, "divLongitude": 1, "divLatitude": 1}
     return params
 
 
 def lod_mesh(
     decl: MeshDecl,
-    shader: str,
+    material: MaterialDecl,
     obj: SceneObject,
     view: np.ndarray,
     proj: np.ndarray,
@@ -124,11 +132,16 @@ def lod_mesh(
     height: int,
     pixels: float | None = None,
 ) -> MeshDecl:
-    """``decl`` re-tessellated for ``obj``'s size on screen (or ``decl`` itself); ``pixels``
-    defaults to ``LOD_PIXELS``."""
+    """``decl`` re-tessellated for ``obj``'s size on screen (or ``decl`` itself) when drawn
+    with ``material``; ``pixels`` defaults to ``LOD_PIXELS``."""
     pixels = LOD_PIXELS if pixels is None else pixels
     gen = decl.generator
-    if gen is None or gen.type not in _BOUNDS or shader in DECLARED_ONLY:
+    if gen is None or gen.type not in _BOUNDS or material.shader in DECLARED_ONLY:
+        return decl
+    if material.shader_file is not None:  # a user's shader may light per vertex
+        return decl
+    textured = any(i.texture is not None for i in material.inputs().values())
+    if gen.type == "MeshGenPlane" and textured:
         return decl
     scale = pixels_per_unit(obj.world, _BOUNDS[gen.type], view, proj, width, height)
     if scale is None:
@@ -136,7 +149,7 @@ def lod_mesh(
     from . import meshes  # noqa: F401  (registers the generators)
 
     declared = MESHES.lookup(gen.type).defaults() | gen.kwargs()
-    slack = math.inf if shader in UNLIT else LIT_SLACK
+    slack = math.inf if material.shader in UNLIT else LIT_SLACK
     params = lod_params(gen.type, declared, scale, pixels, slack)
     if params == declared:
         return decl
@@ -151,8 +164,8 @@ def scene_meshes(scene: Scene, width: int, height: int) -> list[MeshDecl]:
     out = []
     for obj in scene.drawables():
         assert obj.mesh is not None
-        shader = scene.material_of(obj).shader
-        out.append(lod_mesh(scene.meshes[obj.mesh], shader, obj, view, proj, width, height))
+        material = scene.material_of(obj)
+        out.append(lod_mesh(scene.meshes[obj.mesh], material, obj, view, proj, width, height))
     return out
 
 
