@@ -253,3 +253,18 @@ def test_the_adapter_is_chosen_before_the_device(gpu):
     with pytest.raises(A4Error, match="created on --adapter lavapipe already; choose the adapter"):
         device.set_adapter("gpu")
     assert gpu.device.adapter.info["adapter_type"] == "CPU"  # the suite runs on lavapipe
+
+
+def test_a_textured_plane_would_move_by_more_than_a_level_as_one_cell(gpu, tmp_path):
+    """Why the textured ground keeps its mesh: drawn as one cell, the rounding of its
+    interpolated uv moves lavapipe's 8-bit filtered texture lookups by 2 levels (800×600)."""
+    path = tmp_path / "planes.xml"
+    path.write_text(PLANES)
+    scene = load_scene(path)
+    declared = "<divLongitude>120</divLongitude><divLatitude>80</divLatitude>"
+    one_cell = PLANES.replace(declared, declared.replace("120", "1").replace("80", "1"))
+    (tmp_path / "one_cell.xml").write_text(one_cell)
+    ref = gpu.prepare(scene, 800, 600).render().astype(int)
+    img = gpu.prepare(load_scene(tmp_path / "one_cell.xml"), 800, 600).render().astype(int)
+    diff = np.abs(img - ref)[..., :3].max(-1)
+    assert diff.max() == 2 and (diff > 1).sum() < 20

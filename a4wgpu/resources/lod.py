@@ -11,7 +11,7 @@ the side is exact along y and ``δ = 1 − cos(π/N)`` around it (caps share the
 MeshGenPlane is exact at any division (``δ = 0``: positions, normal and uv are affine over the
 square), so it is drawn as one cell where its material reads no texture (a textured one keeps
 its mesh: the rounding of uv interpolated over other triangles moves lavapipe's 8-bit filtered
-lookups by up to 2 levels where neighbouring texels differ a lot).
+lookups by 2 levels where neighbouring texels differ a lot, tests/test_lod.py).
 An object-space displacement ``δ`` moves the image of a point at depth ``z`` by at most
 ``δ·s·f·(1 + t)/z`` pixels, ``s`` the world matrix's largest stretch, ``f`` the focal length in
 pixels and ``t`` the tangent of the image corner's off-axis angle (the ``x·δz/z²`` term of a
