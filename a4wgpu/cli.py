@@ -112,8 +112,8 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def _scene_warning_printer(show: Callable[..., None]) -> Callable[..., None]:
     """A ``warnings.showwarning`` that prints each scene warning (A4Warning) once per command as
-    ``a4wgpu: warning: …`` (compare loads a scene once per backend) and
-    leaves other warnings to ``show``."""
+    ``a4wgpu: warning: …`` (compare loads a scene once per backend); other warnings go to
+    ``show``."""
     printed: set[str] = set()
 
     def showwarning(message, category, filename, lineno, file=None, line=None):
