@@ -27,6 +27,7 @@ from floor import RawClear, median_time  # noqa: E402
 from a4wgpu.backends.device import get_device, set_adapter  # noqa: E402
 from a4wgpu.backends.gpu import renderer  # noqa: E402
 from a4wgpu.commands import parse_size, resolve_scene  # noqa: E402
+from a4wgpu.diagnostics.compare import off_silhouette  # noqa: E402
 from a4wgpu.resources.lod import sphere_deviation  # noqa: E402
 from a4wgpu.scene.model import Scene  # noqa: E402
 from a4wgpu.scene.parser import load_scene  # noqa: E402
@@ -46,20 +47,6 @@ def with_spheres(scene: Scene, n_long: int, n_lat: int) -> Scene:
             decl = dataclasses.replace(decl, generator=gen)
         meshes[name] = decl
     return dataclasses.replace(scene, meshes=meshes)
-
-
-def off_silhouette(covered: np.ndarray) -> np.ndarray:
-    """Covered pixels more than two pixels from the coverage edge."""
-
-    def grow(m: np.ndarray) -> np.ndarray:
-        out = m.copy()
-        out[1:] |= m[:-1]
-        out[:-1] |= m[1:]
-        out[:, 1:] |= m[:, :-1]
-        out[:, :-1] |= m[:, 1:]
-        return out
-
-    return covered & ~grow(grow(covered) & grow(~covered))
 
 
 def main() -> None:

@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from a4wgpu.diagnostics.compare import off_silhouette
 from a4wgpu.resources import lod
 from a4wgpu.resources.meshes import cylinder, sphere
 from a4wgpu.scene.parser import load_scene
@@ -42,15 +43,6 @@ def scene(tmp_path_factory):
     path = tmp_path_factory.mktemp("lod") / "lod.xml"
     path.write_text(SCENE)
     return load_scene(path)
-
-
-def _dilate(mask: np.ndarray) -> np.ndarray:
-    out = mask.copy()
-    out[1:] |= mask[:-1]
-    out[:-1] |= mask[1:]
-    out[:, 1:] |= mask[:, :-1]
-    out[:, :-1] |= mask[:, 1:]
-    return out
 
 
 @pytest.mark.parametrize(("n_long", "n_lat"), [(3, 2), (8, 5), (15, 10), (30, 20), (120, 80)])
@@ -136,9 +128,9 @@ def test_auto_lod_against_the_declared_render_and_the_true_spheres(gpu, scene):
     assert not (flips & ~explained).any()
 
     # Shading: every pixel both renders cover, off the declared silhouette, within 1/255.
-    band = _dilate(_dilate(covered_ref) & _dilate(~covered_ref))
-    inner = covered_ref & covered & ~band
-    assert inner.sum() > 0.9 * (covered_ref & ~band).sum()
+    away = off_silhouette(covered_ref)
+    inner = away & covered
+    assert inner.sum() > 0.9 * away.sum()
     assert np.abs(img - ref)[inner].max() <= 1
 
 

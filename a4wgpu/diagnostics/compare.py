@@ -95,6 +95,21 @@ def coverage(image: np.ndarray, other_background_image: np.ndarray) -> np.ndarra
     return same.all(axis=-1)
 
 
+def off_silhouette(covered: np.ndarray) -> np.ndarray:
+    """(H, W) bool: the ``covered`` pixels more than two pixels (4-neighbour steps) from the edge
+    of the coverage, where a rasteriser's sub-pixel decisions cannot reach."""
+
+    def grow(mask: np.ndarray) -> np.ndarray:
+        out = mask.copy()
+        out[1:] |= mask[:-1]
+        out[:-1] |= mask[1:]
+        out[:, 1:] |= mask[:, :-1]
+        out[:, :-1] |= mask[:, 1:]
+        return out
+
+    return covered & ~grow(grow(covered) & grow(~covered))
+
+
 def compare_pair(a: Renders, b: Renders) -> PairMetrics:
     """Metrics of ``b`` against ``a`` on the pixels both cover."""
     both = a.covered & b.covered
