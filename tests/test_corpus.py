@@ -18,8 +18,7 @@ import tempfile
 from pathlib import Path
 
 import pytest
-
-from a4wgpu.cli import main
+from cli_helpers import run_cli
 
 CORPUS = Path(__file__).resolve().parent / "corpus"
 CAMERA = '<object><name>Cam</name><data type="SceneCamera"><translation>0 0 3</translation></data></object>'  # noqa: E501
@@ -274,12 +273,6 @@ def wrap(kind: str, target: Path, where: Path) -> Path:
     scene = where / f"wrap_{kind}.xml"
     scene.write_text(f"<scene>\n{WRAPPERS[kind].format(target)}\n{CAMERA}\n</scene>\n")
     return scene
-
-
-def run_cli(capsys, *argv: str) -> tuple[int, str, str]:
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def assert_nothing_written(folder: Path) -> None:

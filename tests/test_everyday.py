@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from cli_helpers import listing, run_cli
 
 import a4wgpu
 from a4wgpu.cli import main
@@ -26,16 +27,6 @@ SCENES = ROOT / "scenes"
 PHONG = SCENES / "TestScenePhong.xml"
 BUNDLED = sorted(p.stem for p in SCENES.glob("*.xml"))
 FOLDER_HINT = "a folder (an existing one, or a name ending in '/' to create it)"
-
-
-def run_cli(capsys, *argv: str) -> tuple[int, str, str]:
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def listing(folder: Path) -> list[str]:
-    return sorted(p.name for p in folder.iterdir()) if folder.exists() else []
 
 
 def command(

@@ -15,10 +15,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from cli_helpers import listing, run_cli
 
 from a4wgpu import limits
 from a4wgpu.backends import device as device_mod
-from a4wgpu.cli import main
 from a4wgpu.errors import A4Error, A4Warning, DeviceError
 from a4wgpu.io import files
 from a4wgpu.scene.parser import load_scene
@@ -29,16 +29,6 @@ CAMERA = '<object><name>Cam</name><data type="SceneCamera"><translation>0 0 3</t
 SIMPLE = (
     f"<scene>\n<object><name>O</name><data><mesh>Cube</mesh></data></object>\n{CAMERA}\n</scene>\n"
 )
-
-
-def run_cli(capsys, *argv: str) -> tuple[int, str, str]:
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def listing(folder: Path) -> list[str]:
-    return sorted(p.name for p in folder.iterdir()) if folder.exists() else []
 
 
 # --- nothing lost -------------------------------------------------------------------------------
