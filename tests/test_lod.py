@@ -148,6 +148,11 @@ def test_lod_meshes_are_cached_and_declared_only_shaders_keep_their_mesh(gpu, sc
     # a user's shader may light per vertex: its mesh is kept
     users = dataclasses.replace(flat, shader="Toon", shader_file=Path("Toon.vert"))
     assert lod.lod_mesh(decl, users, obj, view, proj, W, H) is decl
+    # no deviation bound is derived for the teapot's patches: its mesh is kept
+    teapot = dataclasses.replace(
+        decl, generator=dataclasses.replace(decl.generator, type="MeshGenTeapot", params=())
+    )
+    assert lod.lod_mesh(teapot, flat, obj, view, proj, W, H) is teapot
 
 
 PLANES = """<scene>
