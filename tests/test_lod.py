@@ -188,13 +188,36 @@ def test_untextured_planes_are_drawn_as_one_cell(gpu, tmp_path):
     assert np.abs(img - ref).max() <= 1
 
 
-def test_camera_inside_the_bounding_sphere_keeps_the_declared_mesh():
+def test_camera_inside_the_bounding_sphere_keeps_the_declared_mesh(scene):
     world = np.eye(4)
     view = np.eye(4)  # camera at the sphere's centre
     from a4wgpu.scene import transforms
 
     proj = transforms.perspective(0.01, 0.01, 0.02, 100)
-    assert lod.pixels_per_unit(world, 1.0, view, proj, W, H) is None
+    # Nothing nearer than the near plane is drawn: the bound is taken there.
+    corner = math.hypot(1 / proj[0, 0], 1 / proj[1, 1])
+    expected = max(proj[0, 0] * W, proj[1, 1] * H) / 2 * (1 + corner) / 0.02
+    assert lod.pixels_per_unit(world, 1.0, view, proj, W, H) == pytest.approx(expected)
+    obj = dataclasses.replace(scene.drawables()[0], world=world)
+    decl = scene.meshes[obj.mesh]
+    assert lod.lod_mesh(decl, scene.material_of(obj), obj, view, proj, W, H) is decl
+
+
+def test_a_lit_sphere_a_few_pixels_wide_is_coarsened_within_both_bounds(scene):
+    """The lit slack follows the size on screen: LIT_PIXELS / scale once that allows more."""
+    obj = dataclasses.replace(scene.drawables()[0], world=np.diag([0.6, 0.6, 0.6, 1.0]))
+    from a4wgpu.scene import transforms
+
+    view = transforms.translation(0, 0, -60)  # 60 units away: ~3 pixels wide
+    proj = scene.camera.projection_matrix(W, H)
+    decl = scene.meshes[obj.mesh]
+    coarse = lod.lod_mesh(decl, scene.material_of(obj), obj, view, proj, W, H).generator.kwargs()
+    scale = lod.pixels_per_unit(obj.world, 1.0, view, proj, W, H)
+    assert 1 < scale < 10
+    dev = lod.sphere_deviation(coarse["divLongitude"], coarse["divLatitude"])
+    assert dev * scale <= lod.LOD_PIXELS
+    assert dev - lod.sphere_deviation(400, 300) <= lod.LIT_PIXELS / scale
+    assert coarse["divLongitude"] * coarse["divLatitude"] < 400 * 300 / 10
 
 
 def test_unknown_lod_mode_is_refused(gpu, scene):

@@ -19,6 +19,7 @@ import numpy as np
 
 from .. import limits
 from ..errors import A4Error
+from ..resources import culling
 from ..resources.loader import ResourceCache, SlotCache, decl_slot, located
 from ..resources.lod import scene_meshes
 from ..resources.mesh import Mesh
@@ -66,6 +67,7 @@ class _Draw:
     material_group: Any
     attributes: tuple[str, ...] = ()
     mesh: MeshDecl | None = None
+    visible: bool = True  # inside the view frustum (``resources/culling.py``): drawn
 
 
 def vertex_arrays(mesh: Mesh, attributes: tuple[str, ...]) -> list[np.ndarray]:
@@ -178,16 +180,17 @@ class GpuRenderer:
         target_format: str,
         sample_count: int,
         meshes: list[MeshDecl] | None = None,
+        objects: list[SceneObject] | None = None,
     ) -> list[Variant]:
         """Build every mesh, texture and cube map the frame draws and check them against the
         limits (``limits.py``) before any GPU object exists: a bad or oversized resource fails
         here, naming its file, not in a pipeline compile or a wgpu validation error.
-        ``meshes``: each drawable's mesh (default: as declared).
-        Returns each drawable's variant, in draw order."""
+        ``objects``: the objects drawn (default: every drawable), ``meshes``: each one's mesh
+        (default: as declared).  Returns each object's variant, in draw order."""
         max_side = self.device.limits["max-texture-dimension-2d"]
         max_buffer = self.device.limits["max-buffer-size"]
         variants = []
-        drawables = scene.drawables()
+        drawables = scene.drawables() if objects is None else objects
         if meshes is None:
             meshes = [scene.meshes[obj.mesh] for obj in drawables if obj.mesh is not None]
         for obj, decl in zip(drawables, meshes, strict=True):
@@ -358,15 +361,29 @@ class GpuRenderer:
             raise A4Error("rgba32float targets do not support multisampling; use rgba16float")
         self.check_size(width, height, TARGET_FORMATS[target_format][0])
         meshes = self.mesh_decls(scene, width, height, lod)
-        variants = self.preflight(scene, backend, target_format, sample_count, meshes)
-        draws = [
-            self._draw(scene, obj, variant, mesh)
-            for obj, variant, mesh in zip(scene.drawables(), variants, meshes, strict=True)
-        ]
+        shown = culling.visible(scene, width, height, self.resources)
         frame = interface.frame_values(scene, width, height)
-        return PreparedFrame(
-            self, scene, width, height, target_format, sample_count, draws, frame, lod
+        prepared = PreparedFrame(
+            self, scene, width, height, target_format, sample_count, frame, lod, backend
         )
+        prepared.build(list(scene.drawables()), meshes, shown)
+        return prepared
+
+    def build_draws(
+        self,
+        scene: Scene,
+        objects: list[SceneObject],
+        meshes: list[MeshDecl],
+        backend: str,
+        target_format: str,
+        sample_count: int,
+    ) -> list[_Draw]:
+        """The draws of ``objects`` (with ``meshes``), after their preflight."""
+        variants = self.preflight(scene, backend, target_format, sample_count, meshes, objects)
+        return [
+            self._draw(scene, obj, variant, mesh)
+            for obj, variant, mesh in zip(objects, variants, meshes, strict=True)
+        ]
 
     def _draw(self, scene: Scene, obj: SceneObject, variant: Variant, mesh: MeshDecl) -> _Draw:
         material = scene.material_of(obj)
@@ -405,7 +422,10 @@ class GpuRenderer:
 
 
 class PreparedFrame:
-    """A scene ready to draw: call ``render()`` for an image, or ``encode()`` into a target."""
+    """A scene ready to draw: call ``render()`` for an image, or ``encode()`` into a target.
+
+    Objects outside the view frustum are not drawn, and nothing of theirs is built until a
+    moved camera (``update_lod``) brings them into view."""
 
     def __init__(
         self,
@@ -415,18 +435,21 @@ class PreparedFrame:
         height: int,
         target_format: str,
         sample_count: int,
-        draws: list[_Draw],
         frame: interface.FrameValues,
         lod: str = "declared",
+        backend: str = "wgsl",
     ):
         self.renderer = renderer
         self.lod = lod
+        self.backend = backend
         self.device = renderer.device
         self.scene = scene
         self.width, self.height = width, height
         self.target_format = target_format
         self.sample_count = sample_count
-        self.draws = draws
+        # One slot per drawable, in draw order: its draw, None while it was never in view.
+        self._slots: list[_Draw | None] = []
+        self._pending: list[tuple[SceneObject, MeshDecl]] = []
         self.frame_buffer = renderer.uniform_buffer(interface.pack_frame(frame))
         self.frame_group = self.device.create_bind_group(
             layout=renderer._uniform_layout,
@@ -474,20 +497,54 @@ class PreparedFrame:
         )
         self._index_format = renderer.wgpu.IndexFormat.uint32
 
+    def build(self, objects: list[SceneObject], meshes: list[MeshDecl], shown: list[bool]) -> None:
+        """Build the draws of the ``shown`` objects; the others wait for ``update_lod``."""
+        self._pending = list(zip(objects, meshes, strict=True))
+        self._slots = [None] * len(objects)
+        self._build_shown(shown)
+
+    def _build_shown(self, shown: list[bool]) -> None:
+        todo = [i for i, s in enumerate(shown) if s and self._slots[i] is None]
+        if todo:
+            objs = [self._pending[i][0] for i in todo]
+            meshes = [self._pending[i][1] for i in todo]
+            built = self.renderer.build_draws(
+                self.scene, objs, meshes, self.backend, self.target_format, self.sample_count
+            )
+            for i, draw in zip(todo, built, strict=True):
+                self._slots[i] = draw
+        for slot, s in zip(self._slots, shown, strict=True):
+            if slot is not None:
+                slot.visible = s
+
+    @property
+    def draws(self) -> list[_Draw]:
+        """The draws of the objects in view, in draw order."""
+        return [d for d in self._slots if d is not None and d.visible]
+
     def set_frame(self, frame: interface.FrameValues) -> None:
         """Replace the per-frame uniforms (camera, exposure, lights), e.g. from a viewer."""
         self.device.queue.write_buffer(self.frame_buffer, 0, interface.pack_frame(frame))
 
     def update_lod(self, camera: Any) -> int:
-        """With ``lod="auto"``, re-choose each generated mesh's tessellation for ``camera``
-        (a viewer's moved camera); the meshes come from the renderer's caches.  Returns how
-        many draws changed mesh."""
-        if self.lod != "auto":
-            return 0
+        """For ``camera`` (a viewer's moved camera): draw the objects now in its view (building
+        those never seen before) and, with ``lod="auto"``, re-choose each generated mesh's
+        tessellation; the meshes come from the renderer's caches.  Returns how many draws
+        changed mesh."""
         scene = dataclasses.replace(self.scene, camera=camera)
+        shown = culling.visible(scene, self.width, self.height, self.renderer.resources)
+        if self.lod != "auto":
+            self._build_shown(shown)
+            return 0
+        meshes = scene_meshes(scene, self.width, self.height)
+        fresh = [i for i, d in enumerate(self._slots) if d is None]
+        for i in fresh:  # objects first seen now are built with this camera's meshes
+            self._pending[i] = (self._pending[i][0], meshes[i])
+        self._build_shown(shown)
         changed = 0
-        for draw, mesh in zip(self.draws, scene_meshes(scene, self.width, self.height)):
-            if mesh != draw.mesh:
+        for i, mesh in enumerate(meshes):
+            draw = self._slots[i]
+            if i not in fresh and draw is not None and mesh != draw.mesh:
                 buffers, index, count = self.renderer.mesh_buffers(mesh, draw.attributes)
                 draw.buffers, draw.index_buffer, draw.index_count = buffers, index, count
                 draw.mesh = mesh
@@ -512,7 +569,7 @@ class PreparedFrame:
         )
         rpass.set_bind_group(0, self.frame_group)
         pipeline = None
-        for draw in self.draws:
+        for draw in self.draws:  # the objects in view
             if draw.pipeline.pipeline is not pipeline:
                 pipeline = draw.pipeline.pipeline
                 rpass.set_pipeline(pipeline)

@@ -16,9 +16,10 @@ An object-space displacement ``δ`` moves the image of a point at depth ``z`` by
 ``δ·s·f·(1 + t)/z`` pixels, ``s`` the world matrix's largest stretch, ``f`` the focal length in
 pixels and ``t`` the tangent of the image corner's off-axis angle (the ``x·δz/z²`` term of a
 perspective division); with ``z`` the nearest depth of the object's bounding sphere this is a
-bound for the whole object.  Levels are the declared divisions times ``2^(−j/2)``; the coarsest
-level meeting ``δ·scale ≤ LOD_PIXELS`` is used, and the declared mesh whenever the camera is
-inside or near the bounding sphere.  The coarser mesh deviates from the declared one by at most
+bound for the whole object; where the sphere reaches the near plane (the camera inside or
+beside it) ``z`` is the near plane's depth, since every point drawn lies beyond it.  Objects
+wholly outside the frustum are not drawn at all (``culling.py``).  Levels are the declared
+divisions times ``2^(−j/4)``; the coarsest level meeting ``δ·scale ≤ LOD_PIXELS`` is used.  The coarser mesh deviates from the declared one by at most
 its own ``δ`` (both lie inside the surface, the declared one closer), so the rendered
 silhouettes differ by less than ``LOD_PIXELS``.  Per-fragment shading reads interpolated
 normals that are exact at the vertices, so the shading error falls with the square of the cell
@@ -45,6 +46,12 @@ LOD_PIXELS = 0.25
 #: angle between ray and normal) whatever the size on screen; 2e-4 keeps the sharpest bundled
 #: highlight (Blinn-Phong, shininess 50) within 1/255 (tests/test_lod.py).
 LIT_SLACK = 2e-4
+#: ... or, whichever allows more, how far (pixels) that turn may move the shading: the normal at a
+#: hit point that moved (δ − δ_declared)·tan θ over a unit sphere is the declared mesh's normal
+#: (δ − δ_declared)·tan θ·scale pixels away, so an object a few pixels wide may coarsen until
+#: its shading is the declared one's sampled 1/500 pixel (times tan θ) off; 0.002 keeps the
+#: bundled scenes at 160×120 within 1/255 (tests/test_view.py), 0.004 does not.
+LIT_PIXELS = 0.002
 #: Shaders whose colour does not depend on the normal: only the silhouette bound applies.
 UNLIT = frozenset({"Ambient"})
 #: Shaders whose colour moves too fast with the normal or the mesh for any coarsening: the mirror
@@ -70,9 +77,10 @@ def cylinder_deviation(div_longitude: int) -> float:
 def pixels_per_unit(
     world: np.ndarray, radius: float, view: np.ndarray, proj: np.ndarray, width: int, height: int
 ) -> float | None:
-    """Pixels an object-space displacement of 1 moves the image at most, anywhere on the object
-    (bounding sphere ``radius`` about its origin); None when the camera is inside or near the
-    bounding sphere (no finite bound: draw the declared mesh)."""
+    """Pixels an object-space displacement of 1 moves the image at most, anywhere the object is
+    drawn (bounding sphere ``radius`` about its origin); where the sphere reaches the near
+    plane, the bound at the near plane (nothing nearer is drawn).  None for a non-finite
+    matrix."""
     stretch = float(np.linalg.norm(world[:3, :3], 2))
     focal = max(proj[0, 0] * width, proj[1, 1] * height) / 2.0
     if abs(proj[3, 3] - 1.0) < 1e-12 and abs(proj[3, 2]) < 1e-12:  # orthographic
@@ -80,8 +88,9 @@ def pixels_per_unit(
     depth = -(view @ world[:, 3])[2]  # camera looks down −z
     nearest = depth - stretch * radius
     near = proj[2, 3] / proj[2, 2]  # transforms.perspective: a = far/(near − far), near·a
-    if not math.isfinite(nearest) or nearest <= max(abs(near), 1e-9):
+    if not math.isfinite(nearest):
         return None
+    nearest = max(nearest, abs(near), 1e-9)
     corner = math.hypot(1.0 / proj[0, 0], 1.0 / proj[1, 1])
     return stretch * focal * (1.0 + corner) / nearest
 
@@ -149,7 +158,7 @@ def lod_mesh(
     from . import meshes  # noqa: F401  (registers the generators)
 
     declared = MESHES.lookup(gen.type).defaults() | gen.kwargs()
-    slack = math.inf if material.shader in UNLIT else LIT_SLACK
+    slack = math.inf if material.shader in UNLIT else max(LIT_SLACK, LIT_PIXELS / scale)
     params = lod_params(gen.type, declared, scale, pixels, slack)
     if params == declared:
         return decl

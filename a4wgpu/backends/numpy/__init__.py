@@ -1,7 +1,8 @@
 """The ``numpy`` backend: a float64 reference of the whole pipeline (docs/design.md §7).
 
-The same draws as the GPU renderer (``scene.drawables()`` in order, the same meshes, the same
-uniforms from :func:`a4wgpu.shaders.interface.frame_values` in float64, the same variants),
+The same draws as the GPU renderer (``scene.drawables()`` in order less those outside the view
+frustum, the same meshes, the same uniforms from
+:func:`a4wgpu.shaders.interface.frame_values` in float64, the same variants),
 through a software pipeline that follows the Vulkan rules (see :mod:`.raster`), with the
 shaders' equations and guards in float64 (see :mod:`.shading`, :mod:`.stages`).  So a difference
 from the ``wgsl`` backend measures float32 shading, interpolation and texture filtering, not
@@ -24,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...errors import A4Error
+from ...resources import culling
 from ...resources.loader import ResourceCache
 from ...scene.model import Scene
 from ...shaders import interface
@@ -105,7 +107,8 @@ def prepare(
     textures = stages.Textures(resources)
     frame = interface.frame_values(scene, width, height)
     draws = []
-    for obj in scene.drawables():
+    shown = culling.visible(scene, width, height, resources)  # as the GPU renderer leaves out
+    for obj in (o for o, s in zip(scene.drawables(), shown, strict=True) if s):
         material = scene.material_of(obj)
         if material.shader_file is not None:
             raise A4Error(
