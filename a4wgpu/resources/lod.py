@@ -16,16 +16,17 @@ An object-space displacement ``δ`` moves the image of a point at depth ``z`` by
 ``δ·s·f·(1 + t)/z`` pixels, ``s`` the world matrix's largest stretch, ``f`` the focal length in
 pixels and ``t`` the tangent of the image corner's off-axis angle (the ``x·δz/z²`` term of a
 perspective division); with ``z`` the nearest depth of the object's bounding sphere this is a
-bound for the whole object; where the sphere reaches the near plane (the camera inside or
-beside it) ``z`` is the near plane's depth, since every point drawn lies beyond it.  Objects
-wholly outside the frustum are not drawn at all (``culling.py``).  Levels are the declared
-divisions times ``2^(−j/4)``; the coarsest level meeting ``δ·scale ≤ LOD_PIXELS`` is used.
-The coarser mesh deviates from the declared one by at most its own ``δ`` (both lie inside the
-surface, the declared one closer), so the rendered silhouettes differ by less than ``LOD_PIXELS``.  Per-fragment shading reads interpolated
-normals that are exact at the vertices, so the shading error falls with the square of the cell
-size; tests/test_lod.py checks it against the declared render.  All of this holds for the
-built-in shaders, which shade per fragment: a user's shader (which may light per vertex) keeps
-its declared mesh, and so does MeshGenTeapot (no deviation bound derived for its patches).
+bound for the whole object; where the sphere reaches the near plane (the camera inside or beside
+it) ``z`` is the near plane's depth, since every point drawn lies beyond it. Objects wholly
+outside the frustum are not drawn at all (``culling.py``). Levels are the declared divisions
+times ``2^(−j/4)``; the coarsest level meeting ``δ·scale ≤ LOD_PIXELS`` is used. The coarser
+mesh deviates from the declared one by at most its own ``δ`` (both lie inside the surface, the
+declared one closer), so the rendered silhouettes differ by less than ``LOD_PIXELS``.
+Per-fragment shading reads interpolated normals that are exact at the vertices, so the shading
+error falls with the square of the cell size; tests/test_lod.py checks it against the declared
+render. All of this holds for the built-in shaders, which shade per fragment: a user's shader
+(which may light per vertex) keeps its declared mesh, and so does MeshGenTeapot (no deviation
+bound derived for its patches).
 """
 
 from __future__ import annotations
