@@ -56,9 +56,7 @@ def displacement_reach(material: MaterialDecl) -> float:
     return abs(material.disp_magnitude) * height
 
 
-def world_sphere(
-    obj: SceneObject, centre: np.ndarray, radius: float
-) -> tuple[np.ndarray, float]:
+def world_sphere(obj: SceneObject, centre: np.ndarray, radius: float) -> tuple[np.ndarray, float]:
     """The object-space sphere (``centre``, ``radius``) carried into world space by ``obj``'s
     world matrix (the radius times the matrix's largest stretch)."""
     world = obj.world
