@@ -207,11 +207,12 @@ class Scene:
     ambient: tuple[float, float, float] = (0.0, 0.0, 0.0)
     background: tuple[float, float, float] = (0.0, 0.0, 0.0)
     warnings: tuple[str, ...] = field(default=())
+    dropped_lights: tuple[Light, ...] = ()  # of zero intensity, or beyond 16 (scene/lights.py)
 
     def __post_init__(self) -> None:
         for name in ("textures", "cubemaps", "meshes", "materials"):
             object.__setattr__(self, name, MappingProxyType(dict(getattr(self, name))))
-        for name in ("objects", "lights", "ambient", "background", "warnings"):
+        for name in ("objects", "lights", "ambient", "background", "warnings", "dropped_lights"):
             object.__setattr__(self, name, tuple(getattr(self, name)))
 
     @property

@@ -12,7 +12,8 @@ from typing import Any
 from ..resources.registry import short_type_name
 from . import transforms
 from .elements import FLOAT32_MAX, ElementReader, text_of
-from .model import MAX_POINT_LIGHTS, Camera, Light, MaterialDecl, MeshDecl, SceneObject
+from .lights import select_lights
+from .model import Camera, Light, MaterialDecl, MeshDecl, SceneObject
 
 OBJECT_TYPES = ("SceneObject", "SceneCamera", "SceneLight")
 # Exposure × total light intensity: with r² ≥ 1e-12 and the Cook-Torrance factor ≤ 1.2e11, 16
@@ -174,13 +175,8 @@ class ObjectReader(ElementReader):
             )
         if len(cameras) > 1:
             self.warnings.append(f"{len(cameras)} cameras; using the first, {cameras[0].name!r}")
-        if len(lights) > MAX_POINT_LIGHTS:
-            dropped = ", ".join(light.name for light in lights[MAX_POINT_LIGHTS:])
-            self.warnings.append(
-                f"{len(lights)} point lights, but at most {MAX_POINT_LIGHTS} reach a shader; "
-                f"ignoring {dropped}"
-            )
-            lights = lights[:MAX_POINT_LIGHTS]
+        lights, self.dropped_lights, notes = select_lights(lights, objects)
+        self.warnings += notes
         self.check_light_range(cameras[0], lights, ambient, by_name[cameras[0].name]["el"])
         return objects, cameras[0], lights, (ambient[0], ambient[1], ambient[2])
 

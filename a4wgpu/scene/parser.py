@@ -136,6 +136,7 @@ class _SceneBuilder(ResourceReader, ObjectReader):
             objects=tuple(objects),
             camera=camera,
             lights=tuple(lights),
+            dropped_lights=tuple(self.dropped_lights),
             ambient=ambient,
             background=self.background,
             warnings=tuple(self.warnings),
