@@ -209,7 +209,10 @@ def test_light_count_warned(capsys, tmp_path):
     )
     path = tmp_path / "lights.xml"
     path.write_text(f"<scene>{lights}{SIMPLE[8:]}")
-    warning = "18 point lights, but at most 16 reach a shader; keeping the strongest at the scene's objects, ignoring L16, L17"
+    warning = (
+        "18 point lights, but at most 16 reach a shader; keeping the strongest at the scene's "
+        "objects, ignoring L16, L17"
+    )
     with pytest.warns(A4Warning) as caught:  # API users get it through warnings.warn
         scene = load_scene(path)
     assert [str(w.message) for w in caught] == [f"{path}: {warning}"]

@@ -115,7 +115,10 @@ def test_lights_ambient_sum_and_cap(tmp_path):
     assert [light.position[0] for light in s.lights] == list(range(16))
     assert s.ambient == pytest.approx((0.2, 0.4, 0.6))
     assert s.warnings == (
-        "18 point lights, but at most 16 reach a shader; keeping the strongest at the scene's objects, ignoring L16, L17",
+        (
+            "18 point lights, but at most 16 reach a shader; keeping the strongest at the scene's "
+            "objects, ignoring L16, L17"
+        ),
     )
 
 
