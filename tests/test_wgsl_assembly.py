@@ -28,9 +28,12 @@ CASES += [
 
 
 def variant(shader: str, inputs: str, flags: frozenset[str]) -> Variant:
-    slots = called_providers(scan_wgsl(shader, None, flags))
+    text = scan_wgsl(shader, None, flags)
+    slots = called_providers(text)
     kinds = {"environment": "cube"}
-    return Variant(shader, "wgsl", tuple((s, kinds.get(s, inputs)) for s in slots), flags)
+    lights = 2 if "i < num_lights()" in text else None  # the lit shaders: two lights, a const
+    providers = tuple((s, kinds.get(s, inputs)) for s in slots)
+    return Variant(shader, "wgsl", providers, flags, lights=lights)
 
 
 @pytest.mark.parametrize(("shader", "inputs", "flags"), CASES)

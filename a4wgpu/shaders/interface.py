@@ -231,6 +231,19 @@ def wgsl_uniforms() -> str:
     return "\n".join([header, *(wgsl_block(b) for b in UNIFORM_BLOCKS)])
 
 
+def wgsl_light_count(count: int | None) -> str:
+    """The ``<light_count>`` chunk: ``num_lights()``, the loop bound of the lighting sums.  A
+    variant knows its scene's count and gets it as a ``const`` (a pipeline constant: the
+    compiler sees the trip count, one pipeline per count); a module built for no scene
+    (probes, measurements) reads ``frame.numLights``, which is always filled."""
+    if count is None:
+        return "fn num_lights() -> i32 { return frame.numLights; }\n"
+    return (
+        f"const NUM_LIGHTS: i32 = {int(count)};  // the scene's point lights (Variant.lights)\n"
+        "fn num_lights() -> i32 { return NUM_LIGHTS; }\n"
+    )
+
+
 def glsl_block(block: UniformBlock) -> str:
     """The Vulkan GLSL 450 std140 block of ``block`` (the translator writes the same)."""
     lines = [

@@ -15,7 +15,7 @@ from collections.abc import Mapping
 from pathlib import Path
 
 from ..errors import ShaderError
-from .interface import wgsl_uniforms
+from .interface import wgsl_light_count, wgsl_uniforms
 from .sources import read_source
 
 _DIRECTIVE = re.compile(r"^\s*#(include|if|else|endif)\b\s*(.*?)\s*$")
@@ -42,8 +42,10 @@ def preprocess_mapped(
 ) -> tuple[str, list[Origin]]:
     """Like ``preprocess``, also returning the origin of each output line."""
     seen: set[str] = set()
-    # ``<uniforms>`` is the interface's generated WGSL (a4wgpu/shaders/interface.py).
-    generated = {"uniforms": wgsl_uniforms(), **(generated or {})}
+    # ``<uniforms>`` is the interface's generated WGSL (a4wgpu/shaders/interface.py), and
+    # ``<light_count>`` reads the uniform light count unless the caller fixes it.
+    defaults = {"uniforms": wgsl_uniforms(), "light_count": wgsl_light_count(None)}
+    generated = {**defaults, **(generated or {})}
     lines = _expand(path, read_source(path), chunk_dir, flags, generated, seen)
     return "\n".join(text for text, _ in lines) + "\n", [origin for _, origin in lines]
 

@@ -19,6 +19,8 @@ from .providers import called_providers, strip_comments
 
 BASE_ATTRIBUTES = ("vPosition", "vNormal", "vUV")
 _TANGENT = re.compile(r"\bvTangent\b")
+#: A call of the light count (its definition, ``fn num_lights()``, is not one).
+_LIGHT_LOOP = re.compile(r"(?<!fn )\bnum_lights\s*\(")
 
 
 @dataclass(frozen=True)
@@ -32,6 +34,7 @@ class Variant:
     target_format: str = "rgba8unorm"
     sample_count: int = 1
     shader_file: Path | None = None  # a user shader; None for the built-in ones
+    lights: int | None = None  # the light count, where the shader loops over the lights
 
     @property
     def attributes(self) -> tuple[str, ...]:
@@ -52,8 +55,9 @@ class Variant:
         providers = " ".join(f"{slot}={kind}" for slot, kind in self.providers) or "no-providers"
         flags = "".join(f" +{f}" for f in sorted(self.flags))
         user = f" ({self.shader_file})" if self.shader_file else ""
+        lights = "" if self.lights is None else f" lights={self.lights}"
         return (
-            f"{self.shader}/{self.backend}{user} [{providers}]{flags} "
+            f"{self.shader}/{self.backend}{user} [{providers}]{flags}{lights} "
             f"attrs={','.join(self.attributes)} {self.target_format}x{self.sample_count}"
         )
 
@@ -113,4 +117,7 @@ def derive_variant(
         target_format=target_format,
         sample_count=sample_count,
         shader_file=material.shader_file,
+        # A shader that loops over the lights gets their count as a constant; one that does not
+        # (Ambient, Environment, ReflectionMap) shares its pipeline across counts.
+        lights=len(scene.lights) if _LIGHT_LOOP.search(strip_comments(source)) else None,
     )

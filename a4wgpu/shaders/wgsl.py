@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from string import Template
 
+from .interface import wgsl_light_count
 from .preprocess import Origin, preprocess, preprocess_mapped
 from .providers import SAMPLER_BINDING, TEXTURE_BINDINGS
 from .sources import read_source, source_dir
@@ -51,7 +52,10 @@ def assemble_wgsl(variant: Variant) -> str:
 def assemble_wgsl_mapped(variant: Variant) -> tuple[str, list[Origin]]:
     """The module and, per line, the (file, line) it came from (for error messages)."""
     path = wgsl_shader_path(variant.shader, variant.shader_file)
-    generated = {"providers": wgsl_providers(variant)}
+    generated = {
+        "providers": wgsl_providers(variant),
+        "light_count": wgsl_light_count(variant.lights),
+    }
     return preprocess_mapped(path, source_dir("wgsl") / "chunks", variant.flags, generated)
 
 

@@ -102,9 +102,11 @@ class Report:
 
 
 class _AnyScene:
-    """derive_variant asks a scene only for its cube map: say there is one."""
+    """derive_variant asks a scene only for its cube map and its light count: say there is one
+    cube map and three lights."""
 
     environment = CubeMapDecl("gate", Origin("<gate>"), directory=Path("."))
+    lights = (None, None, None)
 
 
 def _materials(shader: str, shader_file: Path | None) -> list[MaterialDecl]:

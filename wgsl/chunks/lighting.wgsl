@@ -41,7 +41,7 @@ fn specular_power(cos_angle: f32, exponent: f32) -> f32 {
 fn blinn_phong(N: vec3<f32>, V: vec3<f32>, worldPos: vec3<f32>, kd: vec3<f32>, ks: vec3<f32>,
                shininess: f32) -> vec3<f32> {
     var sum = vec3<f32>(0.0);
-    for (var i = 0; i < frame.numLights; i++) {
+    for (var i = 0; i < num_lights(); i++) {
         let light = light_sample(i, worldPos);
         let H = safe_normalize(light.L + V);
         let diffuse = kd * max(dot(N, light.L), 0.0);
@@ -102,7 +102,7 @@ fn cook_torrance(N: vec3<f32>, V: vec3<f32>, worldPos: vec3<f32>, kd: vec3<f32>,
     let n_dot_v = max(dot(N, V), MIN_N_DOT_V);
 #endif
     var sum = vec3<f32>(0.0);
-    for (var i = 0; i < frame.numLights; i++) {
+    for (var i = 0; i < num_lights(); i++) {
         let light = light_sample(i, worldPos);
         let n_dot_l = dot(N, light.L);
         if (n_dot_l <= 0.0) {

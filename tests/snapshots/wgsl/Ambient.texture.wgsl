@@ -36,6 +36,9 @@ struct Material {
 };
 @group(2) @binding(0) var<uniform> material: Material;
 
+// num_lights(): the light count, a const of the variant (a4wgpu/shaders/interface.py).
+fn num_lights() -> i32 { return frame.numLights; }
+
 // Vertex attributes, located in the order of Variant.attributes (a4wgpu/shaders/variants.py).
 struct VertexInput {
     @location(0) vPosition: vec4<f32>,     // fed by float32x3: w reads as 1

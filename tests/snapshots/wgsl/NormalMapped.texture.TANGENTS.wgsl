@@ -37,6 +37,10 @@ struct Material {
 };
 @group(2) @binding(0) var<uniform> material: Material;
 
+// num_lights(): the light count, a const of the variant (a4wgpu/shaders/interface.py).
+const NUM_LIGHTS: i32 = 2;  // the scene's point lights (Variant.lights)
+fn num_lights() -> i32 { return NUM_LIGHTS; }
+
 // Vertex attributes, located in the order of Variant.attributes (a4wgpu/shaders/variants.py).
 struct VertexInput {
     @location(0) vPosition: vec4<f32>,     // fed by float32x3: w reads as 1
@@ -157,7 +161,7 @@ fn specular_power(cos_angle: f32, exponent: f32) -> f32 {
 fn blinn_phong(N: vec3<f32>, V: vec3<f32>, worldPos: vec3<f32>, kd: vec3<f32>, ks: vec3<f32>,
                shininess: f32) -> vec3<f32> {
     var sum = vec3<f32>(0.0);
-    for (var i = 0; i < frame.numLights; i++) {
+    for (var i = 0; i < num_lights(); i++) {
         let light = light_sample(i, worldPos);
         let H = safe_normalize(light.L + V);
         let diffuse = kd * max(dot(N, light.L), 0.0);
@@ -197,7 +201,7 @@ fn cook_torrance(N: vec3<f32>, V: vec3<f32>, worldPos: vec3<f32>, kd: vec3<f32>,
     let m = max(roughness, MIN_ROUGHNESS);
     let n_dot_v = max(dot(N, V), MIN_N_DOT_V);
     var sum = vec3<f32>(0.0);
-    for (var i = 0; i < frame.numLights; i++) {
+    for (var i = 0; i < num_lights(); i++) {
         let light = light_sample(i, worldPos);
         let n_dot_l = dot(N, light.L);
         if (n_dot_l <= 0.0) {
