@@ -1,12 +1,21 @@
-"""What rendering a scene would build, without building it (``a4wgpu plan``)."""
+"""What rendering a scene would build, without building any GPU object (``a4wgpu plan``): the
+pipelines with what each streams and binds, the objects with their meshes and triangle counts
+(declared and with ``--lod``) or why they are left out, the lights kept and dropped, the
+textures decoded and the stand-ins used."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
 from .backends import shader_backend
-from .scene.model import Scene
-from .shaders.providers import MATERIAL_UNIFORM_BINDING, SAMPLER_BINDING, TEXTURE_BINDINGS
+from .backends.layout import ATTRIBUTE_FORMATS, material_bindings
+from .resources import culling
+from .resources.loader import ResourceCache
+from .resources.lod import scene_meshes
+from .resources.registry import MESHES
+from .scene.model import MeshDecl, Scene
+from .shaders.interface import FRAME, MATERIAL, OBJECT
+from .shaders.providers import TEXTURE_BINDINGS
 from .shaders.variants import Variant, derive_variant
 
 
@@ -17,11 +26,61 @@ class MaterialPlan:
     objects: list[str] = field(default_factory=list)
 
     def bindings(self) -> list[str]:
-        """The material group's bindings, e.g. ``2: texture_2d diffuse ← EarthTexture``."""
-        rows = [f"@group(2) @binding({MATERIAL_UNIFORM_BINDING}) uniform Material"]
-        if self.variant.texture_slots:
-            rows.append(f"@group(2) @binding({SAMPLER_BINDING}) sampler (linear, clamp)")
+        """The material group's bindings, e.g. ``@group(2) @binding(2) texture_2d diffuse``."""
+        names = {"uniform": f"uniform {MATERIAL.struct}", "sampler": "sampler (linear, clamp)"}
+        slots = {b: s for s, b in TEXTURE_BINDINGS.items()}
+        rows = []
+        for entry in material_bindings(self.variant):
+            kind = entry["type"]
+            what = names.get(kind) or f"texture_{kind} {slots[entry['binding']]}"
+            rows.append(f"@group(2) @binding({entry['binding']}) {what}")
         return rows
+
+
+@dataclass(frozen=True)
+class ObjectPlan:
+    """One drawable: its mesh as declared and as drawn, or that it is left out."""
+
+    name: str
+    material: str
+    mesh: MeshDecl  # as declared
+    drawn: MeshDecl  # with --lod
+    triangles: int  # declared
+    drawn_triangles: int
+    culled: bool
+
+
+def streams(variant: Variant) -> list[str]:
+    """The vertex attributes a pipeline streams, with their formats and locations."""
+    return [
+        f"{a} ({ATTRIBUTE_FORMATS[a][0]} @location({i}))" for i, a in enumerate(variant.attributes)
+    ]
+
+
+def varyings(variant: Variant) -> list[str] | None:
+    """The varyings a built-in WGSL shader passes (None: the shader's own, not known here)."""
+    if variant.backend != "wgsl" or variant.shader_file is not None:
+        return None
+    out = ["worldPos"]
+    if "NO_NORMAL" not in variant.flags:
+        out.append("worldNormal")
+    if "NO_UV" not in variant.flags:
+        out.append("uv")
+    if "TANGENTS" in variant.flags:
+        out.append("worldTangent")
+    return out
+
+
+def _generator_text(decl: MeshDecl) -> str:
+    gen = decl.generator
+    if gen is None:
+        return str(decl.file.name if decl.file else decl.name)
+    from .resources import meshes  # noqa: F401  (registers the generators)
+
+    params = MESHES.lookup(gen.type).defaults() | gen.kwargs()
+    if "divLongitude" in params:
+        return f"{gen.type} {params['divLongitude']}×{params.get('divLatitude', '')}".rstrip("×")
+    return gen.type
 
 
 @dataclass
@@ -29,6 +88,9 @@ class Plan:
     scene: Scene
     backend: str
     materials: list[MaterialPlan]
+    objects: list[ObjectPlan] = field(default_factory=list)
+    size: tuple[int, int] = (800, 600)
+    lod: str = "declared"
 
     @property
     def pipelines(self) -> dict[Variant, list[str]]:
@@ -37,6 +99,18 @@ class Plan:
         for m in self.materials:
             out.setdefault(m.variant, []).append(m.name)
         return out
+
+    def variants_for(self, backend: str) -> list[Variant]:
+        """The distinct variants the drawn materials would have on ``backend`` (the GLSL twin of
+        a WGSL plan streams what the GLSL shaders declare, so it is derived, not copied)."""
+        if backend == self.backend:
+            return list(self.pipelines)
+        scan = shader_backend(backend).scan_source
+        out: dict[Variant, None] = {}
+        for m in self.materials:
+            material = self.scene.materials[m.name]
+            out.setdefault(derive_variant(self.scene, material, backend, scan))
+        return list(out)
 
     def textures(self) -> list[str]:
         """Names of the 2D textures that will be decoded (used by a drawn material)."""
@@ -53,28 +127,79 @@ class Plan:
         env = self.scene.environment
         return env.name if uses and env is not None else None
 
+    def stand_ins(self) -> tuple[list[str], list[str]]:
+        """(used, unused): stand-in generators of files not found, as ``name: file → type``;
+        used are those of a texture decoded, the cube map sampled or a drawable's mesh."""
+        scene = self.scene
+        used_names = set(self.textures()) | {self.cubemap()}
+        used_meshes = {o.mesh.name for o in self.objects}
+        used, unused = [], []
+        for decls, names in (
+            (scene.textures, used_names),
+            (scene.cubemaps, used_names),
+            (scene.meshes, used_meshes),
+        ):
+            for d in decls.values():
+                if d.stand_in_for is None or d.generator is None:
+                    continue
+                row = f"{d.name}: {d.stand_in_for} → {d.generator.type}"
+                (used if d.name in names else unused).append(row)
+        return used, unused
+
     def describe(self) -> str:
         scene = self.scene
-        lines = [f"scene {scene.path} (backend {self.backend})"]
+        w, h = self.size
+        lines = [f"scene {scene.path} (backend {self.backend}, {w}x{h}, --lod {self.lod})"]
         lines.append(f"pipelines ({len(self.pipelines)}):")
         for variant, materials in self.pipelines.items():
             lines.append(f"  {variant.key}")
             lines.append(f"      materials: {', '.join(materials)}")
+            lines.append(f"      streams: {', '.join(streams(variant))}")
+            passed = varyings(variant)
+            if passed is not None:
+                lines.append(f"      varyings: {', '.join(passed)}")
+            groups = [f"@group(0) {FRAME.struct}", f"@group(1) {OBJECT.struct}"]
+            material = next(m for m in self.materials if m.variant == variant)
+            groups += material.bindings()
+            lines.append(f"      binds: {'; '.join(groups)}")
+        drawn = [o for o in self.objects if not o.culled]
+        culled = [o for o in self.objects if o.culled]
+        total = sum(o.triangles for o in drawn)
+        total_drawn = sum(o.drawn_triangles for o in drawn)
+        lines.append(
+            f"objects ({len(drawn)} drawn, {len(culled)} outside the view frustum): "
+            f"{total:,} triangles declared, {total_drawn:,} drawn with --lod {self.lod}"
+        )
+        for o in self.objects:
+            if o.culled:
+                lines.append(f"  {o.name}: not drawn (outside the view frustum)")
+                continue
+            row = f"  {o.name}: mesh {o.mesh.name} ({_generator_text(o.mesh)}), {o.triangles:,}"
+            row += " triangles"
+            if o.drawn is not o.mesh:
+                row += f", drawn as {_generator_text(o.drawn)}: {o.drawn_triangles:,}"
+            lines.append(f"{row}; material {o.material}")
+        kept = ", ".join(light.name for light in scene.lights) or "none"
+        lines.append(f"lights: {len(scene.lights)} reach the shaders ({kept})")
+        if scene.dropped_lights:
+            dropped = []
+            for light in scene.dropped_lights:
+                zero = max(abs(c) for c in light.intensity) == 0
+                dropped.append(f"{light.name} ({'zero intensity' if zero else 'beyond 16'})")
+            lines.append(f"lights dropped: {', '.join(dropped)}")
         decoded = self.textures()
         lines.append(f"textures decoded: {', '.join(decoded) or 'none'}")
         unused = [n for n in scene.textures if n not in decoded and scene.textures[n].origin.line]
         if unused:
             lines.append(f"textures declared but unused (never decoded): {', '.join(unused)}")
         lines.append(f"cube map: {self.cubemap() or 'none (no environment binding, no sky pass)'}")
-        stand_ins = [
-            f"{d.name}: {d.stand_in_for} → {d.generator.type}"
-            for decls in (scene.textures, scene.cubemaps, scene.meshes)
-            for d in decls.values()
-            if d.stand_in_for is not None and d.generator is not None
-        ]
-        if stand_ins:
+        used_stand_ins, unused_stand_ins = self.stand_ins()
+        if used_stand_ins:
             lines.append("stand-ins (file not found, its generator used):")
-            lines += [f"  {row}" for row in stand_ins]
+            lines += [f"  {row}" for row in used_stand_ins]
+        if unused_stand_ins:
+            lines.append("stand-ins declared but not used (file not found, nothing generated):")
+            lines += [f"  {row}" for row in unused_stand_ins]
         lines.append("materials:")
         for m in self.materials:
             decl = scene.materials[m.name]
@@ -88,20 +213,37 @@ class Plan:
                 else:
                     source = f"cube map {self.cubemap()} @binding({TEXTURE_BINDINGS[slot]})"
                 lines.append(f"      get{slot.capitalize()}Color: {source}")
-            for row in m.bindings():
-                lines.append(f"      {row}")
         return "\n".join(lines)
 
 
-def make_plan(scene: Scene, backend: str = "wgsl") -> Plan:
-    """The plan of ``scene``: one entry per material used by a drawn object."""
+def make_plan(
+    scene: Scene,
+    backend: str = "wgsl",
+    size: tuple[int, int] = (800, 600),
+    lod: str = "declared",
+    resources: ResourceCache | None = None,
+) -> Plan:
+    """The plan of ``scene`` for a ``size`` frame: one entry per material used by a drawn
+    object, one per drawable (meshes are built, on the CPU, to count their triangles)."""
     scan = shader_backend(backend).scan_source
+    resources = resources or ResourceCache()
+    width, height = size
+    shown = culling.visible(scene, width, height, resources)
+    declared = [scene.meshes[o.mesh] for o in scene.drawables() if o.mesh is not None]
+    drawn = scene_meshes(scene, width, height) if lod == "auto" else declared
     materials: dict[str, MaterialPlan] = {}
-    for obj in scene.drawables():
+    objects = []
+    for obj, visible, decl, mesh in zip(scene.drawables(), shown, declared, drawn, strict=True):
         material = scene.material_of(obj)
-        if material.name not in materials:
+        if visible and material.name not in materials:
             materials[material.name] = MaterialPlan(
                 material.name, derive_variant(scene, material, backend, scan)
             )
-        materials[material.name].objects.append(obj.name)
-    return Plan(scene, backend, list(materials.values()))
+        if visible:
+            materials[material.name].objects.append(obj.name)
+        triangles = resources.mesh(decl).triangle_count
+        drawn_triangles = resources.mesh(mesh).triangle_count if visible else 0
+        objects.append(
+            ObjectPlan(obj.name, material.name, decl, mesh, triangles, drawn_triangles, not visible)
+        )
+    return Plan(scene, backend, list(materials.values()), objects, size, lod)

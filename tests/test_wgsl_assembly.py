@@ -14,7 +14,7 @@ from a4wgpu.errors import ShaderError
 from a4wgpu.scene.model import SHADERS
 from a4wgpu.scene.parser import load_scene
 from a4wgpu.shaders.providers import called_providers
-from a4wgpu.shaders.variants import Variant
+from a4wgpu.shaders.variants import NORMAL_FREE, UV_THROUGH_PROVIDERS, Variant
 from a4wgpu.shaders.wgsl import assemble_wgsl, scan_wgsl
 
 SNAPSHOTS = Path(__file__).parent / "snapshots" / "wgsl"
@@ -33,6 +33,10 @@ def variant(shader: str, inputs: str, flags: frozenset[str]) -> Variant:
     kinds = {"environment": "cube"}
     lights = 2 if "i < num_lights()" in text else None  # the lit shaders: two lights, a const
     providers = tuple((s, kinds.get(s, inputs)) for s in slots)
+    if shader in NORMAL_FREE:  # as derive_variant streams them
+        flags = flags | {"NO_NORMAL"}
+    if shader in UV_THROUGH_PROVIDERS and "texture" not in dict(providers).values():
+        flags = flags | {"NO_UV"}
     return Variant(shader, "wgsl", providers, flags, lights=lights)
 
 

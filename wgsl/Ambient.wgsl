@@ -5,10 +5,10 @@
 
 @vertex
 fn vs_main(in: VertexInput) -> Varyings {
-    return surface_varyings(in.vPosition.xyz, in.vNormal, in.vUV);
+    return surface_varyings(in.vPosition.xyz, vertex_normal(in), vertex_uv(in));
 }
 
 @fragment
 fn fs_main(v: Varyings) -> @location(0) vec4<f32> {
-    return vec4<f32>(getDiffuseColor(v.uv).rgb, 1.0);
+    return vec4<f32>(getDiffuseColor(varying_uv(v)).rgb, 1.0);
 }

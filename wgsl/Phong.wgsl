@@ -6,7 +6,7 @@
 
 @vertex
 fn vs_main(in: VertexInput) -> Varyings {
-    return surface_varyings(in.vPosition.xyz, in.vNormal, in.vUV);
+    return surface_varyings(in.vPosition.xyz, in.vNormal, vertex_uv(in));
 }
 
 @fragment

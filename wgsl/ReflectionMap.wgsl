@@ -5,7 +5,7 @@
 
 @vertex
 fn vs_main(in: VertexInput) -> Varyings {
-    return surface_varyings(in.vPosition.xyz, in.vNormal, in.vUV);
+    return surface_varyings(in.vPosition.xyz, vertex_normal(in), vertex_uv(in));
 }
 
 @fragment

@@ -23,27 +23,22 @@ from ..resources import culling
 from ..resources.loader import ResourceCache, SlotCache, decl_slot, located
 from ..resources.lod import scene_meshes
 from ..resources.mesh import Mesh
-from ..resources.uv_frame import uv_derivatives
 from ..scene.model import MaterialDecl, MeshDecl, Scene, SceneObject
 from ..shaders import interface
 from ..shaders.providers import MATERIAL_UNIFORM_BINDING, SAMPLER_BINDING, TEXTURE_BINDINGS
 from ..shaders.variants import Variant, derive_variant
 from . import ShaderBackend, shader_backend
 from .device import get_device
+from .layout import ATTRIBUTE_FORMATS, material_bindings, vertex_arrays
+
+__all__ = ["ATTRIBUTE_FORMATS", "GpuRenderer", "PreparedFrame", "material_bindings", "renderer",
+           "vertex_arrays"]  # fmt: skip
 
 DEPTH_FORMAT = "depth32float"
 TARGET_FORMATS = {
     "rgba8unorm": (4, np.uint8),
     "rgba16float": (8, np.float16),
     "rgba32float": (16, np.float32),
-}
-ATTRIBUTE_FORMATS = {
-    "vPosition": ("float32x3", 12),
-    "vNormal": ("float32x3", 12),
-    "vUV": ("float32x2", 8),
-    "vTangent": ("float32x4", 16),
-    "vDPdu": ("float32x3", 12),  # DispMapped +DISPLACED_NORMALS: see resources/uv_frame.py
-    "vDPdv": ("float32x3", 12),
 }
 #: ``--lod``: the meshes as declared, or tessellated for their size on screen.
 LOD_MODES = ("declared", "auto")
@@ -68,35 +63,6 @@ class _Draw:
     attributes: tuple[str, ...] = ()
     mesh: MeshDecl | None = None
     visible: bool = True  # inside the view frustum (``resources/culling.py``): drawn
-
-
-def vertex_arrays(mesh: Mesh, attributes: tuple[str, ...]) -> list[np.ndarray]:
-    """The contiguous float32 vertex arrays of ``attributes`` (a variant's vertex layout), in
-    that order: what the GPU backends upload and the exported web page carries."""
-    named = {
-        "vPosition": mesh.positions,
-        "vNormal": mesh.normals,
-        "vUV": mesh.uvs,
-        "vTangent": mesh.tangents,
-    }
-    if "vDPdu" in attributes:
-        named["vDPdu"], named["vDPdv"] = uv_derivatives(mesh)
-    return [np.ascontiguousarray(named[a], dtype=np.float32) for a in attributes]
-
-
-def material_bindings(variant: Variant) -> list[dict[str, Any]]:
-    """Group 2 of a variant as ``{"binding", "type"}`` entries: the uniform block, the sampler
-    when a texture is bound, and a ``2d``/``cube`` texture per textured slot — the layout of
-    the renderer's bind group and of the exported web page's."""
-    entries: list[dict[str, Any]] = [{"binding": MATERIAL_UNIFORM_BINDING, "type": "uniform"}]
-    if variant.texture_slots:
-        entries.append({"binding": SAMPLER_BINDING, "type": "sampler"})
-    for slot, kind in variant.providers:
-        if kind != "constant":
-            entries.append(
-                {"binding": TEXTURE_BINDINGS[slot], "type": "cube" if kind == "cube" else "2d"}
-            )
-    return entries
 
 
 class GpuRenderer:
@@ -404,11 +370,11 @@ class GpuRenderer:
             assert texture is not None
             h, w = self.resources.texture(scene.textures[texture]).shape[:2]
             normal_size = (w, h)
-        packed = interface.pack_material(material, normal_size)
-        material_buffer = {"buffer": self.uniform_buffer(packed)}
-        entries: list[dict[str, Any]] = [
-            {"binding": MATERIAL_UNIFORM_BINDING, "resource": material_buffer},
-        ]
+        entries: list[dict[str, Any]] = []
+        if variant.material_uniform:
+            packed = interface.pack_material(material, normal_size)
+            material_buffer = {"buffer": self.uniform_buffer(packed)}
+            entries.append({"binding": MATERIAL_UNIFORM_BINDING, "resource": material_buffer})
         if variant.texture_slots:
             entries.append({"binding": SAMPLER_BINDING, "resource": self._sampler})
         for slot in variant.texture_slots:

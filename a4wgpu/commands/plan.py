@@ -1,22 +1,39 @@
-"""``a4wgpu plan SCENE [--wgsl] [--glsl]``: what rendering would build, without building it."""
+"""``a4wgpu plan SCENE [--size WxH] [--lod declared|auto] [--wgsl] [--glsl]``: what rendering
+would build, without building it."""
 
 from __future__ import annotations
 
 import argparse
 
 from ..backends import GPU_BACKENDS, shader_backend
+from ..backends.gpu import LOD_MODES
 from ..plan import make_plan
-from . import add_scene_options, load
+from . import add_scene_options, load, parse_size
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser(
-        "plan", help="show pipelines, variant keys, textures, providers and bindings",
-        description="Print what rendering SCENE would build: one pipeline per variant key, "
-        "the textures that will be decoded, and each material's providers and bindings.",
+        "plan", help="show pipelines, what they stream and bind, meshes, lights and textures",
+        description="Print what rendering SCENE would build: one pipeline per variant key with "
+        "the attributes it streams and the groups it binds, each object's mesh and triangle "
+        "count (declared and with --lod) or that it lies outside the view frustum, the lights "
+        "kept and dropped, the textures that will be decoded, and each material's providers.",
     )  # fmt: skip
     p.add_argument("scene", metavar="SCENE")
     p.add_argument("--backend", choices=GPU_BACKENDS, default="wgsl")
+    p.add_argument(
+        "--size",
+        type=parse_size,
+        default=(800, 600),
+        metavar="WxH",
+        help="the frame whose frustum and level of detail are planned (800x600)",
+    )
+    p.add_argument(
+        "--lod",
+        choices=LOD_MODES,
+        default="declared",
+        help="mesh tessellation: as declared, or tessellated for the size on screen",
+    )
     p.add_argument("--wgsl", action="store_true", help="print the assembled WGSL of each pipeline")
     p.add_argument(
         "--glsl", action="store_true",
@@ -27,22 +44,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    plan = make_plan(load(args.scene, args), args.backend)
+    plan = make_plan(load(args.scene, args), args.backend, args.size, args.lod)
     print(plan.describe())
-    if args.wgsl:
-        for variant in plan.pipelines:
-            wgsl = variant if variant.backend == "wgsl" else _as_wgsl(variant)
-            print(f"\n// ===== {wgsl.key} =====")
-            print(shader_backend("wgsl").source_text(wgsl))
-    if args.glsl:
-        for variant in plan.pipelines:
-            glsl = variant if variant.backend == "glsl" else _as_wgsl(variant, "glsl")
-            print(f"\n// ===== {glsl.key} =====")
-            print(shader_backend("glsl").source_text(glsl))
+    for flag, backend in ((args.wgsl, "wgsl"), (args.glsl, "glsl")):
+        if flag:
+            for variant in plan.variants_for(backend):
+                print(f"\n// ===== {variant.key} =====")
+                print(shader_backend(backend).source_text(variant))
     return 0
-
-
-def _as_wgsl(variant, backend="wgsl"):  # the WGSL (or GLSL) twin of a variant
-    from dataclasses import replace
-
-    return replace(variant, backend=backend)

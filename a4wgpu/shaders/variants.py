@@ -19,6 +19,14 @@ from .providers import called_providers, strip_comments
 
 BASE_ATTRIBUTES = ("vPosition", "vNormal", "vUV")
 _TANGENT = re.compile(r"\bvTangent\b")
+_MATERIAL = re.compile(r"\bmaterial\.")
+#: Built-in WGSL shaders that never read the normal (attribute or varying): flag NO_NORMAL.
+NORMAL_FREE = frozenset({"Ambient", "Environment"})
+#: Built-in WGSL shaders that read the uv only through providers: with no 2D texture among
+#: them, they stream no uv and pass none (flag NO_UV).
+UV_THROUGH_PROVIDERS = frozenset(
+    {"Ambient", "Environment", "ReflectionMap", "Phong", "CookTorrance"}
+)
 #: A call of the light count (its definition, ``fn num_lights()``, is not one).
 _LIGHT_LOOP = re.compile(r"(?<!fn )\bnum_lights\s*\(")
 
@@ -35,14 +43,30 @@ class Variant:
     sample_count: int = 1
     shader_file: Path | None = None  # a user shader; None for the built-in ones
     lights: int | None = None  # the light count, where the shader loops over the lights
+    material_uniform: bool = True  # binds the Material block (read by the shader or a provider)
 
     @property
     def attributes(self) -> tuple[str, ...]:
-        """Vertex attributes in shader-location order."""
-        attrs = (*BASE_ATTRIBUTES, "vTangent") if "TANGENTS" in self.flags else BASE_ATTRIBUTES
+        """Vertex attributes streamed, in shader-location order."""
+        base = tuple(
+            a
+            for a in BASE_ATTRIBUTES
+            if not (a == "vNormal" and "NO_NORMAL" in self.flags)
+            and not (a == "vUV" and "NO_UV" in self.flags)
+        )
+        attrs = (*base, "vTangent") if "TANGENTS" in self.flags else base
         if "DISPLACED_NORMALS" in self.flags:
             attrs = (*attrs, "vDPdu", "vDPdv")  # ∂P/∂u, ∂P/∂v with their lengths
         return attrs
+
+    @property
+    def bindings(self) -> tuple[str, ...]:
+        """What the material group (group 2) binds: ``uniform`` (the Material block, where a
+        constant provider or the shader reads it), ``sampler``, then each textured slot."""
+        out = ("uniform",) if self.material_uniform else ()
+        if self.texture_slots:
+            out += ("sampler",)
+        return out + self.texture_slots
 
     @property
     def texture_slots(self) -> tuple[str, ...]:
@@ -94,6 +118,7 @@ def derive_variant(
     if _TANGENT.search(strip_comments(source)):
         # A (user) shader that reads the tangent attribute gets it; a comment naming it does not.
         flags = flags | {"TANGENTS"}
+    body = strip_comments(source)
     providers = []
     for slot in called_providers(source):
         if slot == "environment":
@@ -109,6 +134,16 @@ def derive_variant(
         else:
             inp = material.inputs()[slot]
             providers.append((slot, "texture" if inp.is_texture else "constant"))
+    kinds = {kind for _, kind in providers}
+    material_uniform = True
+    if backend == "wgsl" and material.shader_file is None:
+        # The built-in WGSL shaders: stream, pass and bind only what their stages read (the GLSL
+        # path keeps what its shaders declare; a user's WGSL reads what it likes).
+        if material.shader in NORMAL_FREE:
+            flags = flags | {"NO_NORMAL"}
+        if material.shader in UV_THROUGH_PROVIDERS and "texture" not in kinds:
+            flags = flags | {"NO_UV"}
+        material_uniform = "constant" in kinds or bool(_MATERIAL.search(body))
     return Variant(
         shader=material.shader,
         backend=backend,
@@ -119,5 +154,6 @@ def derive_variant(
         shader_file=material.shader_file,
         # A shader that loops over the lights gets their count as a constant; one that does not
         # (Ambient, Environment, ReflectionMap) shares its pipeline across counts.
-        lights=len(scene.lights) if _LIGHT_LOOP.search(strip_comments(source)) else None,
+        lights=len(scene.lights) if _LIGHT_LOOP.search(body) else None,
+        material_uniform=material_uniform,
     )

@@ -180,7 +180,11 @@ def build_bundle(
                 "pipeline": pipelines[variant],
                 **meshes[mesh_key],
                 "object": blob.add(interface.pack_object(obj)),
-                "material": blob.add(interface.pack_material(material)),
+                "material": (
+                    blob.add(interface.pack_material(material))
+                    if variant.material_uniform
+                    else None
+                ),
                 "textures": [
                     [TEXTURE_BINDINGS[slot], texture(slot, material)]
                     for slot in variant.texture_slots

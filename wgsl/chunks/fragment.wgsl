@@ -2,10 +2,12 @@
 #include <surface>
 #include <math>
 
-// N: the interpolated world normal, unit again.
+#if !NO_NORMAL
+// N: the interpolated world normal, unit again (a variant passing no normal has none).
 fn surface_normal(v: Varyings) -> vec3<f32> {
     return safe_normalize(v.worldNormal);
 }
+#endif
 
 // V: the unit direction from the surface point to the eye.
 fn view_direction(v: Varyings) -> vec3<f32> {

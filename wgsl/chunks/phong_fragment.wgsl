@@ -4,7 +4,7 @@
 #include <lighting>
 
 fn phong_fragment(v: Varyings, N: vec3<f32>) -> vec4<f32> {
-    let kd = getDiffuseColor(v.uv).rgb;
-    let ks = getSpecularColor(v.uv).rgb;
+    let kd = getDiffuseColor(varying_uv(v)).rgb;
+    let ks = getSpecularColor(varying_uv(v)).rgb;
     return exposed(blinn_phong(N, view_direction(v), v.worldPos, kd, ks, material.shininess));
 }

@@ -291,7 +291,8 @@
     };
     const draws = scene.draws.map((d) => {
       const { pipeline, materialLayout } = pipelines[d.pipeline];
-      const material = [{ binding: 0, resource: { buffer: buffer(d.material, U.UNIFORM) } }];
+      // d.material: the Material block, null where the pipeline binds none
+      const material = d.material ? [{ binding: 0, resource: { buffer: buffer(d.material, U.UNIFORM) } }] : [];
       if (d.textures.length) material.push({ binding: 1, resource: sampler });
       for (const [binding, index] of d.textures) material.push({ binding, resource: textures[index] });
       return {

@@ -40,11 +40,19 @@ struct Material {
 fn num_lights() -> i32 { return frame.numLights; }
 
 // Vertex attributes, located in the order of Variant.attributes (a4wgpu/shaders/variants.py).
+// NO_NORMAL, NO_UV: a built-in shader that never reads them streams no normal, no uv.
 struct VertexInput {
     @location(0) vPosition: vec4<f32>,     // fed by float32x3: w reads as 1
-    @location(1) vNormal: vec3<f32>,
-    @location(2) vUV: vec2<f32>,
 };
+
+// The normal and uv attributes, zero where the variant streams none.
+fn vertex_normal(in: VertexInput) -> vec3<f32> {
+    return vec3<f32>(0.0);
+}
+
+fn vertex_uv(in: VertexInput) -> vec2<f32> {
+    return vec2<f32>(0.0);
+}
 
 fn getDiffuseColor(uv: vec2<f32>) -> vec4<f32> {
     return material.diffuseColor;
@@ -55,8 +63,6 @@ fn getDiffuseColor(uv: vec2<f32>) -> vec4<f32> {
 struct Varyings {
     @builtin(position) clip: vec4<f32>,
     @location(0) worldPos: vec3<f32>,
-    @location(1) worldNormal: vec3<f32>,
-    @location(2) uv: vec2<f32>,
 };
 
 fn surface_varyings(objectPos: vec3<f32>, objectNormal: vec3<f32>, uv: vec2<f32>) -> Varyings {
@@ -64,18 +70,21 @@ fn surface_varyings(objectPos: vec3<f32>, objectNormal: vec3<f32>, uv: vec2<f32>
     let world = obj.mWorld * vec4<f32>(objectPos, 1.0);
     out.clip = frame.mViewProjection * world;
     out.worldPos = world.xyz;
-    out.worldNormal = obj.mWorldIT * objectNormal;
-    out.uv = uv;
     return out;
+}
+
+// The interpolated uv, zero where the variant passes none (NO_UV: no provider reads a texture).
+fn varying_uv(v: Varyings) -> vec2<f32> {
+    return vec2<f32>(0.0);
 }
 
 
 @vertex
 fn vs_main(in: VertexInput) -> Varyings {
-    return surface_varyings(in.vPosition.xyz, in.vNormal, in.vUV);
+    return surface_varyings(in.vPosition.xyz, vertex_normal(in), vertex_uv(in));
 }
 
 @fragment
 fn fs_main(v: Varyings) -> @location(0) vec4<f32> {
-    return vec4<f32>(getDiffuseColor(v.uv).rgb, 1.0);
+    return vec4<f32>(getDiffuseColor(varying_uv(v)).rgb, 1.0);
 }

@@ -41,11 +41,21 @@ const NUM_LIGHTS: i32 = 2;  // the scene's point lights (Variant.lights)
 fn num_lights() -> i32 { return NUM_LIGHTS; }
 
 // Vertex attributes, located in the order of Variant.attributes (a4wgpu/shaders/variants.py).
+// NO_NORMAL, NO_UV: a built-in shader that never reads them streams no normal, no uv.
 struct VertexInput {
     @location(0) vPosition: vec4<f32>,     // fed by float32x3: w reads as 1
     @location(1) vNormal: vec3<f32>,
     @location(2) vUV: vec2<f32>,
 };
+
+// The normal and uv attributes, zero where the variant streams none.
+fn vertex_normal(in: VertexInput) -> vec3<f32> {
+    return in.vNormal;
+}
+
+fn vertex_uv(in: VertexInput) -> vec2<f32> {
+    return in.vUV;
+}
 
 // Linear filter, clamp-to-edge, no mipmaps (as the original framework).
 @group(2) @binding(1) var sLinear: sampler;
@@ -83,6 +93,11 @@ fn surface_varyings(objectPos: vec3<f32>, objectNormal: vec3<f32>, uv: vec2<f32>
     return out;
 }
 
+// The interpolated uv, zero where the variant passes none (NO_UV: no provider reads a texture).
+fn varying_uv(v: Varyings) -> vec2<f32> {
+    return v.uv;
+}
+
 // The Blinn-Phong fragment stage, shared by Phong, NormalMapped (with the mapped normal) and
 // DispMapped: exposure · blinn_phong(N, V, ...) with the material's kd, ks and shininess.
 // The fragment set-up the shaders share, in the notation of docs/design.md §4.
@@ -102,7 +117,7 @@ fn reflection_dir(N: vec3<f32>, V: vec3<f32>) -> vec3<f32> {
 }
 
 
-// N: the interpolated world normal, unit again.
+// N: the interpolated world normal, unit again (a variant passing no normal has none).
 fn surface_normal(v: Varyings) -> vec3<f32> {
     return safe_normalize(v.worldNormal);
 }
@@ -212,15 +227,15 @@ fn cook_torrance(N: vec3<f32>, V: vec3<f32>, worldPos: vec3<f32>, kd: vec3<f32>,
 
 
 fn phong_fragment(v: Varyings, N: vec3<f32>) -> vec4<f32> {
-    let kd = getDiffuseColor(v.uv).rgb;
-    let ks = getSpecularColor(v.uv).rgb;
+    let kd = getDiffuseColor(varying_uv(v)).rgb;
+    let ks = getSpecularColor(varying_uv(v)).rgb;
     return exposed(blinn_phong(N, view_direction(v), v.worldPos, kd, ks, material.shininess));
 }
 
 
 @vertex
 fn vs_main(in: VertexInput) -> Varyings {
-    return surface_varyings(in.vPosition.xyz, in.vNormal, in.vUV);
+    return surface_varyings(in.vPosition.xyz, in.vNormal, vertex_uv(in));
 }
 
 @fragment

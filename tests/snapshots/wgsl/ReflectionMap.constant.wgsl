@@ -40,11 +40,20 @@ struct Material {
 fn num_lights() -> i32 { return frame.numLights; }
 
 // Vertex attributes, located in the order of Variant.attributes (a4wgpu/shaders/variants.py).
+// NO_NORMAL, NO_UV: a built-in shader that never reads them streams no normal, no uv.
 struct VertexInput {
     @location(0) vPosition: vec4<f32>,     // fed by float32x3: w reads as 1
     @location(1) vNormal: vec3<f32>,
-    @location(2) vUV: vec2<f32>,
 };
+
+// The normal and uv attributes, zero where the variant streams none.
+fn vertex_normal(in: VertexInput) -> vec3<f32> {
+    return in.vNormal;
+}
+
+fn vertex_uv(in: VertexInput) -> vec2<f32> {
+    return vec2<f32>(0.0);
+}
 
 // Linear filter, clamp-to-edge, no mipmaps (as the original framework).
 @group(2) @binding(1) var sLinear: sampler;
@@ -62,7 +71,6 @@ struct Varyings {
     @builtin(position) clip: vec4<f32>,
     @location(0) worldPos: vec3<f32>,
     @location(1) worldNormal: vec3<f32>,
-    @location(2) uv: vec2<f32>,
 };
 
 fn surface_varyings(objectPos: vec3<f32>, objectNormal: vec3<f32>, uv: vec2<f32>) -> Varyings {
@@ -71,8 +79,12 @@ fn surface_varyings(objectPos: vec3<f32>, objectNormal: vec3<f32>, uv: vec2<f32>
     out.clip = frame.mViewProjection * world;
     out.worldPos = world.xyz;
     out.worldNormal = obj.mWorldIT * objectNormal;
-    out.uv = uv;
     return out;
+}
+
+// The interpolated uv, zero where the variant passes none (NO_UV: no provider reads a texture).
+fn varying_uv(v: Varyings) -> vec2<f32> {
+    return vec2<f32>(0.0);
 }
 
 // Vector helpers shared by all shaders.
@@ -91,7 +103,7 @@ fn reflection_dir(N: vec3<f32>, V: vec3<f32>) -> vec3<f32> {
 }
 
 
-// N: the interpolated world normal, unit again.
+// N: the interpolated world normal, unit again (a variant passing no normal has none).
 fn surface_normal(v: Varyings) -> vec3<f32> {
     return safe_normalize(v.worldNormal);
 }
@@ -109,7 +121,7 @@ fn exposed(color: vec3<f32>) -> vec4<f32> {
 
 @vertex
 fn vs_main(in: VertexInput) -> Varyings {
-    return surface_varyings(in.vPosition.xyz, in.vNormal, in.vUV);
+    return surface_varyings(in.vPosition.xyz, vertex_normal(in), vertex_uv(in));
 }
 
 @fragment

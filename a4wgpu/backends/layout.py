@@ -1,0 +1,53 @@
+"""What a variant's pipeline streams and binds: the vertex arrays of its attributes and the
+entries of its material group — shared by the GPU renderer and the exported web page."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ..resources.mesh import Mesh
+from ..resources.uv_frame import uv_derivatives
+from ..shaders.providers import MATERIAL_UNIFORM_BINDING, SAMPLER_BINDING, TEXTURE_BINDINGS
+from ..shaders.variants import Variant
+
+ATTRIBUTE_FORMATS = {
+    "vPosition": ("float32x3", 12),
+    "vNormal": ("float32x3", 12),
+    "vUV": ("float32x2", 8),
+    "vTangent": ("float32x4", 16),
+    "vDPdu": ("float32x3", 12),  # DispMapped +DISPLACED_NORMALS: see resources/uv_frame.py
+    "vDPdv": ("float32x3", 12),
+}
+
+
+def vertex_arrays(mesh: Mesh, attributes: tuple[str, ...]) -> list[np.ndarray]:
+    """The contiguous float32 vertex arrays of ``attributes`` (a variant's vertex layout), in
+    that order: what the GPU backends upload and the exported web page carries."""
+    named = {
+        "vPosition": mesh.positions,
+        "vNormal": mesh.normals,
+        "vUV": mesh.uvs,
+        "vTangent": mesh.tangents,
+    }
+    if "vDPdu" in attributes:
+        named["vDPdu"], named["vDPdv"] = uv_derivatives(mesh)
+    return [np.ascontiguousarray(named[a], dtype=np.float32) for a in attributes]
+
+
+def material_bindings(variant: Variant) -> list[dict[str, Any]]:
+    """Group 2 of a variant as ``{"binding", "type"}`` entries: the uniform block where the
+    shader reads it, the sampler when a texture is bound, and a ``2d``/``cube`` texture per
+    textured slot — the layout of the renderer's bind group and of the exported web page's."""
+    entries: list[dict[str, Any]] = []
+    if variant.material_uniform:
+        entries.append({"binding": MATERIAL_UNIFORM_BINDING, "type": "uniform"})
+    if variant.texture_slots:
+        entries.append({"binding": SAMPLER_BINDING, "type": "sampler"})
+    for slot, kind in variant.providers:
+        if kind != "constant":
+            entries.append(
+                {"binding": TEXTURE_BINDINGS[slot], "type": "cube" if kind == "cube" else "2d"}
+            )
+    return entries
