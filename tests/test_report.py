@@ -8,8 +8,10 @@ import importlib.util
 import re
 
 import numpy as np
+import pytest
 
 from a4wgpu.cli import main
+from a4wgpu.diagnostics.report_files import TABLE_COLUMNS
 from a4wgpu.diagnostics.sweep import (
     CSV_COLUMNS,
     PointResult,
@@ -41,8 +43,13 @@ def test_sweep_has_every_knob_once(scenes_dir):
     points = sweep_points(scene, SweepConfig.full())
     knobs = {k for k, _, _ in points}
     assert knobs == {
-        "baseline", "divisions", "size", "texture", "format", "msaa", "backend", "lod"
+        "baseline", "divisions", "size", "texture", "format", "msaa", "backend", "lod",
+        "filtering", "msaa×lod",
     }  # fmt: skip
+    grid = {(s.samples, s.lod) for k, _, s in points if k in ("msaa×lod", "msaa", "lod")}
+    assert grid | {(1, "declared")} == {(1, "declared"), (1, "auto"), (4, "declared"), (4, "auto")}
+    filters = {s.filtering for k, _, s in points if k == "filtering"}
+    assert filters == {"exact", "unorm8"}
     settings = [s for _, _, s in points]
     assert len(settings) == len(set(settings))  # the baseline is measured once
     assert {s.backend for s in settings} == {"wgsl", "glsl", "numpy"}
@@ -58,6 +65,24 @@ def test_pareto_front_and_resampling():
     pts = [point(1, 5), point(2, 3), point(3, 4), point(4, 1), point(2, 3)]
     mark_pareto(pts)
     assert [p.pareto for p in pts] == [True, True, False, True, True]
+
+    # With spreads: a point is beaten only beyond them.
+    def spread(knob, times, e):
+        p = PointResult("s", knob, "v", Settings(), rmse=e)
+        p.set_times(times)
+        return p
+
+    base = spread("baseline", [5.0, 5.2, 5.4, 13.0], 3.841)  # a noisy baseline
+    f32 = spread("format", [5.9, 6.1, 6.3, 6.4], 3.840)  # 0.001 better, overlapping in time
+    fast = spread("divisions", [1.0, 1.1, 1.2, 1.3], 3.9)  # faster beyond both spreads
+    assert (base.steady_q1_s, base.steady_q3_s) == pytest.approx((5.15, 7.3))
+    mark_pareto([base, f32, fast], tolerance=0.285)
+    assert not base.pareto and not f32.pareto  # both beaten by the fast one within 0.285
+    assert fast.pareto and f32.indistinguishable and fast.indistinguishable
+    mark_pareto([base, f32])  # no tolerance: 0.001 better, and not slower beyond the spread
+    assert f32.pareto and not base.pareto
+    mark_pareto([base, f32], tolerance=0.285)  # within the reference's uncertainty: a tie
+    assert base.pareto and f32.pareto
     image = np.arange(16, dtype=float).reshape(4, 4, 1)
     assert resample(image, (2, 2))[..., 0].tolist() == [[2.5, 4.5], [10.5, 12.5]]
     assert resample(image, (4, 4)) is image
@@ -82,6 +107,16 @@ def test_quick_report_end_to_end(gpu, scenes_dir, tmp_path, capsys):
     assert {r["backend"] for r in rows} == {"wgsl", "glsl", "numpy"}
     measured = [r for r in rows if not r["note"].startswith("skipped")]
     assert all(float(r["rmse"]) >= 0 and float(r["steady_median_s"]) > 0 for r in measured)
+    # Every point's spread; the edges carry most of the error, the interior little.
+    for r in measured:
+        q1, med, q3 = (float(r[k]) for k in ("steady_q1_s", "steady_median_s", "steady_q3_s"))
+        assert q1 <= med <= q3
+        assert float(r["interior_rmse"]) < float(r["rmse"]) < float(r["edge_rmse"])
+        assert "Earth=" in r["objects_interior_rmse"]
+    base_row = next(r for r in rows if r["knob"] == "baseline")
+    assert float(base_row["cold_first_frame_s"]) > float(base_row["first_frame_s"])
+    assert float(base_row["reference_uncertainty"]) > 0
+    assert {r["knob"] for r in rows} >= {"msaa×lod"}
     assert any(r["pareto"] == "1" for r in rows)
     # Enough steady frames on the GPU points to rank them (2 were noise); FLIP beside RMSE.
     gpu_rows = [r for r in measured if r["backend"] != "numpy"]
@@ -97,6 +132,8 @@ def test_quick_report_end_to_end(gpu, scenes_dir, tmp_path, capsys):
     assert 0 < float(numpy_row["rmse"]) < 0.05
     md = (out / "report.md").read_text()
     assert "Reference: numpy float64" in md and "TestSceneCookTorrance" in md
+    assert "| " + " | ".join(TABLE_COLUMNS) + " |" in md
+    assert "Reference uncertainty: RMSE " in md and "Interior RMSE per object" in md
     if importlib.util.find_spec("matplotlib") is not None:
         assert (out / "plots" / "TestSceneCookTorrance.png").stat().st_size > 1000
 

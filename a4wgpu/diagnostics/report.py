@@ -52,11 +52,14 @@ from ..scene.model import Scene
 from .report_files import csv_text, markdown, plot_png
 from .sweep import (
     PointResult,
+    Reference,
     SweepConfig,
+    cold_first_frame,
+    make_reference,
     mark_pareto,
-    measure,
-    reference_image,
+    prepare_point,
     sweep_points,
+    time_interleaved,
     warm_up,
 )
 
@@ -89,6 +92,7 @@ class Report:
     seconds: float
     config: SweepConfig
     files: list[Path] = field(default_factory=list)
+    references: dict[str, Reference] = field(default_factory=dict)  # by scene name
 
 
 def run_report(
@@ -108,19 +112,26 @@ def run_report(
     if plans:
         warm_up(plans[0][0])
     results: list[PointResult] = []
+    references = {}
     try:
         for scene, points in plans:
-            reference = reference_image(scene, config)
+            reference = make_reference(scene, config)
+            references[scene.name] = reference
             bar.step(f"{scene.name}: reference")
-            scene_results = []
+            prepared = []
             for knob, value, settings in points:
-                scene_results.append(measure(scene, knob, value, settings, reference, config))
+                prepared.append(prepare_point(scene, knob, value, settings, reference))
                 bar.step(f"{scene.name}: {knob} {value}")
-            mark_pareto(scene_results)
+            time_interleaved(prepared, config)
+            scene_results = [result for result, _ in prepared]
+            del prepared  # the frames' GPU objects
+            if config.cold and scene_results and scene_results[0].ok:
+                scene_results[0].cold_s = cold_first_frame(scene, config.size)
+            mark_pareto(scene_results, reference.uncertainty)
             results += scene_results
     finally:
         bar.close()
-    report = Report(results, time.perf_counter() - start, config)
+    report = Report(results, time.perf_counter() - start, config, references=references)
     out = Path(out_dir)
     report.files.append(write_text(out / "report.md", markdown(report)))
     report.files.append(write_text(out / "report.csv", csv_text(results)))

@@ -17,6 +17,14 @@ if TYPE_CHECKING:  # report.py writes these files: the name only, no import cycl
     from .report import Report
 
 
+#: The columns of each scene's table in report.md (tests/test_report.py holds docs/report.md to
+#: them: a docs table older than the tool fails).
+TABLE_COLUMNS = (
+    "knob", "value", "backend", "RMSE", "interior RMSE", "edge RMSE", "interior max",
+    ">1/255", "FLIP", "steady ms (IQR)", "first ms", "cold ms", "P", "≈", "note",
+)  # fmt: skip
+
+
 def markdown(report: Report) -> str:
     cfg = report.config
     w, h = cfg.size
@@ -25,33 +33,69 @@ def markdown(report: Report) -> str:
         "# Error against run time",
         "",
         f"Report size {w}x{h}. Reference: numpy float64, spheres/planes at "
-        f"{cfg.reference_divisions}× the declared divLatitude, generated textures at "
+        f"{cfg.reference_divisions}× the declared divLatitude and teapots at "
+        f"{cfg.reference_divisions}× their divisions, generated textures at "
         f"{cfg.reference_textures:g}× their size, {g}×{g} jittered samples per pixel, each "
-        "clamped to [0, 1], box-averaged. Errors over all pixels, RGB, display units "
-        "(1/255 = one level). Steady = median frame (draw + read back); first = fresh "
-        "renderer to first image. **P** = on the Pareto front (time × RMSE). FLIP = mean NVIDIA "
-        "FLIP error against the reference (0 = no visible difference).",
+        "clamped to [0, 1], box-averaged. Its uncertainty: the RMSE between it and a reference "
+        f"refined once more ({cfg.refined_grid}×{cfg.refined_grid} samples, "
+        f"{cfg.refined_divisions}× divisions). Errors in display units (1/255 = one level), "
+        "every render shown as an 8-bit display shows it (float targets clamped and rounded "
+        "like rgba8): over all pixels, over the *interior* (pixels more than two steps from a "
+        "silhouette or an edge between objects) and over the *edges*. Steady = median frame "
+        "(draw + read back) with its interquartile range, the repeats interleaved across the "
+        "points; first = fresh renderer to first image in a warm process; cold = a fresh "
+        "process with an empty shader cache (`a4wgpu render`, the baseline). **P** = on the "
+        "Pareto front (time × RMSE), beaten by no point faster beyond both interquartile ranges "
+        "or better beyond the reference's uncertainty; **≈** = within the reference's "
+        "uncertainty of the baseline's RMSE. FLIP = mean NVIDIA FLIP error against the "
+        "reference (0 = no visible difference).",
         "",
         f"Total {report.seconds:.1f} s.",
     ]
     scenes = list(dict.fromkeys(r.scene for r in report.results))
+    header = "| " + " | ".join(TABLE_COLUMNS) + " |"
+    rule = (
+        "|"
+        + "|".join(
+            ":-:"
+            if c in ("P", "≈")
+            else "---"
+            if c in ("knob", "value", "backend", "note")
+            else "---:"
+            for c in TABLE_COLUMNS
+        )
+        + "|"
+    )
     for scene in scenes:
-        lines += [
-            "",
-            f"## {scene}",
-            "",
-            "| knob | value | backend | max abs | RMSE | >1/255 | FLIP | steady ms | first ms "
-            "| P | note |",
-            "|---|---|---|---:|---:|---:|---:|---:|---:|:-:|---|",
-        ]
-        for r in (r for r in report.results if r.scene == scene):
-            lines.append(
-                f"| {r.knob} | {r.value} | {r.settings.backend} | "
-                f"{_fmt(r.max_abs * 255, '.1f', '/255')} | {_fmt(r.rmse * 255, '.3f', '/255')} | "
-                f"{_fmt(r.share_off * 100, '.2f', ' %')} | {_fmt(r.flip, '.4f')} | "
-                f"{_fmt(r.steady_s * 1e3, '.1f')} | "
-                f"{_fmt(r.first_s * 1e3, '.0f')} | {'P' if r.pareto else ''} | {r.note} |"
-            )
+        rows = [r for r in report.results if r.scene == scene]
+        ref = report.references.get(scene)
+        lines += ["", f"## {scene}", ""]
+        if ref is not None:
+            exact = f"; exact as declared: {', '.join(ref.exact)}" if ref.exact else ""
+            lines += [f"Reference uncertainty: RMSE {_fmt(ref.uncertainty * 255, '.3f', '/255')}"
+                      f", interior {_fmt(ref.interior_uncertainty * 255, '.3f', '/255')}"
+                      f"{exact}.", ""]  # fmt: skip
+        lines += [header, rule]
+        for r in rows:
+            spread = (f"{_fmt(r.steady_s * 1e3, '.2f')} ({_fmt(r.steady_q1_s * 1e3, '.2f')}–"
+                      f"{_fmt(r.steady_q3_s * 1e3, '.2f')})")  # fmt: skip
+            cells = [
+                r.knob, r.value, r.settings.backend, _fmt(r.rmse * 255, ".3f", "/255"),
+                _fmt(r.interior_rmse * 255, ".3f", "/255"), _fmt(r.edge_rmse * 255, ".3f", "/255"),
+                _fmt(r.interior_max_abs * 255, ".1f", "/255"),
+                _fmt(r.share_off * 100, ".2f", " %"), _fmt(r.flip, ".4f"), spread,
+                _fmt(r.first_s * 1e3, ".0f"), _fmt(r.cold_s * 1e3, ".0f"),
+                "P" if r.pareto else "", "≈" if r.indistinguishable else "", r.note,
+            ]  # fmt: skip
+            lines.append("| " + " | ".join(cells) + " |")
+        names = list(dict.fromkeys(n for r in rows for n in r.objects))
+        if names:
+            lines += ["", "Interior RMSE per object (1/255):", ""]
+            lines.append("| knob | value | " + " | ".join(names) + " |")
+            lines.append("|---|---|" + "---:|" * len(names))
+            for r in rows:
+                cells = [_fmt(r.objects.get(n, float("nan")) * 255, ".3f") for n in names]
+                lines.append(f"| {r.knob} | {r.value} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
 
@@ -71,6 +115,7 @@ def csv_text(results: Sequence[PointResult]) -> str:
 KNOB_COLORS = {
     "baseline": "black", "divisions": "tab:blue", "size": "tab:orange", "texture": "tab:green",
     "format": "tab:red", "msaa": "tab:purple", "backend": "tab:brown", "lod": "tab:pink",
+    "filtering": "tab:olive", "msaa×lod": "tab:cyan",
 }  # fmt: skip
 
 
@@ -114,8 +159,14 @@ def plot_figure(scene: str, results: Sequence[PointResult]) -> Any:
         sel = [r for r in pts if r.knob == knob]
         if not sel:
             continue
-        ax.scatter([r.steady_s * 1e3 for r in sel], [r.rmse * 255 for r in sel], c=color,
-                   label=knob, s=36, zorder=3)  # fmt: skip
+        xs = np.array([r.steady_s * 1e3 for r in sel])
+        lo = np.array([r.steady_q1_s * 1e3 if np.isfinite(r.steady_q1_s) else x
+                       for r, x in zip(sel, xs)])  # fmt: skip
+        hi = np.array([r.steady_q3_s * 1e3 if np.isfinite(r.steady_q3_s) else x
+                       for r, x in zip(sel, xs)])  # fmt: skip
+        ax.errorbar(xs, [r.rmse * 255 for r in sel], xerr=[xs - lo, hi - xs], fmt="none",
+                    ecolor=color, elinewidth=0.8, alpha=0.6, zorder=2)  # fmt: skip
+        ax.scatter(xs, [r.rmse * 255 for r in sel], c=color, label=knob, s=36, zorder=3)
         labelled += [(r, color) for r in sel]
     front = sorted((r for r in pts if r.pareto), key=lambda r: r.steady_s)
     if front:
@@ -124,7 +175,7 @@ def plot_figure(scene: str, results: Sequence[PointResult]) -> Any:
         ax.scatter([r.steady_s * 1e3 for r in front], [r.rmse * 255 for r in front],
                    facecolors="none", edgecolors="k", s=110, zorder=4)  # fmt: skip
     plain_log_axes(ax)
-    ax.set_xlabel("steady frame time (ms, median)")
+    ax.set_xlabel("steady frame time (ms, median; bars: interquartile range)")
     ax.set_ylabel("RMSE vs reference (1/255 levels)")
     ax.set_title(f"{scene}: error against run time")
     ax.grid(True, which="both", alpha=0.3)

@@ -1,15 +1,21 @@
-"""The report's sweep: copies of a scene with one quality knob moved, each rendered, timed and
-measured against the float64 reference (what is swept and how: ``report.py``).
+"""The report's sweep: copies of a scene with one quality knob moved (or two that interact),
+each rendered and measured against the float64 reference — on the interior of every object and
+on its edges separately — and timed with its repeats interleaved across the points (what is
+swept and how: ``report.py``).
 """
 
 from __future__ import annotations
 
 import dataclasses
 import gc
+import os
 import statistics
+import subprocess
+import sys
+import tempfile
 import time
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -18,6 +24,8 @@ from ..resources.registry import MESHES, TEXTURES, short_type_name
 from ..scene.model import Scene
 
 DIVISION_MESHES = ("MeshGenSphere", "MeshGenPlane")
+#: Meshes refined for the reference by a factor of their own ``divisions`` (Bézier patches).
+PATCH_MESHES = ("MeshGenTeapot",)
 FORMATS = ("rgba8unorm", "rgba16float", "rgba32float")
 BACKENDS = ("wgsl", "glsl", "numpy")
 ONE_LEVEL = 1.0 / 255.0
@@ -25,8 +33,11 @@ QUICK_FRAMES = 15
 
 CSV_COLUMNS = (
     "scene", "knob", "value", "backend", "divisions", "width", "height", "texture_scale",
-    "target_format", "samples", "lod", "max_abs", "rmse", "share_over_1_255", "first_frame_s",
-    "steady_median_s", "steady_min_s", "steady_frames", "pareto", "note", "flip",
+    "target_format", "samples", "lod", "filtering", "max_abs", "rmse", "share_over_1_255",
+    "interior_max_abs", "interior_rmse", "edge_rmse", "objects_interior_rmse",
+    "reference_uncertainty", "indistinguishable_from_baseline", "first_frame_s",
+    "cold_first_frame_s", "steady_median_s", "steady_q1_s", "steady_q3_s", "steady_min_s",
+    "steady_frames", "pareto", "note", "flip",
 )  # fmt: skip
 
 
@@ -41,6 +52,7 @@ class Settings:
     target_format: str = "rgba8unorm"
     samples: int = 1
     lod: str = "declared"
+    filtering: str = "exact"  # 2D texture filtering of the numpy backend (the GPU's is 8-bit)
 
 
 @dataclass(frozen=True)
@@ -56,17 +68,22 @@ class SweepConfig:
     reference_textures: float  # × the declared texture size
     steady_frames: int
     numpy_frames: int
+    # The reference refined once more (grid, × divisions) to estimate its own uncertainty.
+    refined_grid: int = 6
+    refined_divisions: int = 8
+    cold: bool = True  # time the baseline's first frame in a fresh process, no shader cache
 
     @classmethod
     def full(cls) -> SweepConfig:
         return cls((800, 600), (8, 16, 32, "×0.5", "×1", "×2", "×4"), (0.25, 0.5, 1.0, 2.0),
-                   (0.25, 0.5, 1.0, 2.0), 4, 4, 2.0, 7, 2)  # fmt: skip
+                   (0.25, 0.5, 1.0, 2.0), 4, 4, 2.0, 15, 5, 6, 8)  # fmt: skip
 
     @classmethod
     def quick(cls) -> SweepConfig:
         # 15 steady frames: at 160x120 a frame is a millisecond or two, and with fewer the
         # medians are noise that reorders the points (and the Pareto front).
-        return cls((160, 120), (8, "×1"), (0.5, 1.0), (0.5, 1.0), 2, 2, 1.0, QUICK_FRAMES, 1)
+        return cls((160, 120), (8, "×1"), (0.5, 1.0), (0.5, 1.0), 2, 2, 1.0, QUICK_FRAMES, 3,
+                   3, 3)  # fmt: skip
 
 
 @dataclass
@@ -80,13 +97,23 @@ class PointResult:
     max_abs: float = float("nan")
     rmse: float = float("nan")
     share_off: float = float("nan")
+    interior_max_abs: float = float("nan")  # away from silhouettes and object edges
+    interior_rmse: float = float("nan")
+    edge_rmse: float = float("nan")  # on them
+    objects: dict[str, float] = field(default_factory=dict)  # interior RMSE per object
+    uncertainty: float = float("nan")  # the reference's own RMSE uncertainty (its scene's)
+    indistinguishable: bool = False  # from the baseline, within that uncertainty
     flip: float = float("nan")  # mean FLIP error of the shown image against the reference
     first_s: float = float("nan")
+    cold_s: float = float("nan")  # a fresh process with an empty shader cache (baseline)
     steady_s: float = float("nan")  # median
-    steady_min_s: float = float("nan")  # the least noisy estimate on a shared machine
+    steady_q1_s: float = float("nan")  # the interquartile range: the spread of the repeats
+    steady_q3_s: float = float("nan")
+    steady_min_s: float = float("nan")
     frames: int = 0
     pareto: bool = False
     note: str = ""
+    times: list[float] = field(default_factory=list, repr=False)
 
     @property
     def ok(self) -> bool:
@@ -99,12 +126,28 @@ class PointResult:
             "divisions": "" if s.divisions is None else s.divisions, "width": s.size[0],
             "height": s.size[1], "texture_scale": s.texture_scale,
             "target_format": s.target_format, "samples": s.samples, "lod": s.lod,
-            "max_abs": _num(self.max_abs), "rmse": _num(self.rmse),
-            "share_over_1_255": _num(self.share_off), "first_frame_s": _num(self.first_s),
-            "steady_median_s": _num(self.steady_s), "steady_min_s": _num(self.steady_min_s),
+            "filtering": s.filtering, "max_abs": _num(self.max_abs), "rmse": _num(self.rmse),
+            "share_over_1_255": _num(self.share_off),
+            "interior_max_abs": _num(self.interior_max_abs),
+            "interior_rmse": _num(self.interior_rmse), "edge_rmse": _num(self.edge_rmse),
+            "objects_interior_rmse": ";".join(f"{k}={_num(v)}" for k, v in self.objects.items()),
+            "reference_uncertainty": _num(self.uncertainty),
+            "indistinguishable_from_baseline": int(self.indistinguishable),
+            "first_frame_s": _num(self.first_s), "cold_first_frame_s": _num(self.cold_s),
+            "steady_median_s": _num(self.steady_s), "steady_q1_s": _num(self.steady_q1_s),
+            "steady_q3_s": _num(self.steady_q3_s), "steady_min_s": _num(self.steady_min_s),
             "steady_frames": self.frames,
             "pareto": int(self.pareto), "note": self.note, "flip": _num(self.flip),
         }  # fmt: skip
+
+    def set_times(self, times: Sequence[float]) -> None:
+        """The steady frames' median, quartiles and minimum."""
+        self.times = list(times)
+        self.frames = len(times)
+        if times:
+            q1, q3 = np.percentile(times, [25, 75])
+            self.steady_s, self.steady_min_s = statistics.median(times), min(times)
+            self.steady_q1_s, self.steady_q3_s = float(q1), float(q3)
 
 
 def _num(x: float) -> str:
@@ -154,10 +197,13 @@ def _sized_textures(scene: Scene) -> list[str]:
     return out
 
 
-def with_knobs(scene: Scene, divisions: int | None, texture_scale: float) -> Scene:
+def with_knobs(
+    scene: Scene, divisions: int | None, texture_scale: float, patch_factor: int = 1
+) -> Scene:
     """A copy of ``scene`` with its spheres/planes at ``divisions`` (divLatitude; divLongitude
-    keeps the declared ratio) and its generated textures at ``texture_scale`` × their size.
-    The parsed scene and its declarations are left untouched (new objects throughout)."""
+    keeps the declared ratio), its generated textures at ``texture_scale`` × their size and its
+    teapots at ``patch_factor`` × their divisions per patch.  The parsed scene and its
+    declarations are left untouched (new objects throughout)."""
     meshes = dict(scene.meshes)
     if divisions is not None:
         for name in _division_meshes(scene):
@@ -170,6 +216,14 @@ def with_knobs(scene: Scene, divisions: int | None, texture_scale: float) -> Sce
             params["divLongitude"] = max(3, round(divisions * ratio))
             new_gen = dataclasses.replace(gen, params=tuple(sorted(params.items())))
             meshes[name] = dataclasses.replace(decl, generator=new_gen)
+    if patch_factor != 1:
+        for name in _patch_meshes(scene):
+            gen = scene.meshes[name].generator
+            assert gen is not None
+            params = MESHES.lookup(gen.type).defaults() | gen.kwargs()
+            params["divisions"] = min(64, params["divisions"] * patch_factor)
+            new_gen = dataclasses.replace(gen, params=tuple(sorted(params.items())))
+            meshes[name] = dataclasses.replace(scene.meshes[name], generator=new_gen)
     textures = dict(scene.textures)
     if texture_scale != 1.0:
         for name in _sized_textures(scene):
@@ -181,6 +235,24 @@ def with_knobs(scene: Scene, divisions: int | None, texture_scale: float) -> Sce
             new_gen = dataclasses.replace(gen, params=tuple(sorted(params.items())))
             textures[name] = dataclasses.replace(decl, generator=new_gen)
     return dataclasses.replace(scene, meshes=meshes, textures=textures)
+
+
+def _patch_meshes(scene: Scene) -> list[str]:
+    used = {obj.mesh for obj in scene.drawables()}
+    return [
+        name
+        for name, decl in scene.meshes.items()
+        if name in used
+        and decl.generator is not None
+        and short_type_name(decl.generator.type) in PATCH_MESHES
+    ]
+
+
+def exact_meshes(scene: Scene) -> list[str]:
+    """Drawn meshes the reference cannot refine (OBJ files, boxes): exact as declared."""
+    refinable = set(_division_meshes(scene)) | set(_patch_meshes(scene))
+    used = {obj.mesh for obj in scene.drawables()}
+    return sorted(n for n in used if n is not None and n not in refinable)
 
 
 # ------------------------------------------------------------------------------------------
@@ -203,6 +275,13 @@ def sweep_points(scene: Scene, config: SweepConfig) -> list[tuple[str, str, Sett
     if _sized_textures(scene):
         for f in config.texture_scales:
             points.append(("texture", f"×{f:g}", dataclasses.replace(base, texture_scale=f)))
+    if _textured(scene):
+        # Texture filtering: lavapipe filters 8-bit texels in 8 bits; the numpy backend does
+        # it exactly or emulates that (there are no mipmaps: every lookup reads level 0).
+        numpy_base = dataclasses.replace(base, backend="numpy")
+        for f in ("exact", "unorm8"):
+            point = dataclasses.replace(numpy_base, filtering=f)
+            points.append(("filtering", f"numpy {f}", point))
     for fmt in FORMATS:
         points.append(("format", fmt, dataclasses.replace(base, target_format=fmt)))
     for n in (1, 4):
@@ -210,6 +289,11 @@ def sweep_points(scene: Scene, config: SweepConfig) -> list[tuple[str, str, Sett
     for b in BACKENDS:
         points.append(("backend", b, dataclasses.replace(base, backend=b)))
     points.append(("lod", "auto", dataclasses.replace(base, lod="auto")))
+    # Knobs that interact, as a grid: MSAA smooths the silhouettes LOD moves.
+    for n in (1, 4):
+        for lod in ("declared", "auto"):
+            grid = dataclasses.replace(base, samples=n, lod=lod)
+            points.append(("msaa×lod", f"{n}x {lod}", grid))
     # The baseline reappears in every sweep: measure it once, keep it under "baseline".
     seen: set[Settings] = set()
     out = []
@@ -223,24 +307,91 @@ def sweep_points(scene: Scene, config: SweepConfig) -> list[tuple[str, str, Sett
     return out
 
 
-def reference_image(scene: Scene, config: SweepConfig) -> np.ndarray:
-    """The high-accuracy reference (see the module docstring): (H, W, 3) float64 in [0, 1]."""
+def _textured(scene: Scene) -> bool:
+    return any(
+        inp.texture is not None
+        for obj in scene.drawables()
+        for inp in scene.material_of(obj).inputs().values()
+    )
+
+
+@dataclass
+class Reference:
+    """The reference image, where each pixel's object is, and the reference's uncertainty."""
+
+    image: np.ndarray  # (H, W, 3) float64 display values
+    ids: np.ndarray  # (H, W) int: the index of the object at the pixel centre, −1 background
+    names: list[str]  # object names by index
+    interior: np.ndarray  # (H, W) bool: more than two pixels from any edge between objects
+    uncertainty: float = float("nan")  # RMSE between this and a once more refined reference
+    interior_uncertainty: float = float("nan")  # the same over the interior pixels
+    exact: list[str] = field(default_factory=list)  # meshes not refined (exact as declared)
+
+
+def reference_image(scene: Scene, config: SweepConfig, grid: int = 0, factor: int = 0):
+    """The high-accuracy reference (see the module docstring): (H, W, 3) float64 in [0, 1];
+    ``grid``/``factor`` override the config's samples per pixel side and division factor."""
     from ..backends.numpy import render_supersampled
 
+    grid = grid or config.reference_grid
+    factor = factor or config.reference_divisions
     declared = declared_divisions(scene)
-    fine = None if declared is None else declared * config.reference_divisions
-    ref_scene = with_knobs(scene, fine, config.reference_textures)
+    fine = None if declared is None else declared * factor
+    ref_scene = with_knobs(scene, fine, config.reference_textures, patch_factor=factor)
     w, h = config.size
-    image = render_supersampled(ref_scene, w, h, config.reference_grid, clamp=True)
+    image = render_supersampled(ref_scene, w, h, grid, clamp=True)
     return image[..., :3]
 
 
+def object_ids(scene: Scene, size: tuple[int, int]) -> tuple[np.ndarray, list[str]]:
+    """(H, W) index of the object visible at each pixel centre (−1: background), and names."""
+    from ..backends.numpy import prepare, raster
+
+    w, h = size
+    prepared = prepare(scene, w, h)
+    buffer = raster.FragmentBuffer.empty(w, h)
+    for index, (_draw, prims) in enumerate(prepared.draws):
+        raster.rasterize(raster.to_screen(prims, w, h, (0.0, 0.0)), buffer, index)
+    names = [draw.obj.name for draw, _ in prepared.draws]
+    return buffer.draw.reshape(h, w).astype(np.int64), names
+
+
+def interior_of(ids: np.ndarray, reach: int = 2) -> np.ndarray:
+    """(H, W) bool: pixels whose every pixel within ``reach`` 4-neighbour steps shows the same
+    object (or background): away from silhouettes and object edges."""
+    h, w = ids.shape
+    padded = np.pad(ids, reach, mode="edge")
+    same = np.ones(ids.shape, bool)
+    for dy in range(-reach, reach + 1):
+        for dx in range(-reach, reach + 1):
+            if abs(dx) + abs(dy) <= reach:
+                shifted = padded[reach + dy : reach + dy + h, reach + dx : reach + dx + w]
+                same &= shifted == ids
+    return same
+
+
+def make_reference(scene: Scene, config: SweepConfig) -> Reference:
+    """The reference, its object map, and its uncertainty from one more refinement."""
+    image = reference_image(scene, config)
+    ids, names = object_ids(scene, config.size)
+    ref = Reference(image, ids, names, interior_of(ids), exact=exact_meshes(scene))
+    refined = reference_image(scene, config, config.refined_grid, config.refined_divisions)
+    sq = (refined - image) ** 2
+    ref.uncertainty = float(np.sqrt(np.mean(sq)))
+    if ref.interior.any():
+        ref.interior_uncertainty = float(np.sqrt(np.mean(sq[ref.interior])))
+    return ref
+
+
 def display_values(image: np.ndarray) -> np.ndarray:
-    """What a display shows of a render: [0, 1] float64 RGB (rgba8 /255, floats clamped)."""
+    """What a display shows of a render: [0, 1] RGB in 8-bit levels — rgba8 /255, floats clamped
+    and rounded as an rgba8 target would store them, so every format meets the reference on
+    the same footing (a float target's extra precision is not shown by an 8-bit display)."""
     rgb = image[..., :3]
     if rgb.dtype == np.uint8:
         return rgb.astype(np.float64) / 255.0
-    return np.clip(np.nan_to_num(rgb.astype(np.float64), nan=0.0), 0.0, 1.0)
+    clipped = np.clip(np.nan_to_num(rgb.astype(np.float64), nan=0.0), 0.0, 1.0)
+    return np.floor(clipped * 255.0 + 0.5) / 255.0
 
 
 def resample(image: np.ndarray, size: tuple[int, int]) -> np.ndarray:
@@ -275,6 +426,24 @@ def errors(image: np.ndarray, reference: np.ndarray) -> tuple[float, float, floa
             float(np.mean(worst > ONE_LEVEL)), flip_of(shown, reference))  # fmt: skip
 
 
+def split_errors(image: np.ndarray, ref: Reference) -> dict[str, object]:
+    """Errors on the interior pixels and on the edges, and the interior RMSE per object."""
+    shown = resample(display_values(image), (ref.image.shape[1], ref.image.shape[0]))
+    sq = (shown - ref.image) ** 2
+    out: dict[str, object] = {}
+    inner, edge = ref.interior, ~ref.interior
+    out["interior_max_abs"] = float(np.sqrt(sq[inner].max())) if inner.any() else float("nan")
+    out["interior_rmse"] = float(np.sqrt(sq[inner].mean())) if inner.any() else float("nan")
+    out["edge_rmse"] = float(np.sqrt(sq[edge].mean())) if edge.any() else float("nan")
+    objects = {}
+    for index, name in enumerate(ref.names):
+        where = inner & (ref.ids == index)
+        if where.any():
+            objects[name] = float(np.sqrt(sq[where].mean()))
+    out["objects"] = objects
+    return out
+
+
 def flip_of(shown: np.ndarray, reference: np.ndarray) -> float:
     """Mean LDR FLIP of two (H, W, ≥3) images of display values in [0, 1]."""
     from .compare import flip_error
@@ -282,7 +451,11 @@ def flip_of(shown: np.ndarray, reference: np.ndarray) -> float:
     return flip_error(reference, shown)[1]
 
 
-def _time_gpu(scene: Scene, s: Settings, frames: int) -> tuple[np.ndarray, float, list[float]]:
+#: A prepared point: one call renders a steady frame (draw + read back) and returns it.
+Frame = Callable[[], np.ndarray]
+
+
+def _prepare_gpu(scene: Scene, s: Settings) -> tuple[Frame, np.ndarray, float]:
     from ..backends.gpu import GpuRenderer, renderer
 
     shared = renderer()
@@ -293,36 +466,30 @@ def _time_gpu(scene: Scene, s: Settings, frames: int) -> tuple[np.ndarray, float
         lod=s.lod,
     )  # fmt: skip
     image = frame.render()
-    first = time.perf_counter() - start
-    times = []
-    for _ in range(frames):
-        t0 = time.perf_counter()
-        image = frame.render()
-        times.append(time.perf_counter() - t0)
-    return image, first, times
+    return frame.render, image, time.perf_counter() - start
 
 
-def _time_numpy(scene: Scene, s: Settings, frames: int) -> tuple[np.ndarray, float, list[float]]:
+def _prepare_numpy(scene: Scene, s: Settings) -> tuple[Frame, np.ndarray, float]:
     from ..backends.numpy import render_numpy
     from ..resources.loader import ResourceCache
 
     cache = ResourceCache()
+
+    def frame() -> np.ndarray:
+        return render_numpy(scene, *s.size, target_format=s.target_format, resources=cache,
+                            sample_count=s.samples, filtering=s.filtering)  # fmt: skip
+
     start = time.perf_counter()
-    image = render_numpy(scene, *s.size, target_format=s.target_format, resources=cache)
-    first = time.perf_counter() - start
-    times = []
-    for _ in range(frames):
-        t0 = time.perf_counter()
-        image = render_numpy(scene, *s.size, target_format=s.target_format, resources=cache)
-        times.append(time.perf_counter() - t0)
-    return image, first, times
+    image = frame()
+    return frame, image, time.perf_counter() - start
 
 
-def measure(
-    scene: Scene, knob: str, value: str, s: Settings, reference: np.ndarray, config: SweepConfig
-) -> PointResult:
-    """Render one point, time it and measure its error against ``reference``."""
-    result = PointResult(scene.name, knob, value, s)
+def prepare_point(
+    scene: Scene, knob: str, value: str, s: Settings, ref: Reference
+) -> tuple[PointResult, Frame | None]:
+    """Render one point (its first frame timed), measure its errors against ``ref``; returns
+    the result and the prepared frame for the interleaved steady timing (None: skipped)."""
+    result = PointResult(scene.name, knob, value, s, uncertainty=ref.uncertainty)
     # Collect the previous points' renderers now, not in the middle of this point's timing.
     gc.collect()
     if s.backend == "glsl":
@@ -332,28 +499,61 @@ def measure(
             shader_backend("glsl")
         except Exception as exc:  # the glsl backend may not be installed/ready
             result.note = f"skipped: glsl backend unavailable ({exc})"
-            return result
+            return result, None
     variant_scene = with_knobs(scene, s.divisions, s.texture_scale)
     try:
-        if s.backend == "numpy":
-            image, first, steady = _time_numpy(variant_scene, s, config.numpy_frames)
-            result.frames = config.numpy_frames
-        else:
-            image, first, steady = _time_gpu(variant_scene, s, config.steady_frames)
-            result.frames = config.steady_frames
+        prepare = _prepare_numpy if s.backend == "numpy" else _prepare_gpu
+        frame, image, first = prepare(variant_scene, s)
     except A4Error as exc:
         result.note = f"skipped: {exc}"
-        return result
+        return result, None
     result.first_s = first
-    result.steady_s, result.steady_min_s = statistics.median(steady), min(steady)
-    result.max_abs, result.rmse, result.share_off, result.flip = errors(image, reference)
-    return result
+    result.max_abs, result.rmse, result.share_off, result.flip = errors(image, ref.image)
+    split = split_errors(image, ref)
+    result.interior_max_abs = split["interior_max_abs"]  # type: ignore[assignment]
+    result.interior_rmse = split["interior_rmse"]  # type: ignore[assignment]
+    result.edge_rmse = split["edge_rmse"]  # type: ignore[assignment]
+    result.objects = split["objects"]  # type: ignore[assignment]
+    return result, frame
+
+
+def time_interleaved(
+    points: Sequence[tuple[PointResult, Frame | None]], config: SweepConfig
+) -> None:
+    """Steady frames, one per point per round, so a slow spell of the machine falls on every
+    point alike; numpy points take part in the first ``numpy_frames`` rounds."""
+    times: list[list[float]] = [[] for _ in points]
+    for round_ in range(config.steady_frames):
+        for (result, frame), out in zip(points, times, strict=True):
+            if frame is None:
+                continue
+            if result.settings.backend == "numpy" and round_ >= config.numpy_frames:
+                continue
+            t0 = time.perf_counter()
+            frame()
+            out.append(time.perf_counter() - t0)
+    for (result, frame), out in zip(points, times, strict=True):
+        if frame is not None:
+            result.set_times(out)
+
+
+def cold_first_frame(scene: Scene, size: tuple[int, int]) -> float:
+    """Seconds of ``a4wgpu render SCENE`` in a fresh process with Mesa's shader cache empty
+    (every pipeline compiled by LLVM again): what a user's first render costs."""
+    with tempfile.TemporaryDirectory() as tmp:
+        env = {**os.environ, "MESA_SHADER_CACHE_DIR": tmp, "MESA_SHADER_CACHE_DISABLE": "true"}
+        argv = [sys.executable, "-m", "a4wgpu", "render", str(scene.path),
+                "--size", f"{size[0]}x{size[1]}", "-o", os.path.join(tmp, "cold.png")]  # fmt: skip
+        start = time.perf_counter()
+        done = subprocess.run(argv, env=env, capture_output=True, text=True, check=False)
+        seconds = time.perf_counter() - start
+    return seconds if done.returncode == 0 else float("nan")
 
 
 def warm_up(scene: Scene) -> None:
     """Pay the one-time costs of the process (device, wgpu's C type parsing, the first LLVM
     JIT) before anything is timed, so "first frame" means a fresh renderer, not a fresh
-    process."""
+    process (that one is ``cold_first_frame``)."""
     from ..backends.gpu import GpuRenderer, renderer
 
     fresh = GpuRenderer(device=renderer().device)
@@ -362,12 +562,31 @@ def warm_up(scene: Scene) -> None:
         fresh.prepare(scene, 8, 8, target_format=fmt, sample_count=samples).render()
 
 
-def mark_pareto(results: Sequence[PointResult]) -> None:
-    """Mark the points no other point beats on both steady time and RMSE (ties kept)."""
+def mark_pareto(results: Sequence[PointResult], tolerance: float = 0.0) -> None:
+    """Mark the points no other point beats beyond the spread: a point is beaten by one whose
+    time's interquartile range lies wholly below its own and whose RMSE is not higher by more
+    than ``tolerance`` (the reference's uncertainty), or by one whose RMSE is lower by more
+    than ``tolerance`` and whose time is not wholly above its own.  Points closer than both
+    spreads are indistinguishable: neither beats the other."""
     pts = [r for r in results if r.ok and np.isfinite(r.steady_s) and np.isfinite(r.rmse)]
+
+    def low(r: PointResult) -> float:
+        return r.steady_q1_s if np.isfinite(r.steady_q1_s) else r.steady_s
+
+    def high(r: PointResult) -> float:
+        return r.steady_q3_s if np.isfinite(r.steady_q3_s) else r.steady_s
+
+    def beats(o: PointResult, r: PointResult) -> bool:
+        faster = high(o) < low(r)  # without a spread: the medians
+        not_slower = low(o) <= high(r)
+        better = o.rmse < r.rmse - tolerance
+        not_worse = o.rmse <= r.rmse + tolerance
+        return (faster and not_worse) or (better and not_slower)
+
     for r in pts:
-        r.pareto = not any(
-            (o.steady_s <= r.steady_s and o.rmse <= r.rmse)
-            and (o.steady_s < r.steady_s or o.rmse < r.rmse)
-            for o in pts
+        r.pareto = not any(beats(o, r) for o in pts if o is not r)
+    base = next((r for r in pts if r.knob == "baseline"), None)
+    for r in pts:
+        r.indistinguishable = (
+            base is not None and r is not base and abs(r.rmse - base.rmse) <= tolerance
         )
