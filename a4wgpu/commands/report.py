@@ -12,11 +12,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser(
         "report", help="sweep quality knobs: error against a float64 reference vs run time",
         description="For each SCENE (default: the bundled scenes) sweep mesh divisions, render "
-        "size, generated-texture size, render-target format, MSAA and backend, one knob at a "
-        "time around the scene as declared; measure each point's error against a supersampled, "
-        "finely tessellated numpy float64 reference and its run time (steady median, first "
-        "frame); write report.md, report.csv and plots/SCENE.png (RMSE against time, Pareto "
-        "front marked) into DIR. See a4wgpu/diagnostics/report.py for the exact reference.",
+        "size, generated-texture size, texture filtering, render-target format, MSAA, backend "
+        "and LOD, one knob at a time around the scene as declared, and MSAA x LOD as a grid; "
+        "measure each point's error against a supersampled, finely tessellated numpy float64 "
+        "reference (whose own uncertainty is given) over all pixels, the interior and the edges "
+        "and per object, and its run time (steady median and interquartile range, repeats "
+        "interleaved; first frame; cold first frame in a fresh process); write report.md, "
+        "report.csv and plots/SCENE.png (RMSE against time, Pareto front marked) into DIR. See "
+        "a4wgpu/diagnostics/report.py for the exact reference.",
     )  # fmt: skip
     p.add_argument("scenes", nargs="*", metavar="SCENE", help="scene XML files")
     p.add_argument("-o", "--output", metavar="DIR", default="out/report",

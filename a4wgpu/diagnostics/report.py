@@ -8,33 +8,56 @@ rendered through ``wgsl`` into rgba8unorm at the report size without MSAA):
 * ``size`` — the render size (the image is then resampled to the report size for comparison:
   box-averaged when larger by a whole factor, bilinear otherwise);
 * ``texture`` — the ``size`` parameter of every generated 2D texture, × 0.25 … × 2;
+* ``filtering`` — 2D texture filtering, where a drawn material reads a texture: the numpy
+  backend's exact float64 bilinear against its emulation of lavapipe's 8-bit filter (the GPU
+  always filters in 8 bits; there are no mipmaps, every lookup reads level 0);
 * ``format`` — rgba8unorm, rgba16float, rgba32float;
 * ``msaa`` — 1 or 4 samples (rgba32float cannot be multisampled, so MSAA runs on rgba8unorm);
 * ``backend`` — wgsl, glsl, numpy;
 * ``lod`` — ``auto``: generated meshes tessellated for their size on screen
-  (a4wgpu/resources/lod.py), against the declared tessellation of the baseline.
+  (a4wgpu/resources/lod.py), against the declared tessellation of the baseline;
+* ``msaa×lod`` — the two knobs that interact (MSAA smooths the silhouettes LOD moves), as a
+  grid: 1 and 4 samples × declared and auto.
 
-Knobs change **copies** of the scene's declarations (``dataclasses.replace``); the parsed scene
-is never mutated.
+The adapter is chosen for the whole run (``--adapter``, as for ``render``).  Knobs change
+**copies** of the scene's declarations (``dataclasses.replace``); the parsed scene is never
+mutated.
 
 **The reference** each point is measured against: the numpy float64 backend, with every sphere
-and plane at 4× the declared divLatitude (the top of the divisions sweep), generated textures
-at 2× their declared size, rendered at the report size with 4×4 jittered samples per pixel,
-each sample clamped to [0, 1] and the 16 averaged — a box-filtered, anti-aliased image of the
-display values.  ``--quick``: 2× divisions, textures as declared, 2×2 samples, at 160×120.
-Errors are over all pixels and the RGB channels, in display units ([0, 1], 1/255 = one rgba8
-level): max abs, RMSE and the share of pixels with a channel off by more than 1/255.
+and plane at 4× the declared divLatitude (the top of the divisions sweep), every teapot at 4×
+its divisions per patch, generated textures at 2× their declared size, rendered at the report
+size with 4×4 jittered samples per pixel, each sample clamped to [0, 1] and the 16 averaged — a
+box-filtered, anti-aliased image of the display values.  OBJ meshes and boxes are exact as
+declared (the report names them).  Its own *uncertainty* is the RMSE between it and a reference
+refined once more (6×6 samples, 8× divisions); points whose RMSE is within it of the
+baseline's are marked indistinguishable, and the Pareto front does not separate points closer
+than it.  ``--quick``: 2× divisions, textures as declared, 2×2 samples (refined: 3×3, 3×), at
+160×120.
 
-**Run time**: *first frame* = a fresh renderer on the process's device (fresh pipelines, meshes
-and textures generated and uploaded) to the first image read back, after a warm-up render has
-paid the process's one-time costs; *steady* = the median of repeated frames of a prepared
-scene (draw + read back; the CSV also has their minimum, the steadier estimate on a shared
-machine).  The numpy backend has no separate preparation: its first frame includes generating
-meshes and textures, its steady frames reuse them.
+**Errors**, in display units ([0, 1], 1/255 = one rgba8 level), of every render as an 8-bit
+display shows it: rgba8 as stored, float targets clamped and rounded the same way (so the
+formats meet the reference on the same footing).  Over all pixels (max abs, RMSE, the share of
+pixels with a channel off by more than 1/255, mean FLIP), over the *interior* — pixels more
+than two 4-neighbour steps from any edge between objects or between an object and the
+background in the reference's object map — and over those *edges*; and the interior RMSE of
+each object.  The edges carry the aliasing; the interior shows precision (shading, filtering,
+target formats).
 
-Outputs: ``report.md`` (a table per scene), ``report.csv`` (one row per point, the columns in
-``CSV_COLUMNS``) and ``plots/SCENE.png`` (RMSE against steady time, log–log, one colour per
-knob, the Pareto front — points no other point beats on both time and error — joined).
+**Run time**: *steady* = repeated frames of a prepared scene (draw + read back), the repeats
+interleaved across the scene's points (one frame of each point per round, so a slow spell of
+the machine falls on all alike), given as the median and the interquartile range; a point is
+on the *Pareto front* unless another is faster beyond both ranges without being worse beyond
+the reference's uncertainty, or better beyond that uncertainty without being slower beyond the
+ranges.  *First frame* = a fresh renderer on the process's device (fresh pipelines, meshes and
+textures generated and uploaded) to the first image read back, after a warm-up render has paid
+the process's one-time costs; *cold* = ``a4wgpu render`` of the scene as declared in a fresh
+process with Mesa's shader cache empty.  The numpy backend has no separate preparation: its
+first frame includes generating meshes and textures, its steady frames reuse them.
+
+Outputs: ``report.md`` (a table per scene and one of the interior RMSE per object),
+``report.csv`` (one row per point, the columns in ``CSV_COLUMNS``) and ``plots/SCENE.png``
+(RMSE against steady time, log–log, one colour per knob, the interquartile ranges as bars, the
+Pareto front joined).
 
 This module runs the sweep and writes the files; ``sweep.py`` moves the knobs and measures each
 point, ``report_files.py`` writes the tables and draws the plots.
