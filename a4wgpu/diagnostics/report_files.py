@@ -21,7 +21,7 @@ if TYPE_CHECKING:  # report.py writes these files: the name only, no import cycl
 #: them: a docs table older than the tool fails).
 TABLE_COLUMNS = (
     "knob", "value", "backend", "RMSE", "interior RMSE", "edge RMSE", "interior max",
-    ">1/255", "FLIP", "steady ms (IQR)", "first ms", "cold ms", "P", "≈", "note",
+    ">1/255", "FLIP", "steady ms (IQR; min–max)", "first ms", "cold ms", "P", "≈", "note",
 )  # fmt: skip
 
 
@@ -42,10 +42,11 @@ def markdown(report: Report) -> str:
         "every render shown as an 8-bit display shows it (float targets clamped and rounded "
         "like rgba8): over all pixels, over the *interior* (pixels more than two steps from a "
         "silhouette or an edge between objects) and over the *edges*. Steady = median frame "
-        "(draw + read back) with its interquartile range, the repeats interleaved across the "
-        "points; first = fresh renderer to first image in a warm process; cold = a fresh "
+        "(draw + read back) with its interquartile range and its min–max, the repeats "
+        "interleaved across the points; first = fresh renderer to first image in a warm "
+        "process; cold = a fresh "
         "process with an empty shader cache (`a4wgpu render`, the baseline). **P** = on the "
-        "Pareto front (time × RMSE), beaten by no point faster beyond both interquartile ranges "
+        "Pareto front (time × RMSE), beaten by no point faster beyond both min–max spreads "
         "or better beyond the reference's uncertainty; **≈** = within the reference's "
         "uncertainty of the baseline's RMSE. FLIP = mean NVIDIA FLIP error against the "
         "reference (0 = no visible difference).",
@@ -78,7 +79,8 @@ def markdown(report: Report) -> str:
         lines += [header, rule]
         for r in rows:
             spread = (f"{_fmt(r.steady_s * 1e3, '.2f')} ({_fmt(r.steady_q1_s * 1e3, '.2f')}–"
-                      f"{_fmt(r.steady_q3_s * 1e3, '.2f')})")  # fmt: skip
+                      f"{_fmt(r.steady_q3_s * 1e3, '.2f')}; {_fmt(r.steady_min_s * 1e3, '.1f')}–"
+                      f"{_fmt(r.steady_max_s * 1e3, '.1f')})")  # fmt: skip
             cells = [
                 r.knob, r.value, r.settings.backend, _fmt(r.rmse * 255, ".3f", "/255"),
                 _fmt(r.interior_rmse * 255, ".3f", "/255"), _fmt(r.edge_rmse * 255, ".3f", "/255"),
@@ -160,9 +162,9 @@ def plot_figure(scene: str, results: Sequence[PointResult]) -> Any:
         if not sel:
             continue
         xs = np.array([r.steady_s * 1e3 for r in sel])
-        lo = np.array([r.steady_q1_s * 1e3 if np.isfinite(r.steady_q1_s) else x
+        lo = np.array([r.steady_min_s * 1e3 if np.isfinite(r.steady_min_s) else x
                        for r, x in zip(sel, xs)])  # fmt: skip
-        hi = np.array([r.steady_q3_s * 1e3 if np.isfinite(r.steady_q3_s) else x
+        hi = np.array([r.steady_max_s * 1e3 if np.isfinite(r.steady_max_s) else x
                        for r, x in zip(sel, xs)])  # fmt: skip
         ax.errorbar(xs, [r.rmse * 255 for r in sel], xerr=[xs - lo, hi - xs], fmt="none",
                     ecolor=color, elinewidth=0.8, alpha=0.6, zorder=2)  # fmt: skip
@@ -175,7 +177,7 @@ def plot_figure(scene: str, results: Sequence[PointResult]) -> Any:
         ax.scatter([r.steady_s * 1e3 for r in front], [r.rmse * 255 for r in front],
                    facecolors="none", edgecolors="k", s=110, zorder=4)  # fmt: skip
     plain_log_axes(ax)
-    ax.set_xlabel("steady frame time (ms, median; bars: interquartile range)")
+    ax.set_xlabel("steady frame time (ms, median; bars: min–max)")
     ax.set_ylabel("RMSE vs reference (1/255 levels)")
     ax.set_title(f"{scene}: error against run time")
     ax.grid(True, which="both", alpha=0.3)

@@ -37,7 +37,7 @@ CSV_COLUMNS = (
     "interior_max_abs", "interior_rmse", "edge_rmse", "objects_interior_rmse",
     "reference_uncertainty", "indistinguishable_from_baseline", "first_frame_s",
     "cold_first_frame_s", "steady_median_s", "steady_q1_s", "steady_q3_s", "steady_min_s",
-    "steady_frames", "pareto", "note", "flip",
+    "steady_max_s", "steady_frames", "pareto", "note", "flip",
 )  # fmt: skip
 
 
@@ -109,7 +109,8 @@ class PointResult:
     steady_s: float = float("nan")  # median
     steady_q1_s: float = float("nan")  # the interquartile range: the spread of the repeats
     steady_q3_s: float = float("nan")
-    steady_min_s: float = float("nan")
+    steady_min_s: float = float("nan")  # min–max: the spread the Pareto front must beat
+    steady_max_s: float = float("nan")
     frames: int = 0
     pareto: bool = False
     note: str = ""
@@ -136,7 +137,7 @@ class PointResult:
             "first_frame_s": _num(self.first_s), "cold_first_frame_s": _num(self.cold_s),
             "steady_median_s": _num(self.steady_s), "steady_q1_s": _num(self.steady_q1_s),
             "steady_q3_s": _num(self.steady_q3_s), "steady_min_s": _num(self.steady_min_s),
-            "steady_frames": self.frames,
+            "steady_max_s": _num(self.steady_max_s), "steady_frames": self.frames,
             "pareto": int(self.pareto), "note": self.note, "flip": _num(self.flip),
         }  # fmt: skip
 
@@ -147,6 +148,7 @@ class PointResult:
         if times:
             q1, q3 = np.percentile(times, [25, 75])
             self.steady_s, self.steady_min_s = statistics.median(times), min(times)
+            self.steady_max_s = max(times)
             self.steady_q1_s, self.steady_q3_s = float(q1), float(q3)
 
 
@@ -564,17 +566,18 @@ def warm_up(scene: Scene) -> None:
 
 def mark_pareto(results: Sequence[PointResult], tolerance: float = 0.0) -> None:
     """Mark the points no other point beats beyond the spread: a point is beaten by one whose
-    time's interquartile range lies wholly below its own and whose RMSE is not higher by more
-    than ``tolerance`` (the reference's uncertainty), or by one whose RMSE is lower by more
-    than ``tolerance`` and whose time is not wholly above its own.  Points closer than both
-    spreads are indistinguishable: neither beats the other."""
+    frame times (min–max of the interleaved repeats) lie wholly below its own and whose RMSE is
+    not higher by more than ``tolerance`` (the reference's uncertainty), or by one whose RMSE is
+    lower by more than ``tolerance`` and whose times are not wholly above its own.  Points
+    closer than both spreads are indistinguishable: neither beats the other.  (The min–max, not
+    the interquartile range: on a loaded machine the quartiles of two runs still cross.)"""
     pts = [r for r in results if r.ok and np.isfinite(r.steady_s) and np.isfinite(r.rmse)]
 
     def low(r: PointResult) -> float:
-        return r.steady_q1_s if np.isfinite(r.steady_q1_s) else r.steady_s
+        return r.steady_min_s if np.isfinite(r.steady_min_s) else r.steady_s
 
     def high(r: PointResult) -> float:
-        return r.steady_q3_s if np.isfinite(r.steady_q3_s) else r.steady_s
+        return r.steady_max_s if np.isfinite(r.steady_max_s) else r.steady_s
 
     def beats(o: PointResult, r: PointResult) -> bool:
         faster = high(o) < low(r)  # without a spread: the medians
