@@ -15,9 +15,8 @@ import sys
 from pathlib import Path
 
 from ..errors import A4Error
-from ..shaders.glsl import Source, preprocess, scan_markers, translate_program, translate_stage
+from ..shaders.glsl import read_glsl, scan_markers, scan_text, translate_program, translate_stage
 from ..shaders.providers import TEXTURE_BINDINGS, called_providers
-from ..shaders.sources import read_source
 from ..shaders.variants import Variant
 
 NAGA_WASM_ENV = "A4WGPU_NAGA_WASM"
@@ -89,16 +88,14 @@ def _files(name: str) -> tuple[Path | None, Path | None, list[str]]:
 def run(args: argparse.Namespace) -> int:
     vert, frag, stages = _files(args.file)
     sources = {
-        stage: Source(str(p), read_source(p), p)
-        for stage, p in (("vertex", vert), ("fragment", frag))
-        if p is not None
+        stage: read_glsl(p) for stage, p in (("vertex", vert), ("fragment", frag)) if p is not None
     }
     flags = frozenset(args.define)
     textures = {s.strip() for s in args.textures.split(",") if s.strip()}
     bad = textures - set(TEXTURE_BINDINGS) - {"environment"}
     if bad:
         raise A4Error(f"--textures: unknown slot {sorted(bad)[0]!r}; use diffuse, specular, normal")
-    text = "\n".join(preprocess(src, flags).text() for src in sources.values())
+    text = "\n".join(scan_text(src, flags) for src in sources.values())
     text += "\n" + " ".join(scan_markers(text))
     providers = tuple(
         (slot, "cube" if slot == "environment" else "texture" if slot in textures else "constant")

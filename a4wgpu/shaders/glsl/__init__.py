@@ -64,7 +64,7 @@ from pathlib import Path
 
 from ...errors import ShaderError
 from ..providers import PROVIDERS, strip_comments
-from ..sources import read_source, source_dir
+from ..sources import source_dir
 from .interface import Block, Member, interface_blocks, provider_source, used_slots
 from .lexer import Source, Token, tokenize
 from .names import SEM_COMMENT
@@ -73,7 +73,8 @@ from .translate import Translation, translate_program, translate_stage
 
 __all__ = [
     "Block", "Member", "Source", "Token", "Translation", "glsl_shader_paths", "interface_blocks",
-    "load_sources", "preprocess", "provider_source", "scan_glsl", "scan_markers", "tokenize",
+    "load_sources", "preprocess", "provider_source", "read_glsl", "scan_glsl", "scan_markers",
+    "scan_text", "tokenize",
     "translate_program", "translate_stage",
 ]  # fmt: skip
 
@@ -95,13 +96,34 @@ def glsl_shader_paths(shader: str, shader_file: Path | None = None) -> tuple[Pat
     return folder / f"{shader}.vert", folder / f"{shader}.frag"
 
 
+def read_glsl(path: Path) -> Source:
+    """A GLSL file as a ``Source`` named by its path.  Bytes that are not UTF-8 are kept (as
+    lone surrogates, Python's ``surrogateescape``) so that glslang is handed the file's own bytes
+    and the lexer can name the first such byte at its line, as glslang does."""
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
+        raise ShaderError("shader file not found", file=path) from None
+    except OSError as exc:
+        why = exc.strerror or exc
+        raise ShaderError(f"cannot read the shader file ({why})", file=path) from None
+    return Source(str(path), data.decode("utf-8", errors="surrogateescape"), path)
+
+
 def load_sources(shader: str, shader_file: Path | None = None) -> tuple[Source, Source]:
     """The two GLSL 1.20 sources of a shader, named by their paths for error messages."""
     vert, frag = glsl_shader_paths(shader, shader_file)
-    return (
-        Source(str(vert), read_source(vert), vert),
-        Source(str(frag), read_source(frag), frag),
-    )
+    return read_glsl(vert), read_glsl(frag)
+
+
+def scan_text(src: Source, flags: frozenset[str]) -> str:
+    """A stage's active text for the provider scan.  Where the file does not preprocess, its raw
+    text: the scan only picks the variant, and the translation reports that error itself, after
+    glslang's verdict (which must come first)."""
+    try:
+        return preprocess(src, flags).text()
+    except ShaderError:
+        return src.text
 
 
 def scan_glsl(shader: str, shader_file: Path | None, flags: frozenset[str]) -> str:
@@ -116,7 +138,7 @@ def _scan(
 ) -> str:
     # keyed by the files' text: every material of every prepared frame scans its shader
     vert, frag = Source(vert_name, vert_text), Source(frag_name, frag_text)
-    text = preprocess(vert, flags).text() + "\n" + preprocess(frag, flags).text()
+    text = scan_text(vert, flags) + "\n" + scan_text(frag, flags)
     return text + "\n" + " ".join(scan_markers(text))
 
 

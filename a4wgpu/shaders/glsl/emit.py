@@ -109,6 +109,14 @@ def emit(
                 continue
         pieces += ctx.rewrite(it.lead + it.body)
     prologue += initializers
+    warnings = list(st.warnings)
+    if st.stage == "vertex" and not any(
+        t.text == "gl_Position" for it in st.items for t in _all_tokens(it)
+    ):  # GL leaves it undefined; naga refuses a vertex stage without it: w = 0, nothing drawn
+        prologue.insert(0, Piece("    gl_Position = vec4(0.0);\n", None, False))
+        warnings.append(f"{st.source.name}: the vertex shader never writes gl_Position, so "
+                           "nothing it draws is visible; set it, e.g. gl_Position = mProj * "
+                           "mView * mWorld * vec4(vPosition, 1.0)")  # fmt: skip
     ctx.rename_main = bool(prologue or epilogue)
     provider_names = {it.name for it in st.provider_items if it.kind == "function"}
     helpers_at = len(pieces)
@@ -140,7 +148,7 @@ def emit(
     fn_tokens = {
         name: next(t for t in its[0].tokens if t.text == name) for name, its in functions.items()
     }
-    return Translation(st.stage, st.source, text, SourceMap(pieces), fn_tokens, tuple(st.warnings))
+    return Translation(st.stage, st.source, text, SourceMap(pieces), fn_tokens, tuple(warnings))
 
 
 def _rewrite_decl(
@@ -495,6 +503,14 @@ class _Rewriter:
             out.append(Piece(", 0.0", fn, False))
         out.append(Piece(")", toks[close_i], True))
         return out, close_i + 1
+
+
+def _all_tokens(it: TopItem) -> list[Token]:
+    """An item's tokens, those of its directives (a #define's body) included."""
+    out: list[Token] = []
+    for x in it.body:
+        out += x.tokens if isinstance(x, Directive) else [x]
+    return out
 
 
 def _sig_indices(toks: list[Token], i: int, count: int) -> list[int]:

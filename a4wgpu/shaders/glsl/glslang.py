@@ -25,12 +25,13 @@ from pathlib import Path
 from ...errors import ShaderError
 from ..sources import source_dir
 from .interface import framework_prelude, interface_uniforms
-from .lexer import Source, error
+from .lexer import BOM, Source, error
+from .names import BIT_OPERATOR_ERROR, BIT_OPERATORS, NOT_IN_120, PRECISION_ERROR
 
 ENV = "A4WGPU_GLSLANG"
 _SUFFIX = {"vertex": "vert", "fragment": "frag"}
-_ERROR = re.compile(r"^ERROR: \d+:(\d+): '(.*?)' : +(.*?)\s*$", re.M)
-_VERSION = re.compile(r"^[ \t]*#[ \t]*version\b")
+_ERROR = re.compile(r"^ERROR: \S+?:(\d+): '(.*?)' : +(.*?)\s*$", re.M)
+_VERSION = re.compile(r"#[ \t]*version\b")
 _GLSLANG_TOKENS = {
     "RIGHT_BRACE": "}", "LEFT_BRACE": "{", "SEMICOLON": ";", "RIGHT_PAREN": ")",
     "LEFT_PAREN": "(", "COMMA": ",", "RIGHT_BRACKET": "]", "LEFT_BRACKET": "[", "DOT": ".",
@@ -86,24 +87,34 @@ def check_stages_with_glslang(
             raise _diagnostic(src, *result)
 
 
-def _with_prelude(
-    text: str, textures: tuple[str, ...], flags: tuple[str, ...]
-) -> tuple[str, int, int]:
-    """The file with the prelude after its leading #version line (which must come first):
-    (text, line the prelude follows, lines inserted)."""
-    lines = text.split("\n")
+#: Comments and blank space before a ``#version`` (which may follow them, GLSL 1.20 §3.3)
+_LEADING = re.compile(r"(?:[ \t\r\f\v\n\ufeff]|//[^\n]*|/\*.*?\*/)*", re.S)
+
+
+#: The line number the prelude is given (``#line``): far beyond any file's own lines, so that
+#: an error in it (a clash with a name of the file's) is told apart from the file's lines
+PRELUDE_LINE = 2_000_000_000
+
+
+def _with_prelude(text: str, textures: tuple[str, ...], flags: tuple[str, ...]) -> tuple[str, int]:
+    """The file with the prelude after its #version line (which must come first, after
+    comments only), and the number of that line (0: no #version).  The prelude is numbered
+    from ``PRELUDE_LINE`` on and followed by ``#line AT``, so glslang numbers the file's own
+    lines as the file does (also after a ``#line`` of the file's)."""
+    lead = _LEADING.match(text)
     at = 0
-    for k, line in enumerate(lines):
-        stripped = line.strip()
-        if _VERSION.match(line):
-            at = k + 1
-            break
-        if stripped and not stripped.startswith("//"):
-            break
-    inserted = [f"#define {flag} 1" for flag in flags] + [framework_prelude(textures)]
+    if lead is not None and _VERSION.match(text, lead.end()):
+        at = text.count("\n", 0, lead.end()) + 1
+    lines = text.split("\n")
+    inserted = [f"#line {PRELUDE_LINE}"] + [f"#define {flag} 1" for flag in flags]
+    inserted += [framework_prelude(textures), f"#line {at}"]  # 1.20: the next line is AT + 1
     if at == 0:  # no #version: GLSL 1.10, as the framework's desktop GL took it (glslang
         inserted.insert(0, "#version 110")  # would otherwise read the file as GLSL ES 1.00)
-    return "\n".join(lines[:at] + inserted + lines[at:]), at, len(inserted)
+    return "\n".join(lines[:at] + inserted + lines[at:]), at
+
+
+#: What glslang reported of one stage: (line in the student's file, token, message)
+Found = tuple[int, str, str]
 
 
 @lru_cache(maxsize=256)
@@ -112,19 +123,21 @@ def _run(
     stages: tuple[tuple[str, str], ...],
     textures: tuple[str, ...],
     flags: tuple[str, ...],
-) -> tuple[tuple[int, str, str] | None, ...]:
-    """Per stage, glslang's first error (line in the student's file, token, message) or None."""
+) -> tuple[Found | None, ...]:
+    """Per stage, glslang's first error or None.  Any non-zero exit is a rejection: an error
+    without a line (``#version 120 core``) is placed at the #version line, or the first."""
     with tempfile.TemporaryDirectory(prefix="a4wgpu-glslang-") as tmp:
-        files, shifts = [], []
+        files, versions = [], []
         for k, (text, stage) in enumerate(stages):
-            full, at, count = _with_prelude(text, textures, flags)
+            full, at = _with_prelude(text, textures, flags)
             path = Path(tmp) / f"s{k}.{_SUFFIX[stage]}"
-            path.write_text(full, encoding="utf-8", errors="replace")
+            # the file's own bytes, undecodable ones included (read_glsl kept them)
+            path.write_bytes(full.encode("utf-8", errors="surrogateescape"))
             files.append(str(path))
-            shifts.append((at, count))
+            versions.append(at)
         try:
             proc = subprocess.run(
-                [exe, *files], capture_output=True, text=True, errors="replace", timeout=60,
+                [exe, "-l", *files], capture_output=True, text=True, errors="replace", timeout=60,
                 check=False,
             )  # fmt: skip
         except (OSError, subprocess.SubprocessError):
@@ -140,22 +153,36 @@ def _run(
             sections.setdefault(current, [])
         elif current is not None:
             sections[current].append(line)
-    out = []
-    for path, (at, count) in zip(files, shifts, strict=True):
-        out.append(_first_error("\n".join(sections.get(path, [])), at, count))
+    out = [
+        _first_error("\n".join(sections.get(path, [])), at)
+        for path, at in zip(files, versions, strict=True)
+    ]
+    if all(found is None for found in out):  # rejected by a message outside the sections
+        found = _first_error(proc.stdout + proc.stderr, versions[0])
+        if found is None and _NO_MAIN not in proc.stdout + proc.stderr:  # unreadable: say so
+            found = (max(versions[0], 1), "", f"glslangValidator exited with {proc.returncode}")
+        out[0] = found
     return tuple(out)
 
 
-def _first_error(output: str, at: int, count: int) -> tuple[int, str, str] | None:
+_ERROR_NO_LINE = re.compile(r"^ERROR: (?!\S+:\d+: )(?!\d+ compilation errors)(.+?)\s*$", re.M)
+#: glslang's link error for a stage without main: the translator's own check says it at a line
+_NO_MAIN = "Missing entry point"
+
+
+def _first_error(output: str, at: int) -> Found | None:
     for m in _ERROR.finditer(output):
         line, token, message = int(m.group(1)), m.group(2), m.group(3)
         if "compilation terminated" in message:
             continue
-        if line > at + count:
-            line -= count
-        elif line > at:
-            line = at + 1  # in the prelude: a clash with it, reported where the file starts
+        if line > PRELUDE_LINE:  # in the prelude: a clash with it, where the file starts
+            line = at + 1
         return line, token, message
+    for m in _ERROR_NO_LINE.finditer(output):  # "#version: versions before 150 do not allow…"
+        if _NO_MAIN in m.group(1):
+            continue
+        token, _, message = m.group(1).partition(": ")
+        return max(at, 1), token if message else "", message or token
     return None
 
 
@@ -239,6 +266,13 @@ def _explain(src: Source, line: int, token: str, message: str) -> tuple[str, str
         return (f"no function '{token}' takes these arguments",
                 "check the number and the types of the arguments", token)  # fmt: skip
     m = re.match(r"syntax error, unexpected (\w+)(?:, expecting (.+))?", message)
+    word = next((w for w in re.findall(r"\w+", _code(text)) if w in NOT_IN_120), None)
+    if m and word is not None:  # glslang says "syntax error" of `precision highp float;`
+        return PRECISION_ERROR[0].format(word=word), PRECISION_ERROR[1], word
+    if m and line == 1 and token == BOM and src.text.startswith(BOM):
+        return ("the file starts with a UTF-8 byte-order mark, which this glslangValidator "
+                "refuses (glslang 13 and later read it)",
+                "save the file as UTF-8 without a byte-order mark", "")  # fmt: skip
     if m:
         got = _GLSLANG_TOKENS.get(m.group(1), m.group(1).lower().replace("_", " "))
         fix = "check the end of the statement before it"
@@ -246,14 +280,23 @@ def _explain(src: Source, line: int, token: str, message: str) -> tuple[str, str
             fix = "is a ';' missing at the end of the statement before it?"
         return f"syntax error: unexpected {got!r}" if len(got) == 1 else \
             f"syntax error: unexpected {got}", fix, got if len(got) == 1 else ""  # fmt: skip
+    if "do not allow a profile token" in message:
+        return (f"{text.strip() or '#version'}: a profile (core, compatibility, es) after the "
+                "version came with GLSL 1.50", "write '#version 120'", "#version")  # fmt: skip
     if message.startswith("Reserved word"):
         return (f"'{token}' is a reserved word in GLSL 1.20",
                 "use if/else instead of switch" if token == "switch" else "use another name",
                 token)  # fmt: skip
     if message.startswith("not supported for this version"):
         op = _GLSLANG_TOKENS.get(token, token)
-        return (f"'{op}' is not part of GLSL 1.20 (integer bit operators and % came in 1.30)",
-                "use mod() on floats, or arithmetic (* 2, / 2) for shifts", op)  # fmt: skip
+        if op in BIT_OPERATORS:
+            return BIT_OPERATOR_ERROR[0].format(word=op), BIT_OPERATOR_ERROR[1], op
+        m = re.fullmatch(r"(in|out|inout) for stage (?:inputs|outputs)", token)
+        if m:
+            return (f"'{m.group(1)}' at global scope is GLSL 1.30+, not 1.20",
+                    "use 'attribute' (vertex inputs) or 'varying' as the assignment does",
+                    m.group(1))  # fmt: skip
+        return f"'{op}' is not part of GLSL 1.20", "write it as GLSL 1.20 has it", op
     m = re.match(r"required extension not requested: (\w+)", message)
     if m:
         return (f"'{token}' needs the extension {m.group(1)} in GLSL 1.20",
@@ -272,6 +315,11 @@ def _explain(src: Source, line: int, token: str, message: str) -> tuple[str, str
             "see the GLSL 1.20 specification for this construct", token)  # fmt: skip
 
 
+def _code(text: str) -> str:
+    """A line without its // comment (a word there is no code)."""
+    return text.split("//", 1)[0]
+
+
 def _column(text: str, token: str) -> int:
     token = _GLSLANG_TOKENS.get(token, token)
     if token:
@@ -286,6 +334,10 @@ def _diagnostic(src: Source, line: int, token: str, message: str) -> ShaderError
     msg, fix, place = _explain(src, line, token, message)
     lines = src.text.split("\n")
     text = lines[line - 1] if 1 <= line <= len(lines) else ""
+    if not 1 <= line <= len(lines):  # numbered by the file's own #line: glslang's number
+        err = ShaderError(f"{src.name}:{line}: {msg}" + (f"; {fix}" if fix else ""))
+        err.file, err.line = str(src.path or src.name), line
+        return err
     col = _column(text, place)
     pos = sum(len(x) + 1 for x in lines[: line - 1]) + col - 1
     return error(src, min(pos, len(src.text)), msg, fix)

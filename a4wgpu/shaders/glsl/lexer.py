@@ -50,6 +50,7 @@ class Token:
         return f"Token({self.kind}, {self.text!r}, {self.src.where(self.pos)})"
 
 
+BOM = "\ufeff"
 _TOKEN = re.compile(
     r"""
     (?P<comment>//[^\n]*|/\*.*?\*/)
@@ -70,16 +71,29 @@ def tokenize(src: Source) -> list[Token]:
     """All tokens of ``src``, trivia (whitespace, newlines, comments) included."""
     tokens: list[Token] = []
     pos, text = 0, src.text
+    if text.startswith(BOM):  # a UTF-8 byte-order mark, as editors on Windows write: no code
+        tokens.append(Token("ws", " ", src, 0))  # one character, as in the file
+        pos = 1
     while pos < len(text):
         m = _TOKEN.match(text, pos)
         if m is None:
-            raise error(src, pos, f"unexpected character {text[pos]!r}")
+            raise error(src, pos, *_unexpected(text[pos]))
         kind = m.lastgroup or "punct"
         if kind == "open":
             raise error(src, pos, "unterminated /* comment")
         tokens.append(Token(kind, m.group(), src, pos))
         pos = m.end()
     return tokens
+
+
+def _unexpected(char: str) -> tuple[str, str]:
+    """(message, fix) for a character no GLSL token starts with."""
+    if "\udc80" <= char <= "\udcff":  # a byte read_glsl could not decode (surrogateescape)
+        return (f"byte 0x{ord(char) - 0xDC00:02X} is not text: the file is not UTF-8 (nor ASCII)",
+                "GLSL source is ASCII; remove the byte or save the file as UTF-8")  # fmt: skip
+    if char == BOM:
+        return "a byte-order mark (U+FEFF) inside the file", "remove it"
+    return f"unexpected character {char!r}", ""
 
 
 def error(src: Source, pos: int, message: str, fix: str = "") -> ShaderError:

@@ -95,5 +95,16 @@ RESERVED_120 = frozenset(
 )
 # precision qualifiers came with GLSL ES and desktop 1.30: plain identifiers in 1.20
 NOT_IN_120 = frozenset(("highp", "mediump", "lowp", "precision"))
+#: (message, fix) for a word of NOT_IN_120: the translator's, also where glslang only says
+#: "syntax error" of it
+PRECISION_ERROR = (
+    "'{word}' is not part of GLSL 1.20 (precision qualifiers came with GLSL ES and 1.30)",
+    "remove it: desktop GLSL 1.20 computes in full float",
+)
+#: (message, fix) for an operator of BIT_OPERATORS
+BIT_OPERATOR_ERROR = (
+    "'{word}' is not part of GLSL 1.20 (integer bit operators and % came in 1.30)",
+    "use mod() on floats, or arithmetic (* 2, / 2) for shifts",
+)
 # integer bit operators and % arrived in GLSL 1.30
 BIT_OPERATORS = frozenset("% %= & &= | |= ^ ^= ~ << <<= >> >>=".split())  # noqa: SIM905

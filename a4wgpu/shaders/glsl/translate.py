@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from ...errors import ShaderError
-from ..providers import PROVIDERS
+from ..providers import PROVIDERS, strip_comments
 from .emit import emit
 from .glslang import check_stages_with_glslang, wants_reference_check
 from .interface import (
@@ -17,10 +17,12 @@ from .interface import (
 )  # fmt: skip
 from .lexer import Source, Token, significant, tok_error, tokenize
 from .names import (
+    BIT_OPERATOR_ERROR,
     BIT_OPERATORS,
     BITANGENT,
     FALLBACK_ATTRIBUTES,
     NOT_IN_120,
+    PRECISION_ERROR,
     PRECISIONS,
     QUALIFIERS,
     RESERVED_120,
@@ -132,12 +134,13 @@ def _analyse(
     pre = preprocess(src, flags)
     _check_dialect(pre.items)
     items = split_top_level(pre.items)
-    called = set(used_slots(pre.text()))  # #define bodies included
+    code = strip_comments(pre.text())  # a commented-out call is no call (nor a declaration)
+    called = set(used_slots(code))  # #define bodies included
     stage_providers = [(slot, kind) for slot, kind in providers if slot in called]
     missing = called - {slot for slot, _ in stage_providers}
     if missing:  # the variant was made from other text than this: a bug, but say it plainly
         raise ShaderError(f"{stage} stage calls providers {sorted(missing)} the variant lacks")
-    text = provider_source(stage_providers) + fiber_source(pre.text())
+    text = provider_source(stage_providers) + fiber_source(code)
     gen = Source("<providers>", text)
     provider_items = split_top_level(group_directives(tokenize(gen)))
     st = Stage(stage, src, pre, items, provider_items)
@@ -150,8 +153,15 @@ def _analyse(
                 "remove your definition and call it as the assignment does",
             )
     if "main" not in defined:
-        at = items[0].first if items else Token("ws", "", src, 0)
-        raise tok_error(at, f"the {stage} shader has no main()")
+        # at the first code of the file; a file of only comments, blank lines or inactive
+        # #if blocks has none, and is told so at its first line
+        at = next((it.first for it in items if it.body), Token("ws", "", src, 0))
+        raise tok_error(
+            at, f"the {stage} shader has no main()",
+            "a stage needs 'void main() { ... }'" if any(it.body for it in items) else
+            "the file holds no code (only comments, blank lines or inactive #if blocks); "
+            "write 'void main() { ... }'",
+        )  # fmt: skip
     consts = _int_constants(items, pre.macros)
     for it in provider_items + items:
         if it.kind == "decl":
@@ -214,15 +224,11 @@ def _check_dialect(items: list) -> None:
                 "use another name"  # fmt: skip
             raise tok_error(tok, f"'{tok.text}' is a reserved word in GLSL 1.20", fix)
         if tok.kind == "id" and tok.text in NOT_IN_120:
-            raise tok_error(
-                tok, f"'{tok.text}' is not part of GLSL 1.20 (precision qualifiers came with "
-                "GLSL ES and 1.30)", "remove it: desktop GLSL 1.20 computes in full float",
-            )  # fmt: skip
+            message, fix = PRECISION_ERROR
+            raise tok_error(tok, message.format(word=tok.text), fix)
         if tok.kind == "punct" and tok.text in BIT_OPERATORS:
-            raise tok_error(
-                tok, f"'{tok.text}' is not part of GLSL 1.20 (integer bit operators and % came "
-                "in 1.30)", "use mod() on floats, or arithmetic (* 2, / 2) for shifts",
-            )  # fmt: skip
+            message, fix = BIT_OPERATOR_ERROR
+            raise tok_error(tok, message.format(word=tok.text), fix)
 
 
 def _int_constants(items: list[TopItem], macros: dict[str, Macro]) -> dict[str, int]:

@@ -1,0 +1,7 @@
+#ifş
+#endif
+#error AÿB
+#if
+#endif
+int aÿ
+#define A "ÿ

@@ -1,0 +1,6 @@
+#define n#0#
+#define m #0#
+#if m
+#endif
+#define n()
+int n"

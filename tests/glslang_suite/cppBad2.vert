@@ -1,0 +1,3 @@
+#define a b(
+#define b(x)
+b(a)

@@ -1,0 +1,3 @@
+#define f =y(.
+#define y(m)
+y(f)

@@ -1,0 +1,4 @@
+int,i=
+#define f g(#g(y
+#define g(m)
+g(f)

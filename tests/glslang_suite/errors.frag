@@ -1,0 +1,4 @@
+int main(int foo)
+{
+    return 1;
+}

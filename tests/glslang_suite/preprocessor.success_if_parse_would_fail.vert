@@ -1,0 +1,4 @@
+int x() {
+  something that shouldnt compile;
+}
+
