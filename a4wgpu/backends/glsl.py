@@ -19,6 +19,7 @@ from typing import Any
 from ..errors import ShaderError
 from ..shaders.glsl import Source, Translation, load_sources, scan_glsl, translate_program
 from ..shaders.glsl.glslang import glslang_executable
+from ..shaders.glsl.placement import place_operation
 from ..shaders.variants import Variant
 
 # wgpu-py takes a string as GLSL when it starts with '#version' and reads the stage from the
@@ -26,6 +27,9 @@ from ..shaders.variants import Variant
 # (a user shader called "Invert" or "Composite" would pick the wrong stage).
 _LABELS = {"vertex": "glsl vert", "fragment": "glsl frag"}
 _SPAN = re.compile(r"Error \{ kind: (.*?), meta: Span \{ start: (\d+), end: (\d+) \} \}")
+_OPERATION = re.compile(
+    r"Operation (\w+) can't work with \[\d+\] \(of type (\w+)\) and \[\d+\] \(of type (\w+)\)"
+)
 _FUNCTION = re.compile(r"Function \[\d+\] '([^']+)' is invalid")
 
 
@@ -138,6 +142,10 @@ def naga_error(tr: Translation, message: str, variant: Variant | None = None) ->
         fn = _FUNCTION.search(message)
         tok = tr.functions.get(fn.group(1)) if fn else None
         detail = _validation_detail(message)
+        op = _operation(message)
+        if tok is not None and fn is not None and op is not None:  # the operator itself
+            body = tr.bodies.get(fn.group(1), [])
+            tok = place_operation(body, tr.types, tr.returns, *op) or tok
         if fn and tok is None:
             detail = f"in function {fn.group(1)}: {detail}"
         loc = (tok.src, tok.pos) if tok is not None else None
@@ -168,6 +176,16 @@ def naga_error(tr: Translation, message: str, variant: Variant | None = None) ->
     if first is not None:
         err.line, err.column = first[0].line_col(first[1])  # type: ignore[attr-defined]
     return err
+
+
+def _operation(message: str) -> tuple[str, str, str] | None:
+    """(naga's operation, left type, right type) in GLSL terms of a binary operation naga
+    refused, or None."""
+    m = re.search(r"Operation (\w+) can't work with \[\d+\] \(of type (.+?)\) and \[\d+\] "
+                  r"\(of type (.+?)\)\s*$", message, re.M)  # fmt: skip
+    if m is None:
+        return None
+    return m.group(1), _glsl_terms(m.group(2)), _glsl_terms(m.group(3))
 
 
 def _caret(text: str, col: int) -> str:
@@ -260,8 +278,7 @@ def _glsl_terms(text: str) -> str:
         text,
     )
     text = re.sub(scalar, lambda m: _SCALARS.get(m.group(1), m.group(1)), text)  # fmt: skip
-    m = re.search(r"Operation (\w+) can't work with \[\d+\] \(of type (\w+)\) and "
-                  r"\[\d+\] \(of type (\w+)\)", text)  # fmt: skip
+    m = _OPERATION.search(text)
     if m:
         op = _OPERATORS.get(m.group(1), m.group(1))
         return (f"type mismatch: {m.group(2)} {op} {m.group(3)} is not defined in GLSL; convert "

@@ -30,7 +30,7 @@ from .names import (
     UNSUPPORTED_CALLS,
 )  # fmt: skip
 from .preprocessor import Directive, Item
-from .shapes import SCALAR, SCALAR_HELPERS, Shapes, declared_types, matrix_comp_mult
+from .shapes import SCALAR, SCALAR_HELPERS, TYPES, Shapes, declared_types, matrix_comp_mult
 from .sourcemap import Piece, SourceMap, Translation
 from .stage import Stage
 from .toplevel import TopItem
@@ -148,7 +148,9 @@ def emit(
     fn_tokens = {
         name: next(t for t in its[0].tokens if t.text == name) for name, its in functions.items()
     }
-    return Translation(st.stage, st.source, text, SourceMap(pieces), fn_tokens, tuple(warnings))
+    bodies = {name: its[0].tokens for name, its in functions.items()}
+    return Translation(st.stage, st.source, text, SourceMap(pieces), fn_tokens, tuple(warnings),
+                       bodies, dict(ctx.global_types), dict(ctx.returns))  # fmt: skip
 
 
 def _rewrite_decl(
@@ -401,6 +403,13 @@ class _Rewriter:
             name = t.text
             nxt = _next_sig(toks, i + 1)
             is_call = nxt is not None and toks[nxt].text == "("
+            if name == "while" and is_call:
+                assert nxt is not None
+                rewritten = self._while_declaration(toks, i, nxt)
+                if rewritten is not None:
+                    pieces, i = rewritten
+                    out += pieces
+                    continue
             if name == "gl_FragColor":
                 if stage != "fragment":
                     raise tok_error(t, "gl_FragColor is only available in the fragment shader")
@@ -454,6 +463,45 @@ class _Rewriter:
                 out.append(Piece(name, t, True))
             i += 1
         return out
+
+    def _while_declaration(
+        self, toks: list[Token], i: int, open_i: int
+    ) -> tuple[list[Piece], int] | None:
+        """``while (bool t = c) BODY`` (a declaration as the condition, GLSL 1.20 §6.3), which
+        naga cannot parse, as ``while (true) { bool t = c; if (!t) break; BODY }``: the same
+        meaning, ``continue`` included (it comes back to the declaration).  None where the
+        condition is an expression."""
+        head = _next_sig(toks, open_i + 1)
+        if head is None or toks[head].text not in TYPES:
+            return None
+        name_i = _next_sig(toks, head + 1)
+        if name_i is None or toks[name_i].kind != "id":
+            return None
+        _, close_i = _split_args(toks, open_i)
+        body_i = _next_sig(toks, close_i + 1)
+        if body_i is None:
+            return None
+        depth, end = 0, body_i
+        while end < len(toks):
+            x = toks[end].text
+            depth += x in "([{"
+            depth -= x in ")]}"
+            if depth == 0 and (x == "}" if toks[body_i].text == "{" else x == ";"):
+                break
+            end += 1
+        if toks[body_i].text in ("if", "for", "while", "do") or end >= len(toks):
+            raise tok_error(
+                toks[head], "a declaration as the condition of a while loop around a "
+                "statement of its own is more than the translator rewrites",
+                f"declare {toks[name_i].text} before the loop, or put the body in braces",
+            )  # fmt: skip
+        t, name = toks[i], toks[name_i].text
+        pieces = [Piece("while (true) { ", t, False)]
+        pieces += self._tokens(toks[open_i + 1 : close_i])
+        pieces.append(Piece(f"; if (!{name}) break; ", t, False))
+        pieces += self._tokens(toks[body_i : end + 1])
+        pieces.append(Piece(" }", toks[end], False))
+        return pieces, end + 1
 
     def _texture_call(self, toks: list[Token], i: int, open_i: int) -> tuple[list[Piece], int]:
         fn = toks[i]

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import bisect
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from .lexer import Source, Token
 
@@ -54,3 +54,8 @@ class Translation:
     source_map: SourceMap
     functions: dict[str, Token]  # user function name → its name token (for validation errors)
     warnings: tuple[str, ...] = ()  # file:line:col: what reads a default (unset uniforms, ...)
+    # for placing naga's span-less validation errors (placement.py): each user function's
+    # tokens, the stage's global types and the functions' return types
+    bodies: dict[str, list[Token]] = field(default_factory=dict)
+    types: dict[str, str] = field(default_factory=dict)
+    returns: dict[str, str] = field(default_factory=dict)
