@@ -3,6 +3,7 @@
     .venv/bin/python scripts/glslang_suite.py            # the table (markdown) and each file
     .venv/bin/python scripts/glslang_suite.py --record   # ask glslangValidator again and
                                                           # rewrite tests/glslang_suite/expected.tsv
+    .venv/bin/python scripts/glslang_suite.py --glslang-off   # the translator + naga alone
 
 The files (tests/glslang_suite/, see its README) are KhronosGroup/glslang's ``Test/*.vert|frag``
 of ``#version 110``, ``120`` or none that are GLSL.  The oracle is ``glslangValidator -d -l FILE``
@@ -20,6 +21,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import io
+import os
 import re
 import shutil
 import subprocess
@@ -146,7 +148,13 @@ def main_(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--record", action="store_true", help="rewrite expected.tsv")
     parser.add_argument("-v", "--verbose", action="store_true", help="print every file")
+    parser.add_argument(
+        "--glslang-off", action="store_true",
+        help="the translator and naga alone (A4WGPU_GLSLANG=0), as where glslang is missing",
+    )  # fmt: skip
     args = parser.parse_args(argv)
+    if args.glslang_off:
+        os.environ["A4WGPU_GLSLANG"] = "0"
     exe = shutil.which("glslangValidator")
     if args.record:
         if exe is None:

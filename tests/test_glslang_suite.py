@@ -66,3 +66,14 @@ def test_outcome_table(gpu):
     assert rows["both reject, at another line"] == 0
     assert rows["glslang accepts, a4wgpu fails"] == 0
     assert rows["glslang accepts, a4wgpu translates and naga compiles"] == 17
+
+
+def test_translator_alone_never_fails_internally(gpu, monkeypatch):
+    """Without glslangValidator (the translator's lexer, preprocessor and naga alone) every
+    file still gets a translation or one located error."""
+    monkeypatch.setenv("A4WGPU_GLSLANG", "0")
+    for path in FILES:
+        got = suite.translate_alone(path)
+        assert got.code in (0, 2), f"{path.name}: {got.message}"
+        if got.code == 2:
+            assert got.message.count("a4wgpu: error:") == 1, got.message

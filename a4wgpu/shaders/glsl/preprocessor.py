@@ -106,6 +106,11 @@ def preprocess(src: Source, flags: frozenset[str]) -> Preprocessed:
             continue
         d, name = item, item.name
         if name in ("if", "ifdef", "ifndef"):
+            if len(stack) >= MAX_IF_NESTING:
+                raise tok_error(
+                    d.at, f"#{name} nested {len(stack) + 1} deep: glslang allows "
+                    f"{MAX_IF_NESTING}", "flatten the conditionals (#elif, or && in one #if)",
+                )  # fmt: skip
             parent = active()
             value = parent and _condition(d, macros, flag_values)
             stack.append([value, value, parent, d])
@@ -209,15 +214,34 @@ def _condition(d: Directive, macros: dict[str, Macro], flags: dict[str, int]) ->
     return _PPExpr(args, macros, d).value() != 0
 
 
+_INT_MIN = -(2**31)
+#: glslang's preprocessor refuses #if nested deeper than this (PpContext.h maxIfNesting)
+MAX_IF_NESTING = 65
+
 _PP_OPS = {
     "||": lambda v, w: int(bool(v) or bool(w)), "&&": lambda v, w: int(bool(v) and bool(w)),
     "|": operator.or_, "^": operator.xor, "&": operator.and_,
     "==": lambda v, w: int(v == w), "!=": lambda v, w: int(v != w),
     "<": lambda v, w: int(v < w), ">": lambda v, w: int(v > w),
     "<=": lambda v, w: int(v <= w), ">=": lambda v, w: int(v >= w),
-    "<<": operator.lshift, ">>": operator.rshift, "+": operator.add, "-": operator.sub,
-    "*": operator.mul, "/": lambda v, w: int(v / w), "%": operator.mod,
+    # glslang's (Pp.cpp): a shift count outside 0..31 gives 0 (or -1 for >> of a negative)
+    "<<": lambda v, w: 0 if not 0 <= w < 32 else v << w,
+    ">>": lambda v, w: (-1 if v < 0 else 0) if not 0 <= w < 32 else v >> w,
+    "+": operator.add, "-": operator.sub,
+    "*": operator.mul, "/": lambda v, w: 0 if (v, w) == (_INT_MIN, -1) else _c_div(v, w),
+    "%": lambda v, w: 0 if (v, w) == (_INT_MIN, -1) else v - _c_div(v, w) * w,
 }  # fmt: skip
+
+
+def _c_div(v: int, w: int) -> int:
+    """C's integer division, truncating toward zero (Python's // floors)."""
+    q = abs(v) // abs(w)
+    return q if (v < 0) == (w < 0) else -q
+
+
+def _int32(v: int) -> int:
+    """``v`` wrapped to a 32-bit signed int, as glslang's preprocessor computes."""
+    return (v + 2**31) % 2**32 - 2**31
 
 
 class _PPExpr:
@@ -283,7 +307,7 @@ class _PPExpr:
             w = self._binary(level + 1)
             if op in ("/", "%") and w == 0:
                 raise tok_error(self.d.at, "division by zero in #if")
-            v = _PP_OPS[op](v, w)
+            v = _int32(_PP_OPS[op](v, w))
         return v
 
     def _unary(self) -> int:
@@ -291,7 +315,7 @@ class _PPExpr:
         if op in ("!", "-", "+", "~"):
             self.i += 1
             v = self._unary()
-            return {"!": int(not v), "-": -v, "+": v, "~": ~v}[op]
+            return _int32({"!": int(not v), "-": -v, "+": v, "~": ~v}[op])
         if op == "(":
             self.i += 1
             v = self._binary(0)
@@ -305,7 +329,7 @@ class _PPExpr:
             value = glsl_int(text)
             if value is None:
                 raise tok_error(self.d.at, f"#if needs integers, got {text}")
-            return value
+            return _int32(value)
         raise tok_error(self.d.at, f"cannot evaluate #if near {op or 'the end of the line'!r}")
 
 
