@@ -144,7 +144,9 @@ def emit(
                 f"\n// GLSL 1.20 built-ins naga lacks, of the same meaning\n{text}\n", None, False
             )
         ]
-    text = "".join(p.text for p in pieces)
+    # a byte of the file that is not UTF-8 can only be left in a comment (the lexer refuses it
+    # elsewhere): '?' for it, one character for one, so the source map's offsets hold
+    text = re.sub("[\udc80-\udcff]", "?", "".join(p.text for p in pieces))
     fn_tokens = {
         name: next(t for t in its[0].tokens if t.text == name) for name, its in functions.items()
     }
