@@ -141,3 +141,80 @@ def test_glslang_verdicts_as_messages(glslang, tmp_path, capsys, text, line, mes
         return
     assert code == 2
     assert f"{path}:{line}:" in err and message in err, err
+
+
+def rendered(tmp_path: Path, body: str, head: str = "") -> np.ndarray:
+    """The one colour ``body`` writes (as ``vec3 result``) on every pixel of the sphere."""
+    frag = (
+        f"#version 120\n{head}\nvoid main() {{\n{body}\n    gl_FragColor = vec4(result, 0.5);\n}}\n"
+    )
+    got = render_value(tmp_path, frag)
+    assert len(got) > 10
+    assert np.ptp(got, axis=0).max() == 0.0  # the same on every pixel
+    return got[0]
+
+
+def test_mat2_of_a_vec4(gpu, tmp_path):
+    body = "    mat2 m = mat2(vec4(0.1, 0.2, 0.3, 0.4));\n    vec2 v = m * vec2(1.0, 2.0);\n"
+    got = rendered(tmp_path, body + "    vec3 result = vec3(m[0].y, v);")
+    m = np.array([0.1, 0.2, 0.3, 0.4]).reshape(2, 2).T  # column-major: columns (.1 .2) (.3 .4)
+    np.testing.assert_allclose(got, [m[1, 0], *(m @ [1.0, 2.0])], atol=1e-6)
+
+
+def test_outer_product_of_vectors_of_different_sizes(gpu, tmp_path):
+    got = rendered(tmp_path, "    mat2x3 m = outerProduct(vec3(0.1, 0.2, 0.3), vec2(0.5, 2.0));\n"
+                   "    mat3x2 n = outerProduct(vec2(0.25, 0.5), vec3(1.0, 0.5, 0.25));\n"
+                   "    vec3 result = vec3(m[1].z, m[0].y, n[2].y);")  # fmt: skip
+    m = np.outer([0.1, 0.2, 0.3], [0.5, 2.0])  # rows: c, columns: r; GLSL's m[j] is column j
+    n = np.outer([0.25, 0.5], [1.0, 0.5, 0.25])
+    np.testing.assert_allclose(got, [m[2, 1], m[1, 0], n[1, 2]], atol=1e-6)
+
+
+def test_assignment_through_a_swizzle_of_a_matrix_column(gpu, tmp_path):
+    got = rendered(tmp_path, "    mat3 m = mat3(0.0);\n    int i = 1;\n"
+                   "    m[i].xy = vec2(0.25, 0.5);\n    m[2].zx = vec2(0.75, 0.125);\n"
+                   "    m[i].yx += vec2(0.125, 0.0625);\n"
+                   "    vec3 result = vec3(m[1].x, m[1].y, m[2].z + m[2].x);")  # fmt: skip
+    m = np.zeros((3, 3))  # m[column][row], as GLSL indexes
+    m[1][[0, 1]] = [0.25, 0.5]
+    m[2][[2, 0]] = [0.75, 0.125]
+    m[1][[1, 0]] += [0.125, 0.0625]
+    np.testing.assert_allclose(got, [m[1][0], m[1][1], m[2][2] + m[2][0]], atol=1e-6)
+
+
+def test_struct_comparison_and_a_constructor_with_an_array(gpu, tmp_path):
+    head = "struct P { vec2 a; float b; };\nstruct A { float v[2]; P p; };"
+    got = rendered(
+        tmp_path,
+        """    P s = P(vec2(1.0, 2.0), 0.5);
+    P t = P(vec2(1.0, 2.0), 0.5);
+    P u = P(vec2(1.0, 3.0), 0.5);
+    A x = A(float[2](0.25, 0.5), s);
+    A y = A(float[2](0.25, 0.5), u);
+    float same = (s == t && !(s != t)) ? 1.0 : 0.0;
+    float differ = (s != u && x != y) ? 1.0 : 0.0;
+    vec3 result = vec3(same, differ, x.v[0] + x.v[1] + x.p.b);""",
+        head,
+    )
+    s, t, u = ((1.0, 2.0), 0.5), ((1.0, 2.0), 0.5), ((1.0, 3.0), 0.5)
+    x, y = ((0.25, 0.5), s), ((0.25, 0.5), u)
+    want = [float(s == t), float(s != u and x != y), 0.25 + 0.5 + s[1]]
+    np.testing.assert_allclose(got, want, atol=1e-6)
+
+
+def test_index_of_a_bracketed_conditional(gpu, tmp_path):
+    got = rendered(
+        tmp_path,
+        """    vec4 a = vec4(0.1, 0.2, 0.3, 0.4);
+    vec4 b = vec4(0.5, 0.6, 0.7, 0.8);
+    float k = 1.0;
+    vec3 result = vec3((k > 2.0 ? a : b)[3], (k > 0.5 ? a : b)[1],
+                       (k > 2.0 ? a : k > 0.5 ? b : a)[2]);""",
+    )
+    a, b, k = np.array([0.1, 0.2, 0.3, 0.4]), np.array([0.5, 0.6, 0.7, 0.8]), 1.0
+    want = [
+        (a if k > 2 else b)[3],
+        (a if k > 0.5 else b)[1],
+        (a if k > 2 else b if k > 0.5 else a)[2],
+    ]
+    np.testing.assert_allclose(got, want, atol=1e-6)

@@ -16,6 +16,15 @@ from .around_main import (
 )  # fmt: skip
 from .interface import LEGACY_TEXTURES, interface_blocks
 from .lexer import Token, significant, tok_error
+from .naga_gaps import (
+    has_array_member,
+    mat2_from_vec4,
+    outer_products,
+    split_conditional,
+    struct_equal,
+    struct_maker,
+    struct_members,
+)  # fmt: skip
 from .names import (
     ALLOWED_BUILTINS,
     BITANGENT,
@@ -134,11 +143,11 @@ def emit(
         gen(f"    {PREFIX}main();\n")
         pieces += epilogue
         gen("}\n")
-    if ctx.helpers:  # genType built-ins on float, matrixCompMult: naga lacks these
+    if ctx.helpers or ctx.gap_helpers:  # built-ins and constructs naga lacks (naga_gaps.py)
         text = "\n".join(
-            matrix_comp_mult() if h == "matrixCompMult" else SCALAR_HELPERS[h]
-            for h in sorted(ctx.helpers)
-        )
+            [matrix_comp_mult() if h == "matrixCompMult" else SCALAR_HELPERS[h]
+             for h in sorted(ctx.helpers)] + list(ctx.gap_helpers.values())
+        )  # fmt: skip
         pieces[helpers_at:helpers_at] = [
             Piece(
                 f"\n// GLSL 1.20 built-ins naga lacks, of the same meaning\n{text}\n", None, False
@@ -305,12 +314,18 @@ class _Rewriter:
             self.global_types[var.name] = var.type + ("[]" if var.array is not None else "")
         self.shapes = Shapes(self.global_types, self.returns)
         self.as_float: set[int] = set()  # ids of int literals returned by a float function
+        globals_ = [t for it in st.items if it.kind == "decl" for t in it.tokens]
+        self.structs = struct_members(globals_)
+        self.gap_helpers: dict[str, str] = {}  # name → text, in the order they are needed
+        self.global_structs = self._struct_vars(globals_, {})
+        self.struct_vars = self.global_structs
 
     def enter_function(self, it: TopItem) -> None:
         """Typing context of a function: its parameters and locals, and ``return 0;`` in a
         float function (naga converts no returned int, GLSL 1.20 does)."""
         types = declared_types(it.tokens, dict(self.global_types))
         self.shapes = Shapes(types, self.returns)
+        self.struct_vars = self._struct_vars(it.tokens, dict(self.global_structs))
         if self.returns.get(it.name) != "float":
             return
         sig = significant(it.tokens)
@@ -335,6 +350,16 @@ class _Rewriter:
     def leave_function(self) -> None:
         self.shapes = Shapes(self.global_types, self.returns)
         self.as_float = set()
+        self.struct_vars = self.global_structs
+
+    def _struct_vars(self, toks: list[Token], into: dict[str, str]) -> dict[str, str]:
+        """``name → struct type`` of every ``S name`` (not an array) among ``toks``."""
+        sig = significant(toks)
+        for k in range(len(sig) - 2):
+            if sig[k].text in self.structs and sig[k + 1].kind == "id" and \
+                    sig[k + 2].text != "[" and (k == 0 or sig[k - 1].text != "struct"):  # fmt: skip
+                into[sig[k + 1].text] = sig[k].text
+        return into
 
     def trivia(self, items: list[Item]) -> list[Piece]:
         return self.rewrite(items)
@@ -395,6 +420,12 @@ class _Rewriter:
                 out.append(Piece(columns[id(t)], t, False))
                 i += 1
                 continue
+            if t.text == "(" and t.kind == "punct":
+                rewritten = self._indexed_conditional(toks, i)
+                if rewritten is not None:
+                    pieces, i = rewritten
+                    out += pieces
+                    continue
             if t.kind != "id":
                 if id(t) in self.as_float:
                     out.append(Piece(t.text + ".0", t, False))
@@ -405,6 +436,11 @@ class _Rewriter:
             name = t.text
             nxt = _next_sig(toks, i + 1)
             is_call = nxt is not None and toks[nxt].text == "("
+            gap = self._naga_gap(toks, i, nxt if is_call else None)
+            if gap is not None:
+                pieces, i = gap
+                out += pieces
+                continue
             if name == "while" and is_call:
                 assert nxt is not None
                 rewritten = self._while_declaration(toks, i, nxt)
@@ -465,6 +501,101 @@ class _Rewriter:
                 out.append(Piece(name, t, True))
             i += 1
         return out
+
+    def _naga_gap(
+        self, toks: list[Token], i: int, open_i: int | None
+    ) -> tuple[list[Piece], int] | None:
+        """The rewrites of naga_gaps.py that start at the identifier ``toks[i]``."""
+        t = toks[i]
+        name = t.text
+        if open_i is not None and name == "mat2":
+            args, _ = _split_args(toks, open_i)
+            if len(args) == 1 and self.shapes.components(args[0]) == 4:
+                self.gap_helpers.setdefault(PREFIX + "mat2", mat2_from_vec4())
+                return [Piece(PREFIX + "mat2", t, False)], i + 1
+        if open_i is not None and name == "outerProduct":
+            self.gap_helpers.setdefault(PREFIX + "outerProduct", outer_products())
+            return [Piece(PREFIX + "outerProduct", t, False)], i + 1
+        if open_i is not None and has_array_member(name, self.structs):
+            return [Piece(struct_maker(name, self.structs, self.gap_helpers), t, False)], i + 1
+        before = _prev_sig(toks, i)
+        after_member = before is not None and toks[before].text == "."
+        if name in self.struct_vars and not after_member:
+            op_i = _next_sig(toks, i + 1)
+            other_i = _next_sig(toks, op_i + 1) if op_i is not None else None
+            end_i = _next_sig(toks, other_i + 1) if other_i is not None else None
+            if op_i is not None and toks[op_i].text in ("==", "!=") and other_i is not None \
+                    and self.struct_vars.get(toks[other_i].text) == self.struct_vars[name] \
+                    and (end_i is None or toks[end_i].text not in (".", "[", "(")):  # fmt: skip
+                helper = struct_equal(self.struct_vars[name], self.structs, self.gap_helpers)
+                neg = "!" if toks[op_i].text == "!=" else ""
+                other = toks[other_i]
+                return [Piece(f"{neg}{helper}(", t, False), Piece(name, t, True),
+                        Piece(", ", toks[op_i], False), Piece(other.text, other, True),
+                        Piece(")", other, False)], other_i + 1  # fmt: skip
+        return self._column_swizzle_assignment(toks, i, before)
+
+    def _column_swizzle_assignment(
+        self, toks: list[Token], i: int, before: int | None
+    ) -> tuple[list[Piece], int] | None:
+        """``m[i].xy op= e;`` of a matrix ``m``, a statement of its own, as
+        ``{ vecR a4_column = m[i]; a4_column.xy op= e; m[i] = a4_column; }``."""
+        type_ = self.shapes.types.get(toks[i].text, "")
+        m = re.fullmatch(r"mat([234])(?:x([234]))?", type_)
+        open_i = _next_sig(toks, i + 1)
+        if m is None or open_i is None or toks[open_i].text != "[":
+            return None
+        if before is not None and toks[before].text not in (";", "{", "}", ")", "else"):
+            return None
+        _, close_i = _split_args(toks, open_i)
+        dot_i = _next_sig(toks, close_i + 1)
+        field_i = _next_sig(toks, dot_i + 1) if dot_i is not None else None
+        op_i = _next_sig(toks, field_i + 1) if field_i is not None else None
+        if op_i is None or toks[dot_i].text != "." or len(toks[field_i].text) < 2 or \
+                toks[op_i].text not in ("=", "+=", "-=", "*=", "/="):  # fmt: skip
+            return None
+        depth, end = 0, op_i
+        while end < len(toks) and not (depth == 0 and toks[end].text == ";"):
+            depth += toks[end].text in "([{"
+            depth -= toks[end].text in ")]}"
+            if depth < 0:
+                return None  # inside a for (...) header: not a statement of its own
+            end += 1
+        if end >= len(toks):
+            return None
+        t, column = toks[i], f"{PREFIX}column"
+        index = self._tokens(toks[open_i : close_i + 1])
+        pieces = [Piece(f"{{ vec{m.group(2) or m.group(1)} {column} = ", t, False),
+                  Piece(t.text, t, True), *index, Piece(f"; {column}", t, False)]  # fmt: skip
+        pieces += self._tokens(toks[dot_i:end])
+        pieces += [Piece("; ", toks[end], False), Piece(t.text, t, True)]
+        pieces += self._tokens(toks[open_i : close_i + 1])
+        pieces.append(Piece(f" = {column}; }}", toks[end], False))
+        return pieces, end + 1
+
+    def _indexed_conditional(self, toks: list[Token], i: int) -> tuple[list[Piece], int] | None:
+        """``(c ? a : b)[i]`` as ``(c ? (a)[i] : (b)[i])`` (naga_gaps.py)."""
+        _, close_i = _split_args(toks, i)
+        open_index = _next_sig(toks, close_i + 1) if close_i < len(toks) else None
+        if open_index is None or toks[open_index].text != "[":
+            return None
+        inner = toks[i + 1 : close_i]
+        if split_conditional(significant(inner)) is None:
+            return None
+        _, close_index = _split_args(toks, open_index)
+        index = toks[open_index : close_index + 1]
+
+        def branch(part: list[Token]) -> list[Piece]:
+            parts = split_conditional(significant(part))
+            if parts is None:
+                return [Piece("(", part[0] if part else toks[i], False), *self._tokens(part),
+                        Piece(")", toks[close_i], False), *self._tokens(index)]  # fmt: skip
+            cond, then, other = parts
+            return [Piece("(", toks[i], False), *self._tokens(cond), Piece(" ? ", toks[i], False),
+                    *branch(then), Piece(" : ", toks[i], False), *branch(other),
+                    Piece(")", toks[close_i], False)]  # fmt: skip
+
+        return branch(inner), close_index + 1
 
     def _while_declaration(
         self, toks: list[Token], i: int, open_i: int
@@ -571,6 +702,13 @@ def _sig_indices(toks: list[Token], i: int, count: int) -> list[int]:
             out.append(i)
         i += 1
     return out
+
+
+def _prev_sig(toks: list[Token], i: int) -> int | None:
+    for j in range(i - 1, -1, -1):
+        if not toks[j].trivia:
+            return j
+    return None
 
 
 def _next_sig(toks: list[Token], i: int) -> int | None:
