@@ -218,3 +218,20 @@ def test_index_of_a_bracketed_conditional(gpu, tmp_path):
         (a if k > 2 else b if k > 0.5 else a)[2],
     ]
     np.testing.assert_allclose(got, want, atol=1e-6)
+
+
+def test_precision_words_and_450_keywords_are_names_in_120(gpu, tmp_path, capsys):
+    """``lowp``, ``precision`` (and ``sample``) are plain identifiers in GLSL 1.20, as glslang
+    takes them, also as globals with initializers; as qualifiers they are refused."""
+    head = "float lowp;\nfloat precision = 0.5;\nfloat sample = 0.125;"
+    got = rendered(
+        tmp_path, "    lowp = 0.25;\n    vec3 result = vec3(lowp, precision, sample);", head
+    )
+    np.testing.assert_allclose(got, [0.25, 0.5, 0.125], atol=1e-6)
+    (tmp_path / "Q.frag").write_text(
+        "#version 120\nlowp float f;\nvoid main() { gl_FragColor = vec4(f); }\n"
+    )
+    code, _, err = run_cli(
+        capsys, "translate", str(tmp_path / "Q.frag"), "--no-validate", "--no-wgsl"
+    )
+    assert code == 2 and f"{tmp_path / 'Q.frag'}:2:1: 'lowp' is not part of GLSL 1.20" in err

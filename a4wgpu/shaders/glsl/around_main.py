@@ -142,11 +142,12 @@ def move_initializers(ctx: Any, it: TopItem, initializers: list[Piece]) -> list[
         decl = part if eq is None else part[:eq]
         for tok in head:
             pieces += [Piece(tok.text, tok, True), Piece(" ", None, False)]
-        for tok in decl:
-            pieces.append(Piece(tok.text, tok, True))
+        pieces += ctx.rewrite(decl)  # a name that is a 450 keyword is renamed, as elsewhere
         pieces.append(Piece(";\n", part[0], False))
         if eq is not None:
-            initializers.append(Piece(f"    {part[0].text} = ", part[0], False))
+            initializers.append(Piece("    ", part[0], False))
+            initializers += ctx.rewrite(part[:1])
+            initializers.append(Piece(" = ", part[0], False))
             initializers += ctx.rewrite(_spaced(part[eq + 1 :]))
             initializers.append(Piece(";\n", part[-1], False))
     return pieces

@@ -67,8 +67,11 @@ _TOKEN = re.compile(
 )
 
 
-def tokenize(src: Source) -> list[Token]:
-    """All tokens of ``src``, trivia (whitespace, newlines, comments) included."""
+def tokenize(src: Source, lenient: bool = False) -> list[Token]:
+    """All tokens of ``src``, trivia (whitespace, newlines, comments) included.  ``lenient``:
+    a character no token starts with becomes a token of kind ``bad`` (the preprocessor refuses
+    it where it is active, so an earlier error is reported first, in file order as glslang
+    reads it, and an inactive ``#if 0`` block may hold anything)."""
     tokens: list[Token] = []
     pos, text = 0, src.text
     if text.startswith(BOM):  # a UTF-8 byte-order mark, as editors on Windows write: no code
@@ -76,8 +79,12 @@ def tokenize(src: Source) -> list[Token]:
         pos = 1
     while pos < len(text):
         m = _TOKEN.match(text, pos)
+        if m is None and lenient:
+            tokens.append(Token("bad", text[pos], src, pos))
+            pos += 1
+            continue
         if m is None:
-            raise error(src, pos, *_unexpected(text[pos]))
+            raise error(src, pos, *unexpected_character(text[pos]))
         kind = m.lastgroup or "punct"
         if kind == "open":
             raise error(src, pos, "unterminated /* comment")
@@ -86,7 +93,13 @@ def tokenize(src: Source) -> list[Token]:
     return tokens
 
 
-def _unexpected(char: str) -> tuple[str, str]:
+def bad_token_error(tok: Token) -> ShaderError:
+    """The error for a ``bad`` token of a lenient tokenize."""
+    message, fix = unexpected_character(tok.text)
+    return error(tok.src, tok.pos, message, fix)
+
+
+def unexpected_character(char: str) -> tuple[str, str]:
     """(message, fix) for a character no GLSL token starts with."""
     if "\udc80" <= char <= "\udcff":  # a byte read_glsl could not decode (surrogateescape)
         return (f"byte 0x{ord(char) - 0xDC00:02X} is not text: the file is not UTF-8 (nor ASCII)",

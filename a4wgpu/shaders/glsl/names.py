@@ -28,7 +28,7 @@ _RENAMED_WORDS = (
     "sample buffer shared texture smooth layout patch subroutine common partition active "
     "resource precise coherent restrict readonly writeonly noperspective uint uvec2 uvec3 "
     "uvec4 sampler samplerShadow texture1D texture3D textureCube texture2DArray "
-    "subpassInput atomic_uint image1D image2D image3D imageCube"
+    "subpassInput atomic_uint image1D image2D image3D imageCube lowp mediump highp precision"
 )
 RENAMED = frozenset(_RENAMED_WORDS.split())
 # Texture functions on the framework's textures: name → (sampler type, kind, arguments).

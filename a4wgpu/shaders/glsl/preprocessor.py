@@ -6,7 +6,15 @@ import operator
 from dataclasses import dataclass
 from typing import ClassVar
 
-from .lexer import Source, Token, significant, tok_error, tokenize
+from .lexer import (
+    Source,
+    Token,
+    bad_token_error,
+    significant,
+    tok_error,
+    tokenize,
+    unexpected_character,
+)  # fmt: skip
 
 # --- preprocessor: directives and conditionals --------------------------------------------------
 
@@ -98,13 +106,20 @@ def preprocess(src: Source, flags: frozenset[str]) -> Preprocessed:
     def active() -> bool:
         return all(entry[0] for entry in stack)
 
-    for item in group_directives(tokenize(src)):
+    for item in group_directives(tokenize(src, lenient=True)):
         if not isinstance(item, Directive):
             if active():
+                if item.kind == "bad":
+                    raise bad_token_error(item)
                 items.append(item)
                 seen_code = seen_code or not item.trivia
             continue
         d, name = item, item.name
+        bad = next((t for t in d.tokens if t.kind == "bad"), None)
+        if bad is not None and active() and name not in ("else", "endif"):
+            if name in ("if", "elif", "ifdef", "ifndef"):  # as glslang: at the directive
+                raise tok_error(d.at, f"#{name}: " + unexpected_character(bad.text)[0])
+            raise bad_token_error(bad)
         if name in ("if", "ifdef", "ifndef"):
             if len(stack) >= MAX_IF_NESTING:
                 raise tok_error(

@@ -34,6 +34,7 @@ from .names import (
     VARYING_TYPES,
 )  # fmt: skip
 from .preprocessor import Macro, glsl_int, group_directives, preprocess
+from .shapes import TYPES
 from .sourcemap import Translation
 from .stage import Stage, Var
 from .toplevel import TopItem, split_top_level
@@ -206,9 +207,8 @@ def _check_dialect(items: list) -> None:
     """Refuse what GLSL 1.20 does not have but a 450 compiler would take (as glslang does), and
     what is too deep for naga."""
     depth = statement = 0
-    for tok in items:
-        if not isinstance(tok, Token) or tok.trivia:
-            continue
+    sig = [tok for tok in items if isinstance(tok, Token) and not tok.trivia]
+    for k, tok in enumerate(sig):
         depth += tok.text in ("(", "[", "{")
         depth -= tok.text in (")", "]", "}")
         statement = 0 if tok.text in (";", "{", "}") else statement + 1
@@ -223,7 +223,21 @@ def _check_dialect(items: list) -> None:
             fix = "use if/else instead" if tok.text in ("switch", "case", "default") else \
                 "use another name"  # fmt: skip
             raise tok_error(tok, f"'{tok.text}' is a reserved word in GLSL 1.20", fix)
-        if tok.kind == "id" and tok.text in NOT_IN_120:
+        after = sig[k + 1].text if k + 1 < len(sig) else ""
+        at_statement_start = k == 0 or sig[k - 1].text in (";", "}")
+        if (
+            depth == 0
+            and at_statement_start
+            and tok.text in ("in", "out", "inout")
+            and (after in TYPES or after in ("centroid", "smooth", "flat", "invariant"))
+        ):  # in file order with the rest, so the first of these errors is the one reported
+            raise tok_error(
+                tok, f"'{tok.text}' at global scope is GLSL 1.30+, not 1.20",
+                "use 'attribute' (vertex inputs) or 'varying' as the assignment does",
+            )  # fmt: skip
+        if tok.kind == "id" and tok.text in NOT_IN_120 and (after in TYPES or after in PRECISIONS):
+            # a qualifier (`precision highp float;`, `lowp vec4 c`); as a name (`float lowp;`)
+            # it is legal 1.20, as glslang takes it, and renamed (a keyword in 450)
             message, fix = PRECISION_ERROR
             raise tok_error(tok, message.format(word=tok.text), fix)
         if tok.kind == "punct" and tok.text in BIT_OPERATORS:
@@ -263,10 +277,9 @@ def _declare(st: Stage, it: TopItem, consts: dict[str, int]) -> None:
         for q in quals:
             if q.text in ("in", "out", "inout"):
                 raise tok_error(
-                    q,
-                    f"'{q.text}' at global scope is GLSL 1.30+, not 1.20",
-                    "use 'attribute' or 'varying' as the assignment does",
-                )
+                    q, f"'{q.text}' at global scope is GLSL 1.30+, not 1.20",
+                    "use 'attribute' (vertex inputs) or 'varying' as the assignment does",
+                )  # fmt: skip
         return
     if len(storage) > 1:
         raise tok_error(storage[1], f"'{storage[0].text} {storage[1].text}' is not valid")
