@@ -4,7 +4,8 @@ translation or one error paragraph at a line of the file (exit 2).
 Seeded (the same cases every run), a few hundred in all, no GPU (``--no-validate``) and
 glslangValidator off, so that the translator's own lexer, preprocessor and analysis are what
 each case reaches: token soup of GLSL's vocabulary, truncations of the reference shaders at
-every kind of place, and files of only comments, blank lines and directives.
+every kind of place, and files of only comments, blank lines and directives.  A file without
+code also goes through ``render`` and ``grade`` (with the GPU), which must say the same.
 """
 
 from __future__ import annotations
@@ -94,3 +95,26 @@ def test_a_file_without_code_is_told_it_has_no_main(tmp_path, monkeypatch, capsy
     code, _, err = run_cli(capsys, "translate", str(path), "--no-validate", "--no-wgsl")
     assert code == 2
     assert f"{path}:1:1: the fragment shader has no main()" in err
+
+
+def test_render_and_grade_of_a_comment_only_shader(gpu, tmp_path, capsys):
+    """The same file through render (a shader folder) and grade: an error at its line, "does
+    not compile" — never an internal error or "crashed"."""
+    shaders = tmp_path / "class" / "alice"
+    shaders.mkdir(parents=True)
+    (shaders / "Phong.vert").write_text((ROOT / "glsl_ref" / "Phong.vert").read_text())
+    (shaders / "Phong.frag").write_text("// nothing here yet\n")
+    scene = str(ROOT / "scenes" / "TestScenePhong.xml")
+    out = tmp_path / "phong.png"
+    code, _, err = run_cli(capsys, "render", scene, "--backend", "glsl", "--shader-dir",
+                           str(shaders), "--size", "16x12", "-o", str(out))  # fmt: skip
+    assert code == 2 and not out.exists()
+    assert f"{shaders / 'Phong.frag'}:1:1: the fragment shader has no main()" in err
+    report = str(tmp_path / "rep")
+    code, _, err = run_cli(capsys, "grade", str(tmp_path / "class"), "-o", report, "--scenes",
+                           scene, "--size", "16x12", "--workers", "1", "-q")  # fmt: skip
+    assert code == 0, err
+    rows = (tmp_path / "rep" / "results.csv").read_text().splitlines()
+    phong = [row for row in rows if row.startswith("alice,Phong,")]
+    assert phong and all(",does not compile," in row for row in phong), phong
+    assert "the fragment shader has no main()" in phong[0]
