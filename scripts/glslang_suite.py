@@ -128,8 +128,10 @@ def classify(want: Expected, got: Outcome) -> str:
         return "glslang accepts, a4wgpu fails"
     if got.code == 0:
         return "glslang rejects, a4wgpu accepts"
-    if want.line is None or want.line == got.line:
-        return "both reject, at the same line (or glslang names none)"
+    if want.line is None:
+        return "both reject (glslang names no line: a link error or #version's profile)"
+    if want.line == got.line:
+        return "both reject, at glslang's line"
     return "both reject, at another line"
 
 
@@ -137,7 +139,8 @@ ROWS = (
     "glslang accepts, a4wgpu translates and naga compiles",
     "glslang accepts, a4wgpu names why it refuses (by design or a naga gap)",
     "glslang accepts, a4wgpu fails",
-    "both reject, at the same line (or glslang names none)",
+    "both reject, at glslang's line",
+    "both reject (glslang names no line: a link error or #version's profile)",
     "both reject, at another line",
     "glslang rejects, a4wgpu accepts",
     "internal error",
@@ -166,7 +169,7 @@ def main_(argv: list[str] | None = None) -> int:
         want, got = table[path.name], translate_alone(path)
         row = classify(want, got)
         counts[row] += 1
-        if args.verbose or row not in (ROWS[0], ROWS[1], ROWS[3]):
+        if args.verbose or row not in ROWS[:2] + ROWS[3:5]:
             glslang = "accepts" if want.accepted else f"exit {want.exit} line {want.line}"
             first = got.message.splitlines()[0][:150] if got.message else ""
             print(f"{path.name}: {row}; glslang {glslang}; a4wgpu exit {got.code} "

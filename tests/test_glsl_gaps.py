@@ -3,6 +3,7 @@ checked against the same computation in numpy; and where errors are placed witho
 
 from __future__ import annotations
 
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -235,3 +236,20 @@ def test_precision_words_and_450_keywords_are_names_in_120(gpu, tmp_path, capsys
         capsys, "translate", str(tmp_path / "Q.frag"), "--no-validate", "--no-wgsl"
     )
     assert code == 2 and f"{tmp_path / 'Q.frag'}:2:1: 'lowp' is not part of GLSL 1.20" in err
+
+
+def test_a_byte_order_mark(gpu, glslang, tmp_path, monkeypatch, capsys):
+    """The translator reads a UTF-8 byte-order mark; with glslang, its verdict on the file."""
+    path = tmp_path / "Bom.frag"
+    body = b"#version 120\nvoid main() { gl_FragColor = vec4(0.5); }\n"
+    path.write_bytes(b"\xef\xbb\xbf/* saved on Windows */\n" + body)
+    monkeypatch.setenv("A4WGPU_GLSLANG", "0")
+    code, out, err = run_cli(capsys, "translate", str(path), "--no-wgsl")
+    assert code == 0, err
+    assert "\ufeff" not in out
+    monkeypatch.setenv("A4WGPU_GLSLANG", "1")
+    reference = subprocess.run([glslang, str(path)], capture_output=True, check=False).returncode
+    code, _, err = run_cli(capsys, "translate", str(path), "--no-wgsl")
+    assert (code == 0) == (reference == 0), err
+    if code:  # glslang before 13 refuses the mark
+        assert f"{path}:1:" in err and "byte-order mark" in err, err

@@ -77,3 +77,21 @@ def test_translator_alone_never_fails_internally(gpu, monkeypatch):
         assert got.code in (0, 2), f"{path.name}: {got.message}"
         if got.code == 2:
             assert got.message.count("a4wgpu: error:") == 1, got.message
+
+
+@pytest.mark.parametrize(
+    ("name", "line", "message"),
+    [
+        ("cppDeepNest.frag", 66, "#if nested 66 deep: glslang allows 65"),
+        ("cppIntMinOverNegativeOne.frag", 1, "the fragment shader has no main()"),  # no #error
+        ("cppBad.vert", 3, "cannot evaluate #if near '#'"),  # before the '"' of line 6
+        ("badChars.frag", 1, "#if: byte 0xFE is not text: the file is not UTF-8"),
+        ("120.frag", 9, "'in' at global scope is GLSL 1.30+, not 1.20"),  # `float lowp;` is legal
+    ],
+)
+def test_translator_alone_reports_glslangs_first_error(monkeypatch, name, line, message):
+    """Without glslang, as glslang: #if in 32-bit ints nested at most 65 deep, in file order."""
+    monkeypatch.setenv("A4WGPU_GLSLANG", "0")
+    want, got = TABLE[name], suite.translate_alone(suite.SUITE / name)
+    assert got.code == 2 and message in got.message, got.message
+    assert got.line == line == (want.line or 1)

@@ -265,14 +265,14 @@ def _explain(src: Source, line: int, token: str, message: str) -> tuple[str, str
     if message.startswith("no matching overloaded function found"):
         return (f"no function '{token}' takes these arguments",
                 "check the number and the types of the arguments", token)  # fmt: skip
+    if line == 1 and src.text.startswith(BOM) and token in (BOM, "\ufffd"):
+        return ("the file starts with a UTF-8 byte-order mark, which this glslangValidator "
+                "refuses (glslang reads it since 9f37ad360)",
+                "save the file as UTF-8 without a byte-order mark", "")  # fmt: skip
     m = re.match(r"syntax error, unexpected (\w+)(?:, expecting (.+))?", message)
     word = next((w for w in re.findall(r"\w+", _code(text)) if w in NOT_IN_120), None)
     if m and word is not None:  # glslang says "syntax error" of `precision highp float;`
         return PRECISION_ERROR[0].format(word=word), PRECISION_ERROR[1], word
-    if m and line == 1 and token == BOM and src.text.startswith(BOM):
-        return ("the file starts with a UTF-8 byte-order mark, which this glslangValidator "
-                "refuses (glslang 13 and later read it)",
-                "save the file as UTF-8 without a byte-order mark", "")  # fmt: skip
     if m:
         got = _GLSLANG_TOKENS.get(m.group(1), m.group(1).lower().replace("_", " "))
         fix = "check the end of the statement before it"
