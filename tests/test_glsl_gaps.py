@@ -253,3 +253,18 @@ def test_a_byte_order_mark(gpu, glslang, tmp_path, monkeypatch, capsys):
     assert (code == 0) == (reference == 0), err
     if code:  # glslang before 13 refuses the mark
         assert f"{path}:1:" in err and "byte-order mark" in err, err
+
+
+def test_a_link_error_of_the_pair_is_placed_in_the_fragment_file(glslang, tmp_path, capsys):
+    """glslang (which links the pair) gives the mismatch no line; the translator's own check
+    places it at the fragment's declaration and names the vertex one."""
+    (tmp_path / "L.vert").write_text(
+        "#version 120\nvarying vec3 v;\nvoid main() { v = vec3(1.0); gl_Position = vec4(1.0); }\n"
+    )
+    (tmp_path / "L.frag").write_text(
+        "#version 120\nvarying vec2 v;\nvoid main() { gl_FragColor = vec4(v, 0.0, 1.0); }\n"
+    )
+    code, _, err = run_cli(capsys, "translate", str(tmp_path / "L.frag"), "--no-wgsl")
+    assert code == 2
+    assert f"{tmp_path / 'L.frag'}:2:14: varying v is vec2 here but vec3 in the vertex shader " \
+        f"({tmp_path / 'L.vert'}:2:14)" in err  # fmt: skip

@@ -157,17 +157,22 @@ def _run(
         _first_error("\n".join(sections.get(path, [])), at)
         for path, at in zip(files, versions, strict=True)
     ]
-    if all(found is None for found in out):  # rejected by a message outside the sections
-        found = _first_error(proc.stdout + proc.stderr, versions[0])
-        if found is None and _NO_MAIN not in proc.stdout + proc.stderr:  # unreadable: say so
-            found = (max(versions[0], 1), "", f"glslangValidator exited with {proc.returncode}")
-        out[0] = found
+    text = proc.stdout + proc.stderr
+    if all(found is None for found in out) and "ERROR: Linking" not in text:
+        # rejected, but by nothing we could read: say so, at the first stage
+        found = _first_error(text, versions[0])
+        out[0] = found or (
+            max(versions[0], 1),
+            "",
+            f"glslangValidator exited with {proc.returncode}",
+        )
     return tuple(out)
 
 
 _ERROR_NO_LINE = re.compile(r"^ERROR: (?!\S+:\d+: )(?!\d+ compilation errors)(.+?)\s*$", re.M)
-#: glslang's link error for a stage without main: the translator's own check says it at a line
-_NO_MAIN = "Missing entry point"
+#: glslang's link errors (-l: a stage without main, varyings of the two stages that differ) carry
+#: no line; the translator's own checks report each of them at its line, so they are left to it
+_LINKING = "Linking "
 
 
 def _first_error(output: str, at: int) -> Found | None:
@@ -179,7 +184,7 @@ def _first_error(output: str, at: int) -> Found | None:
             line = at + 1
         return line, token, message
     for m in _ERROR_NO_LINE.finditer(output):  # "#version: versions before 150 do not allow…"
-        if _NO_MAIN in m.group(1):
+        if m.group(1).startswith(_LINKING):
             continue
         token, _, message = m.group(1).partition(": ")
         return max(at, 1), token if message else "", message or token
