@@ -27,7 +27,12 @@ spans map back to the original 1.20 file, line and column.  Anything the transla
 into 450 is refused with a ``ShaderError`` naming the construct and ``file:line:col``.
 
 Where glslangValidator is installed, a user's file is checked by it first, with the framework's
-prelude (``glslang.py``): its verdict and its first error are the ones reported.
+prelude (``glslang.py``): its verdict (any non-zero exit) and its first error are the ones
+reported; the provider scan that picks the variant reads a file that does not preprocess as
+raw text, so that nothing of the translator's own reports before glslang.  What naga's GLSL
+parser cannot take but GLSL 1.20 has is rewritten to 450 of the same meaning
+(``naga_gaps.py``, and ``while (bool t = c)`` in ``emit.py``); a naga validation error without a
+span is placed at the operator it names (``placement.py``).
 
 Choices worth knowing:
 
