@@ -87,6 +87,9 @@ def test_translator_alone_never_fails_internally(gpu, monkeypatch):
         ("cppBad.vert", 3, "cannot evaluate #if near '#'"),  # before the '"' of line 6
         ("badChars.frag", 1, "#if: byte 0xFE is not text: the file is not UTF-8"),
         ("120.frag", 9, "'in' at global scope is GLSL 1.30+, not 1.20"),  # `float lowp;` is legal
+        ("cppNest.vert", 144, "#elif after #else"),
+        ("preprocessor.defined.vert", 2, "#define defined: this name is reserved"),
+        ("errors.frag", 1, "main() takes no parameters; declare it 'void main()'"),
     ],
 )
 def test_translator_alone_reports_glslangs_first_error(monkeypatch, name, line, message):

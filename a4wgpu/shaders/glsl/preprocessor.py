@@ -98,7 +98,7 @@ def preprocess(src: Source, flags: frozenset[str]) -> Preprocessed:
     macros: dict[str, Macro] = {f: Macro(f, None, []) for f in flags}
     flag_values = {f: 1 for f in flags}
     items: list[Item] = []
-    # stack entries: [this branch active, some branch taken, parent active, directive]
+    # stack entries: [this branch active, some branch taken, parent active, directive, #else seen]
     stack: list[list] = []
     version: Directive | None = None
     seen_code = False
@@ -128,18 +128,22 @@ def preprocess(src: Source, flags: frozenset[str]) -> Preprocessed:
                 )  # fmt: skip
             parent = active()
             value = parent and _condition(d, macros, flag_values)
-            stack.append([value, value, parent, d])
+            stack.append([value, value, parent, d, False])
         elif name == "elif":
             if not stack:
                 raise tok_error(d.at, "#elif without #if")
             entry = stack[-1]
+            if entry[4]:
+                raise tok_error(d.at, "#elif after #else", "put the #elif before the #else")
             value = entry[2] and not entry[1] and _condition(d, macros, flag_values)
             entry[0], entry[1] = value, entry[1] or value
         elif name == "else":
             if not stack:
                 raise tok_error(d.at, "#else without #if")
             entry = stack[-1]
-            entry[0], entry[1] = entry[2] and not entry[1], True
+            if entry[4]:
+                raise tok_error(d.at, "#else after #else", "one #if has one #else")
+            entry[0], entry[1], entry[4] = entry[2] and not entry[1], True, True
         elif name == "endif":
             if not stack:
                 raise tok_error(d.at, "#endif without #if")
@@ -161,6 +165,9 @@ def preprocess(src: Source, flags: frozenset[str]) -> Preprocessed:
             version = d
         elif name == "define":
             macro = _parse_define(d)
+            if macro.name == "defined" or macro.name.startswith("GL_"):
+                raise tok_error(d.args[0], f"#define {macro.name}: this name is reserved",
+                                "give the macro another name")  # fmt: skip
             if macro.name in macros and macro.name not in flags:
                 raise tok_error(
                     d.args[0],

@@ -163,12 +163,28 @@ def _analyse(
             "the file holds no code (only comments, blank lines or inactive #if blocks); "
             "write 'void main() { ... }'",
         )  # fmt: skip
+    _check_main(defined["main"])
     consts = _int_constants(items, pre.macros)
     for it in provider_items + items:
         if it.kind == "decl":
             _declare(st, it, consts)
     _check_const_initializers(st)
     return st
+
+
+def _check_main(main: TopItem) -> None:
+    """``void main()``: no parameters, no result (GLSL 1.20 §7; naga would say less, later)."""
+    sig = significant(main.tokens)
+    at = next(k for k, t in enumerate(sig) if t.text == "main")
+    params = []
+    for t in sig[at + 2 :]:
+        if t.text == ")":
+            break
+        params.append(t)
+    if params and [t.text for t in params] != ["void"]:
+        raise tok_error(sig[at], "main() takes no parameters", "declare it 'void main()'")
+    if [t.text for t in sig[:at]] != ["void"]:
+        raise tok_error(sig[at], "main() returns nothing", "declare it 'void main()'")
 
 
 def _check_const_initializers(st: Stage) -> None:
