@@ -1,10 +1,11 @@
 """No input makes ``a4wgpu translate`` fail with an internal error: every file gets a
 translation or one error paragraph at a line of the file (exit 2).
 
-Seeded (the same cases every run), a few hundred in all, no GPU (``--no-validate``) and
-glslangValidator off, so that the translator's own lexer, preprocessor and analysis are what
-each case reaches: token soup of GLSL's vocabulary, truncations of the reference shaders at
-every kind of place, and files of only comments, blank lines and directives.  A file without
+Seeded (the same cases every run), a few hundred in all, no GPU (``--no-validate``), with
+glslangValidator off (the translator's own lexer, preprocessor and analysis are what each case
+reaches) and, for a seventh of them, on: token soup of GLSL's vocabulary, truncations of the
+reference shaders at every kind of place, and files of only comments, blank lines and
+directives.  A file without
 code also goes through ``render`` and ``grade`` (with the GPU), which must say the same.
 """
 
@@ -60,10 +61,13 @@ def cases() -> list[tuple[str, str]]:
     return out
 
 
-def test_no_input_gives_an_internal_error(tmp_path, monkeypatch, capsys):
-    monkeypatch.setenv("A4WGPU_GLSLANG", "0")  # the translator's own checks
+@pytest.mark.parametrize("with_glslang", [False, True], ids=["translator", "glslang"])
+def test_no_input_gives_an_internal_error(tmp_path, monkeypatch, capsys, glslang, with_glslang):
+    """The translator's own checks on every case; glslang's verdict first on every 7th (a
+    process each)."""
+    monkeypatch.setenv("A4WGPU_GLSLANG", "1" if with_glslang else "0")
     outcomes = {0: 0, 2: 0}
-    for name, text in cases():
+    for name, text in cases()[:: 7 if with_glslang else 1]:
         path = tmp_path / name
         path.write_text(text, encoding="utf-8")
         code, _, err = run_cli(capsys, "translate", str(path), "--no-validate", "--no-wgsl")
@@ -73,7 +77,8 @@ def test_no_input_gives_an_internal_error(tmp_path, monkeypatch, capsys):
             assert err.count("a4wgpu: error:") == 1
         outcomes[code] += 1
         path.unlink()
-    assert outcomes[0] >= 3 and outcomes[2] >= 180, outcomes  # both kinds were reached
+    assert outcomes[0] >= (1 if with_glslang else 3), outcomes  # both kinds were reached
+    assert outcomes[2] >= (25 if with_glslang else 180), outcomes
 
 
 @pytest.mark.parametrize(
