@@ -162,6 +162,25 @@ def test_mat2_of_a_vec4(gpu, tmp_path):
     np.testing.assert_allclose(got, [m[1, 0], *(m @ [1.0, 2.0])], atol=1e-6)
 
 
+def test_every_one_argument_mat2(gpu, tmp_path):
+    """Of a vec4 the translator cannot type (a struct member), an ivec4, an int, a mat3."""
+    head = "struct T { vec4 q; };"
+    got = rendered(
+        tmp_path,
+        """    T t = T(vec4(0.25, 0.5, 0.75, 1.0));
+    mat2 a = mat2(t.q);
+    mat2x2 b = mat2x2(ivec4(1, 2, 3, 4));
+    mat2 c = mat2(2);
+    mat2 d = mat2(mat3(0.5));
+    vec3 result = vec3(a[1].x, b[0].y * 0.125 + c[1].y * 0.0625, d[1].y + d[0].y);""",
+        head,
+    )
+    a = np.array([0.25, 0.5, 0.75, 1.0]).reshape(2, 2)  # rows here are GLSL's columns
+    b, c, d = np.array([1, 2, 3, 4]).reshape(2, 2), 2.0 * np.eye(2), 0.5 * np.eye(2)
+    np.testing.assert_allclose(got, [a[1][0], b[0][1] * 0.125 + c[1][1] * 0.0625,
+                                     d[1][1] + d[0][1]], atol=1e-6)  # fmt: skip
+
+
 def test_outer_product_of_vectors_of_different_sizes(gpu, tmp_path):
     got = rendered(tmp_path, "    mat2x3 m = outerProduct(vec3(0.1, 0.2, 0.3), vec2(0.5, 2.0));\n"
                    "    mat3x2 n = outerProduct(vec2(0.25, 0.5), vec3(1.0, 0.5, 0.25));\n"

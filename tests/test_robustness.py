@@ -369,16 +369,32 @@ def test_glsl_too_deep_for_naga_is_refused(monkeypatch, statement, column, what)
     )
 
 
-def test_naga_rust_debug_text_stays_out_of_the_error(tmp_path):
-    # glslang takes mat2(vec4); naga refuses it and logs Rust debug text first
-    frag = tmp_path / "Mat.frag"
-    frag.write_text(_deep_fragment("mat2 m = mat2(vec4(1.0));\nfloat x = m[0][0], y = 1.0;"))
+_NAGA_LOGS = """
+from a4wgpu.backends.device import get_device
+from a4wgpu.backends.glsl import compile_stage
+from a4wgpu.errors import ShaderError
+from a4wgpu.shaders.glsl import Source, Translation
+from a4wgpu.shaders.glsl.sourcemap import Piece, SourceMap
+
+text = "#version 450\\nlayout(location=0) out vec4 o;\\n" \\
+    "void main() { mat2 m = mat2(vec4(1.0)); o = vec4(m[0], m[1]); }\\n"
+tr = Translation("fragment", Source("Mat.frag", text), text,
+                 SourceMap([Piece(text, None, False)]), {})
+try:
+    compile_stage(get_device(), tr)
+except ShaderError as exc:
+    print(exc)
+"""
+
+
+def test_naga_rust_debug_text_stays_out_of_the_error():
+    # naga refuses mat2(vec4) and logs Rust debug text first (the translator now rewrites it
+    # for naga, so this hands naga such 450 text itself)
     run = subprocess.run(
-        [sys.executable, "-m", "a4wgpu", "translate", str(frag), "--no-wgsl"],
-        capture_output=True, text=True, timeout=120,
+        [sys.executable, "-c", _NAGA_LOGS], capture_output=True, text=True, timeout=120
     )  # fmt: skip
-    assert run.returncode == 2
-    assert run.stderr.startswith("a4wgpu: error: naga rejected the translated fragment shader")
-    # naga names the function, not the line: main, at line 5
-    assert f"{frag}:5:6: Composing 0's component type is not expected\n" in run.stderr
-    assert "Value(" not in run.stderr and "Matrix component" not in run.stderr
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.startswith("naga rejected the translated fragment shader")
+    assert "Mat.frag: fragment stage: in function main: Composing 0's component type is not " \
+        "expected" in run.stdout  # fmt: skip
+    assert "Value(" not in run.stderr + run.stdout and "Matrix component" not in run.stderr

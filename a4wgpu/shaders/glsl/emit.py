@@ -15,16 +15,8 @@ from .around_main import (
     split_varying,
 )  # fmt: skip
 from .interface import LEGACY_TEXTURES, interface_blocks
-from .lexer import Token, significant, tok_error
-from .naga_gaps import (
-    has_array_member,
-    mat2_from_vec4,
-    outer_products,
-    split_conditional,
-    struct_equal,
-    struct_maker,
-    struct_members,
-)  # fmt: skip
+from .lexer import Token, next_significant, significant, split_args, tok_error
+from .naga_gaps import indexed_conditional, rewrite_naga_gap, struct_members, while_declaration
 from .names import (
     ALLOWED_BUILTINS,
     BITANGENT,
@@ -39,7 +31,7 @@ from .names import (
     UNSUPPORTED_CALLS,
 )  # fmt: skip
 from .preprocessor import Directive, Item
-from .shapes import SCALAR, SCALAR_HELPERS, TYPES, Shapes, declared_types, matrix_comp_mult
+from .shapes import SCALAR, SCALAR_HELPERS, Shapes, declared_types, matrix_comp_mult
 from .sourcemap import Piece, SourceMap, Translation
 from .stage import Stage
 from .toplevel import TopItem
@@ -421,7 +413,7 @@ class _Rewriter:
                 i += 1
                 continue
             if t.text == "(" and t.kind == "punct":
-                rewritten = self._indexed_conditional(toks, i)
+                rewritten = indexed_conditional(self, toks, i)
                 if rewritten is not None:
                     pieces, i = rewritten
                     out += pieces
@@ -434,16 +426,16 @@ class _Rewriter:
                 i += 1
                 continue
             name = t.text
-            nxt = _next_sig(toks, i + 1)
+            nxt = next_significant(toks, i + 1)
             is_call = nxt is not None and toks[nxt].text == "("
-            gap = self._naga_gap(toks, i, nxt if is_call else None)
+            gap = rewrite_naga_gap(self, toks, i, nxt if is_call else None)
             if gap is not None:
                 pieces, i = gap
                 out += pieces
                 continue
             if name == "while" and is_call:
                 assert nxt is not None
-                rewritten = self._while_declaration(toks, i, nxt)
+                rewritten = while_declaration(self, toks, i, nxt)
                 if rewritten is not None:
                     pieces, i = rewritten
                     out += pieces
@@ -464,7 +456,7 @@ class _Rewriter:
                 continue
             elif (name in SCALAR_HELPERS or name == "matrixCompMult") and is_call:
                 assert nxt is not None
-                args, _ = _split_args(toks, nxt)
+                args, _ = split_args(toks, nxt)
                 looked = args if name == "dot" else args[:1]
                 if name == "matrixCompMult" or any(self.shapes.shape(a) == SCALAR for a in looked):
                     self.helpers.add(name)
@@ -473,7 +465,7 @@ class _Rewriter:
                     out.append(Piece(name, t, True))
             elif is_call and re.fullmatch(r"[ib]?vec[234]", name):
                 assert nxt is not None
-                self._check_constructor(t, _split_args(toks, nxt)[0])
+                self._check_constructor(t, split_args(toks, nxt)[0])
                 out.append(Piece(name, t, True))
             elif name == "main" and self.rename_main:
                 out.append(Piece(PREFIX + "main", t, False))
@@ -502,144 +494,10 @@ class _Rewriter:
             i += 1
         return out
 
-    def _naga_gap(
-        self, toks: list[Token], i: int, open_i: int | None
-    ) -> tuple[list[Piece], int] | None:
-        """The rewrites of naga_gaps.py that start at the identifier ``toks[i]``."""
-        t = toks[i]
-        name = t.text
-        if open_i is not None and name == "mat2":
-            args, _ = _split_args(toks, open_i)
-            if len(args) == 1 and self.shapes.components(args[0]) == 4:
-                self.gap_helpers.setdefault(PREFIX + "mat2", mat2_from_vec4())
-                return [Piece(PREFIX + "mat2", t, False)], i + 1
-        if open_i is not None and name == "outerProduct":
-            self.gap_helpers.setdefault(PREFIX + "outerProduct", outer_products())
-            return [Piece(PREFIX + "outerProduct", t, False)], i + 1
-        if open_i is not None and has_array_member(name, self.structs):
-            return [Piece(struct_maker(name, self.structs, self.gap_helpers), t, False)], i + 1
-        before = _prev_sig(toks, i)
-        after_member = before is not None and toks[before].text == "."
-        if name in self.struct_vars and not after_member:
-            op_i = _next_sig(toks, i + 1)
-            other_i = _next_sig(toks, op_i + 1) if op_i is not None else None
-            end_i = _next_sig(toks, other_i + 1) if other_i is not None else None
-            if op_i is not None and toks[op_i].text in ("==", "!=") and other_i is not None \
-                    and self.struct_vars.get(toks[other_i].text) == self.struct_vars[name] \
-                    and (end_i is None or toks[end_i].text not in (".", "[", "(")):  # fmt: skip
-                helper = struct_equal(self.struct_vars[name], self.structs, self.gap_helpers)
-                neg = "!" if toks[op_i].text == "!=" else ""
-                other = toks[other_i]
-                return [Piece(f"{neg}{helper}(", t, False), Piece(name, t, True),
-                        Piece(", ", toks[op_i], False), Piece(other.text, other, True),
-                        Piece(")", other, False)], other_i + 1  # fmt: skip
-        return self._column_swizzle_assignment(toks, i, before)
-
-    def _column_swizzle_assignment(
-        self, toks: list[Token], i: int, before: int | None
-    ) -> tuple[list[Piece], int] | None:
-        """``m[i].xy op= e;`` of a matrix ``m``, a statement of its own, as
-        ``{ vecR a4_column = m[i]; a4_column.xy op= e; m[i] = a4_column; }``."""
-        type_ = self.shapes.types.get(toks[i].text, "")
-        m = re.fullmatch(r"mat([234])(?:x([234]))?", type_)
-        open_i = _next_sig(toks, i + 1)
-        if m is None or open_i is None or toks[open_i].text != "[":
-            return None
-        if before is not None and toks[before].text not in (";", "{", "}", ")", "else"):
-            return None
-        _, close_i = _split_args(toks, open_i)
-        dot_i = _next_sig(toks, close_i + 1)
-        field_i = _next_sig(toks, dot_i + 1) if dot_i is not None else None
-        op_i = _next_sig(toks, field_i + 1) if field_i is not None else None
-        if op_i is None or toks[dot_i].text != "." or len(toks[field_i].text) < 2 or \
-                toks[op_i].text not in ("=", "+=", "-=", "*=", "/="):  # fmt: skip
-            return None
-        depth, end = 0, op_i
-        while end < len(toks) and not (depth == 0 and toks[end].text == ";"):
-            depth += toks[end].text in "([{"
-            depth -= toks[end].text in ")]}"
-            if depth < 0:
-                return None  # inside a for (...) header: not a statement of its own
-            end += 1
-        if end >= len(toks):
-            return None
-        t, column = toks[i], f"{PREFIX}column"
-        index = self._tokens(toks[open_i : close_i + 1])
-        pieces = [Piece(f"{{ vec{m.group(2) or m.group(1)} {column} = ", t, False),
-                  Piece(t.text, t, True), *index, Piece(f"; {column}", t, False)]  # fmt: skip
-        pieces += self._tokens(toks[dot_i:end])
-        pieces += [Piece("; ", toks[end], False), Piece(t.text, t, True)]
-        pieces += self._tokens(toks[open_i : close_i + 1])
-        pieces.append(Piece(f" = {column}; }}", toks[end], False))
-        return pieces, end + 1
-
-    def _indexed_conditional(self, toks: list[Token], i: int) -> tuple[list[Piece], int] | None:
-        """``(c ? a : b)[i]`` as ``(c ? (a)[i] : (b)[i])`` (naga_gaps.py)."""
-        _, close_i = _split_args(toks, i)
-        open_index = _next_sig(toks, close_i + 1) if close_i < len(toks) else None
-        if open_index is None or toks[open_index].text != "[":
-            return None
-        inner = toks[i + 1 : close_i]
-        if split_conditional(significant(inner)) is None:
-            return None
-        _, close_index = _split_args(toks, open_index)
-        index = toks[open_index : close_index + 1]
-
-        def branch(part: list[Token]) -> list[Piece]:
-            parts = split_conditional(significant(part))
-            if parts is None:
-                return [Piece("(", part[0] if part else toks[i], False), *self._tokens(part),
-                        Piece(")", toks[close_i], False), *self._tokens(index)]  # fmt: skip
-            cond, then, other = parts
-            return [Piece("(", toks[i], False), *self._tokens(cond), Piece(" ? ", toks[i], False),
-                    *branch(then), Piece(" : ", toks[i], False), *branch(other),
-                    Piece(")", toks[close_i], False)]  # fmt: skip
-
-        return branch(inner), close_index + 1
-
-    def _while_declaration(
-        self, toks: list[Token], i: int, open_i: int
-    ) -> tuple[list[Piece], int] | None:
-        """``while (bool t = c) BODY`` (a declaration as the condition, GLSL 1.20 §6.3), which
-        naga cannot parse, as ``while (true) { bool t = c; if (!t) break; BODY }``: the same
-        meaning, ``continue`` included (it comes back to the declaration).  None where the
-        condition is an expression."""
-        head = _next_sig(toks, open_i + 1)
-        if head is None or toks[head].text not in TYPES:
-            return None
-        name_i = _next_sig(toks, head + 1)
-        if name_i is None or toks[name_i].kind != "id":
-            return None
-        _, close_i = _split_args(toks, open_i)
-        body_i = _next_sig(toks, close_i + 1)
-        if body_i is None:
-            return None
-        depth, end = 0, body_i
-        while end < len(toks):
-            x = toks[end].text
-            depth += x in "([{"
-            depth -= x in ")]}"
-            if depth == 0 and (x == "}" if toks[body_i].text == "{" else x == ";"):
-                break
-            end += 1
-        if toks[body_i].text in ("if", "for", "while", "do") or end >= len(toks):
-            raise tok_error(
-                toks[head], "a declaration as the condition of a while loop around a "
-                "statement of its own is more than the translator rewrites",
-                f"declare {toks[name_i].text} before the loop, or put the body in braces",
-            )  # fmt: skip
-        t, name = toks[i], toks[name_i].text
-        pieces = [Piece("while (true) { ", t, False)]
-        pieces += self._tokens(toks[open_i + 1 : close_i])
-        pieces.append(Piece(f"; if (!{name}) break; ", t, False))
-        pieces += self._tokens(toks[body_i : end + 1])
-        pieces.append(Piece(" }", toks[end], False))
-        return pieces, end + 1
-
     def _texture_call(self, toks: list[Token], i: int, open_i: int) -> tuple[list[Piece], int]:
         fn = toks[i]
         sampler_type, kind, want = TEXTURE_CALLS[fn.text]
-        args, close_i = _split_args(toks, open_i)
+        args, close_i = split_args(toks, open_i)
         bias = kind == "sample" and len(args) == 3
         if len(args) != want and not bias:
             raise tok_error(fn, f"{fn.text} takes {want} arguments, got {len(args)}")
@@ -702,37 +560,3 @@ def _sig_indices(toks: list[Token], i: int, count: int) -> list[int]:
             out.append(i)
         i += 1
     return out
-
-
-def _prev_sig(toks: list[Token], i: int) -> int | None:
-    for j in range(i - 1, -1, -1):
-        if not toks[j].trivia:
-            return j
-    return None
-
-
-def _next_sig(toks: list[Token], i: int) -> int | None:
-    while i < len(toks) and toks[i].trivia:
-        i += 1
-    return i if i < len(toks) else None
-
-
-def _split_args(toks: list[Token], open_i: int) -> tuple[list[list[Token]], int]:
-    """Arguments of the call whose '(' is at ``open_i``; returns them and the ')' index."""
-    args: list[list[Token]] = [[]]
-    depth = 0
-    for j in range(open_i, len(toks)):
-        t = toks[j]
-        if t.text in "([{":
-            depth += 1
-            if depth == 1:
-                continue
-        elif t.text in ")]}":
-            depth -= 1
-            if depth == 0:
-                return ([] if args == [[]] else args), j
-        elif t.text == "," and depth == 1:
-            args.append([])
-            continue
-        args[-1].append(t)
-    raise tok_error(toks[open_i], "missing ')'")

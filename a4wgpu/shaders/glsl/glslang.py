@@ -30,7 +30,7 @@ from .names import BIT_OPERATOR_ERROR, BIT_OPERATORS, NOT_IN_120, PRECISION_ERRO
 
 ENV = "A4WGPU_GLSLANG"
 _SUFFIX = {"vertex": "vert", "fragment": "frag"}
-_ERROR = re.compile(r"^ERROR: \S+?:(\d+): '(.*?)' : +(.*?)\s*$", re.M)
+_ERROR = re.compile(r"^ERROR: .+?:(\d+): '(.*?)' : +(.*?)\s*$", re.M)
 _VERSION = re.compile(r"#[ \t]*version\b")
 _GLSLANG_TOKENS = {
     "RIGHT_BRACE": "}", "LEFT_BRACE": "{", "SEMICOLON": ";", "RIGHT_PAREN": ")",
@@ -169,7 +169,7 @@ def _run(
     return tuple(out)
 
 
-_ERROR_NO_LINE = re.compile(r"^ERROR: (?!\S+:\d+: )(?!\d+ compilation errors)(.+?)\s*$", re.M)
+_ERROR_NO_LINE = re.compile(r"^ERROR: (?!.+?:\d+: ')(?!\d+ compilation errors)(.+?)\s*$", re.M)
 #: glslang's link errors (-l: a stage without main, varyings of the two stages that differ) carry
 #: no line; the translator's own checks report each of them at its line, so they are left to it
 _LINKING = "Linking "

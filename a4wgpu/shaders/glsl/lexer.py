@@ -124,3 +124,37 @@ def tok_error(tok: Token, message: str, fix: str = "") -> ShaderError:
 
 def significant(tokens: Iterable[Token]) -> list[Token]:
     return [t for t in tokens if not t.trivia]
+
+
+def previous_significant(toks: list[Token], i: int) -> int | None:
+    for j in range(i - 1, -1, -1):
+        if not toks[j].trivia:
+            return j
+    return None
+
+
+def next_significant(toks: list[Token], i: int) -> int | None:
+    while i < len(toks) and toks[i].trivia:
+        i += 1
+    return i if i < len(toks) else None
+
+
+def split_args(toks: list[Token], open_i: int) -> tuple[list[list[Token]], int]:
+    """Arguments of the call whose '(' is at ``open_i``; returns them and the ')' index."""
+    args: list[list[Token]] = [[]]
+    depth = 0
+    for j in range(open_i, len(toks)):
+        t = toks[j]
+        if t.text in "([{":
+            depth += 1
+            if depth == 1:
+                continue
+        elif t.text in ")]}":
+            depth -= 1
+            if depth == 0:
+                return ([] if args == [[]] else args), j
+        elif t.text == "," and depth == 1:
+            args.append([])
+            continue
+        args[-1].append(t)
+    raise tok_error(toks[open_i], "missing ')'")

@@ -157,7 +157,7 @@ class Shapes:
         head = sig[0].text
         if len(sig) > 1 and sig[1].text == "(":
             _, end = _group(sig, 1)
-            return _size(head) if end == len(sig) - 1 else None
+            return _size(self.returns.get(head, head)) if end == len(sig) - 1 else None
         type_ = self.types.get(head)
         if type_ is None or type_.endswith("[]"):
             return None
