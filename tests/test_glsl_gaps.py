@@ -287,3 +287,21 @@ def test_a_link_error_of_the_pair_is_placed_in_the_fragment_file(glslang, tmp_pa
     assert code == 2
     assert f"{tmp_path / 'L.frag'}:2:14: varying v is vec2 here but vec3 in the vertex shader " \
         f"({tmp_path / 'L.vert'}:2:14)" in err  # fmt: skip
+
+
+def test_a_known_naga_gap_is_named_with_the_rewrite_that_works(gpu, tmp_path, capsys):
+    """An array copied whole into a struct's array member: glslang takes it, naga cannot (its
+    member arrays are of another type); the message says so and how to write it, and that
+    rewrite renders."""
+    copy = "    S s;\n    float v[2];\n    v[0] = 0.25;\n    v[1] = 0.5;\n"
+    head = "#version 120\nstruct S { float v[2]; };\nvoid main() {\n"
+    (tmp_path / "A.frag").write_text(
+        head + copy + "    s.v = v;\n    gl_FragColor = vec4(1.0);\n}\n"
+    )
+    (tmp_path / "A.vert").write_text(VERT)
+    code, _, err = run_cli(capsys, "translate", str(tmp_path / "A.frag"), "--no-wgsl")
+    assert code == 2
+    assert "where a whole array is copied to or from an array member of a struct, which naga " \
+        "cannot take, copy it element by element" in err  # fmt: skip
+    body = copy + "    for (int i = 0; i < 2; i++) s.v[i] = v[i];\n    vec3 result = vec3(s.v[1]);"
+    np.testing.assert_allclose(rendered(tmp_path, body, "struct S { float v[2]; };"), [0.5] * 3)

@@ -288,6 +288,8 @@ def _glsl_terms(text: str) -> str:
         return (
             "in this function a value of another type is assigned or initialised (GLSL "
             "converts only int to float by itself); use a constructor (vec3(...)) or a swizzle"
+            " (or, where a whole array is copied to or from an array member of a struct, which "
+            "naga cannot take, copy it element by element)"
         )
     return re.sub(r"^Expression \[\d+\] is invalid; ", "", text)
 
