@@ -30,7 +30,8 @@ def render(
 
     Returns (H, W, 4), row 0 at the top: uint8 for ``rgba8unorm`` (the shader's values clamped
     to [0, 1], linear, not sRGB), float32 for ``rgba16float``/``rgba32float`` (values before
-    clamping).  ``backend`` is ``wgsl`` (default), ``glsl`` or ``numpy``.  ``lod="auto"``
+    clamping).  ``backend`` is ``wgsl`` (default), ``glsl``, ``numpy`` or ``oracle`` (the
+    ray-caster of analytic shapes: ``sample_count`` and ``lod`` do not apply to it).  ``lod="auto"``
     tessellates generated meshes for their size on screen: silhouettes within
     ``a4wgpu.resources.lod.LOD_PIXELS`` (0.25 px) of the true surface, shading within 1/255 of
     the declared tessellation (README, "Level of detail").  Safe to call from several threads
@@ -71,6 +72,13 @@ def render(
         return render_numpy(
             scene, width, height, target_format=target_format, sample_count=sample_count
         )
+    if backend == "oracle":
+        from .backends.oracle import render_oracle
+
+        if sample_count != 1:
+            raise A4Error("the oracle traces one ray per pixel centre; MSAA (sample count "
+                          f"{sample_count}) is for the rasterising backends")  # fmt: skip
+        return render_oracle(scene, width, height, target_format=target_format)
     raise A4Error(f"unknown backend {backend!r}; choose one of {', '.join(BACKENDS)}")
 
 

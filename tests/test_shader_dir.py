@@ -55,7 +55,7 @@ def test_compare_glsl_dir_against_wgsl(gpu, capsys, tmp_path):
     out, _ = capsys.readouterr()
     assert code == 1  # over tolerance: the student's shader differs
     row = next(line for line in out.splitlines() if line.startswith("TestSceneCookTorrance"))
-    assert f"glsl:{STUDENT} vs wgsl" in row and "OVER" in row
+    assert f"glsl:{STUDENT} vs wgsl" in row and "FAIL: max abs 26/255 over 1/255" in row
     # the red channel's extra ambient: exposure 2 · 0.05 · 1.0 = 0.1 (float32 column)
     assert "1.000e-01" in row
     (diff,) = tmp_path.glob("TestSceneCookTorrance_glsl-*_vs_wgsl.png")

@@ -1,4 +1,6 @@
-"""Backends: ``wgsl`` (the product), ``glsl`` (the translated reference) and ``numpy``."""
+"""Backends: ``wgsl`` (the product), ``glsl`` (the translated reference), ``numpy`` (the
+float64 reference of the same pipeline) and ``oracle`` (an independent float64 ray-caster of
+the analytic shapes, for the scenes it supports)."""
 
 from __future__ import annotations
 
@@ -6,7 +8,8 @@ from typing import Any, Protocol
 
 from ..errors import A4Error
 
-BACKENDS = ("wgsl", "glsl", "numpy")
+BACKENDS = ("wgsl", "glsl", "numpy", "oracle")
+CPU_BACKENDS = ("numpy", "oracle")
 GPU_BACKENDS = ("wgsl", "glsl")
 
 

@@ -16,7 +16,7 @@ class WgslBackend:
     name = "wgsl"
 
     def scan_source(self, shader: str, shader_file: Path | None, flags: frozenset[str]) -> str:
-        if shader_file is not None and shader_file.suffix != ".wgsl":
+        if shader_file is not None and shader_file.suffix.casefold() != ".wgsl":
             raise ShaderError(
                 f"user shader {shader!r} is GLSL 1.20 ({shader_file.name} + "
                 f"{shader_file.with_suffix('.frag').name}), which the wgsl backend cannot run; "

@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import argparse
 import re
+from collections.abc import Callable
 from pathlib import Path
 
 from ..errors import A4Error
 from ..scene.model import Scene
 from ..scene.parser import load_scene
+from ..scene.shader_files import expected_files
 from ..shaders.sources import source_dir
 
 
@@ -24,16 +26,34 @@ def parse_size(text: str) -> tuple[int, int]:
     return int(m.group(1)), int(m.group(2))
 
 
+def existing_folder(what: str) -> Callable[[str], str]:
+    """An argparse type: the text of an existing folder, else an error (exit 2) that says
+    what the option expects — a mistyped --shader-dir must not silently render built-ins."""
+
+    def check(text: str) -> str:
+        path = Path(text)
+        if path.is_dir():
+            return text
+        state = "is a file, not a folder" if path.exists() else "does not exist"
+        raise argparse.ArgumentTypeError(f"{text} {state}; give the folder that holds {what}")
+
+    return check
+
+
 def add_scene_options(parser: argparse.ArgumentParser) -> None:
     """--asset-path and --shader-dir, for every command that loads scenes."""
     parser.add_argument(
         "--asset-path", action="append", default=[], metavar="DIR",
+        type=existing_folder("the scene's texture, mesh or cube-map files"),
         help="extra folder to look for texture/mesh/cube-map files (repeatable; also the "
         "A4WGPU_ASSET_PATH environment variable)",
     )  # fmt: skip
     parser.add_argument(
         "--shader-dir", metavar="DIR",
-        help="folder of user shaders NAME.wgsl or NAME.vert/.frag (default: the scene's folder)",
+        type=existing_folder(f"the user shaders ({expected_files('NAME')}, NAME a material "
+                             "type; names compare case-insensitively)"),
+        help="folder of user shaders NAME.wgsl or NAME.vert + NAME.frag, NAME a material type, "
+        "compared case-insensitively (default: the scene's folder)",
     )  # fmt: skip
 
 

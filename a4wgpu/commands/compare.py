@@ -15,6 +15,7 @@ import numpy as np
 from ..backends import BACKENDS, GPU_BACKENDS
 from ..backends.numpy.sampling import FILTERS
 from ..diagnostics.compare import (
+    MIN_COMPARED_SHARE,
     ONE_LEVEL,
     compare_renders,
     diff_image,
@@ -28,7 +29,7 @@ from ..io.progress import progress
 from ..scene.parser import load_scene
 from . import add_gpu_options, add_scene_options, load, parse_size, scene_paths
 
-EXIT_OVER_TOLERANCE = 1
+EXIT_FAILED = 1  # a pair over its bound, or too few pixels compared
 
 
 def parse_backends(text: str) -> list[str]:
@@ -76,15 +77,65 @@ def render_specs(path: Path, args: argparse.Namespace, render_fn) -> list:
             scene = load(path, args)
         else:
             scene = load_scene(path, asset_path=args.asset_path, shader_dir=shader_dir)
-            if not any(m.shader_file for m in scene.materials.values()):
+            if not replaced(scene):
                 print(
-                    f"a4wgpu: note: {spec} replaces no shader of {path.name} (no NAME.vert + "
-                    "NAME.frag there for its material types)",
+                    f"a4wgpu: note: {spec} replaces no shader of {path.name} (no "
+                    f"{' or '.join(glsl_pair(t) for t in drawn_types(scene))} there)",
                     file=sys.stderr,
                 )
+        if name == "oracle":
+            from ..backends.oracle import check_supported
+
+            check_supported(scene)
         render = render_backend(scene, args.size, name, render_fn)
         renders.append(dataclasses.replace(render, backend=spec))
     return renders
+
+
+def drawn_types(scene) -> list[str]:
+    """The material types (shader names) of the objects ``scene`` draws, sorted."""
+    return sorted({scene.material_of(o).shader for o in scene.drawables()})
+
+
+def replaced(scene) -> bool:
+    """Whether a material of ``scene`` runs a user shader."""
+    return any(m.shader_file for m in scene.materials.values())
+
+
+def glsl_pair(shader: str) -> str:
+    return f"{shader}.vert + {shader}.frag"
+
+
+def check_shader_folders(paths: list[Path], args: argparse.Namespace) -> None:
+    """An ``A4Error`` for a ``glsl:DIR`` spec whose folder replaces no shader of any scene
+    compared: it would compare the built-in GLSL with the WGSL and call the user's shaders
+    fine.  The message names the files expected (the scenes' material types) and what the
+    folder holds."""
+    from ..scene.shader_files import SUFFIXES, folder_files
+
+    for spec in args.backends:
+        _, shader_dir = split_backend_spec(spec)
+        if shader_dir is None:
+            continue
+        types: set[str] = set()
+        for path in paths:
+            try:
+                scene = load_scene(path, asset_path=args.asset_path, shader_dir=shader_dir)
+            except A4Error:
+                return  # the scene's own error is reported when it is rendered
+            if replaced(scene):
+                return
+            types.update(drawn_types(scene))
+        held = sorted(f for f in folder_files(Path(shader_dir))
+                      if Path(f).suffix.casefold() in SUFFIXES)  # fmt: skip
+        raise A4Error(
+            f"{spec}: the folder replaces no shader of the scenes compared; expected "
+            f"{', '.join(glsl_pair(t) for t in sorted(types))} (the scenes' material types; "
+            "names compare case-insensitively), found "
+            + (", ".join(held) if held else "no .vert, .frag or .wgsl files")
+            + "; rename the files after the material type they implement",
+            file=shader_dir,
+        )
 
 
 def parse_tolerance(text: str) -> float:
@@ -109,7 +160,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "1/255 on rgba8, the max difference of rgba32float renders and the mean FLIP "
         "error, on the pixels both backends cover (a pixel is covered where it does not "
         "change with the background colour). Exit code 1 when a pair's max abs difference "
-        "exceeds --tolerance.",
+        "exceeds --tolerance (against the oracle: a shading term over its stated bound), or "
+        f"when a pair compared no pixels or under {MIN_COMPARED_SHARE:.0%} of those either "
+        "backend covers; 2 on bad input (a scene the oracle cannot draw, a glsl:DIR that "
+        "replaces no shader).",
     )  # fmt: skip
     p.add_argument("scenes", nargs="*", metavar="SCENE",
                    help="scene XML files, folders of them, or bundled scene names")  # fmt: skip
@@ -188,8 +242,29 @@ def diff_paths(args: argparse.Namespace, paths: list[Path]) -> dict[Path, list[P
     return planned
 
 
+def oracle_refusals(paths: list[Path], args: argparse.Namespace) -> tuple[list[Path], list[str]]:
+    """With the oracle compared and no scene named (the bundled set): the scenes it can draw,
+    and a note for each it refuses.  Named scenes are all kept: a refusal is their error."""
+    if args.scenes or "oracle" not in [split_backend_spec(b)[0] for b in args.backends]:
+        return paths, []
+    from ..backends.oracle import check_supported
+
+    kept, notes = [], []
+    for path in paths:
+        try:
+            check_supported(load(path, args))
+            kept.append(path)
+        except A4Error as exc:
+            notes.append(f"a4wgpu: note: {path.stem} skipped: {exc.detail.split('; the')[0]}")
+    return kept, notes
+
+
 def run(args: argparse.Namespace) -> int:
     paths = scene_paths(args.scenes)
+    check_shader_folders(paths, args)
+    paths, skipped = oracle_refusals(paths, args)
+    for note in skipped:
+        print(note, file=sys.stderr)
     diffs = diff_paths(args, paths)
     filtering = numpy_filter(args)
     render_fn = render_function(filtering, args.lod)
@@ -221,7 +296,18 @@ def run(args: argparse.Namespace) -> int:
                "bilinear reference)" if filtering == "unorm8"
                else "with the exact float64 bilinear filter")
         )  # fmt: skip
+    if any(m.terms for _, m in rows):
+        print("pairs with the oracle: the max abs difference per shading term, interior and "
+              "silhouette band apart, each within the bound the oracle states for it "
+              "(--tolerance does not apply to them; README, \"compare\")")  # fmt: skip
     print(format_table(rows, args.tolerance))
+    for scene, m in rows:
+        for t in m.terms:
+            inner, band = t.bounds
+            print(f"  {scene} {m.pair}: {t.term:<22} interior {t.interior_max * 255:3.0f}/255 "
+                  f"(bound {inner * 255:.0f}, {t.interior_px} px), silhouette band "
+                  f"{t.silhouette_max * 255:3.0f}/255 (bound {band * 255:.0f}, "
+                  f"{t.silhouette_px} px)")  # fmt: skip
     if timings:
         print(
             "time for the three renders of each backend (the first backend of a scene also "
@@ -233,8 +319,12 @@ def run(args: argparse.Namespace) -> int:
     if failures:
         print(f"a4wgpu: {failures} of {len(paths)} scenes failed", file=sys.stderr)
         return 2
-    over = [f"{scene} ({m.pair})" for scene, m in rows if m.exceeds(args.tolerance)]
-    if over:
-        print(f"over tolerance: {', '.join(over)}", file=sys.stderr)
-        return EXIT_OVER_TOLERANCE
+    failed = [f"{scene} ({m.pair}): {'; '.join(m.failures(args.tolerance))}"
+              for scene, m in rows if m.failures(args.tolerance)]  # fmt: skip
+    if failed:
+        print("a4wgpu: compare failed: " + ", ".join(failed), file=sys.stderr)
+        return EXIT_FAILED
+    if not rows:
+        print("a4wgpu: compare failed: no scene was compared", file=sys.stderr)
+        return EXIT_FAILED
     return 0

@@ -13,6 +13,13 @@ than 1/255 on rgba8 (values in [0, 1]), and the max abs difference of the float3
 Beside them, NVIDIA's FLIP (``flip-evaluator``, the perceptual metric of wgpu's and other
 renderers' image tests): the mean of its per-pixel error over the whole rgba8 image, in [0, 1],
 with the PNG bytes taken as sRGB as an image viewer shows them.
+
+A pair *fails* (:meth:`PairMetrics.failures`) when its max abs difference is over the
+tolerance, and also when it compared too little to say anything: no pixel at all, or fewer than
+``MIN_COMPARED_SHARE`` of the pixels either backend covers — a backend that draws nothing, or
+draws somewhere else, is not "ok".  A pair with the ``oracle`` backend is judged per shading
+term instead of by the one tolerance: interior and silhouette band each within the bound the
+oracle states for that term (``a4wgpu.diagnostics.oracle_terms``).
 """
 
 from __future__ import annotations
@@ -25,8 +32,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..scene.model import Scene
+from .oracle_terms import TermMetrics, term_metrics
 
 ONE_LEVEL = 1.0 / 255.0
+#: The least share of the pixels covered by either backend that both must cover for a pair to
+#: count as compared.  Backends that rasterise the same meshes cover the same pixels (measured:
+#: 0 px differ between wgsl, glsl and numpy on every bundled scene); the oracle's exact
+#: silhouettes differ from tessellated ones by under 1 % of the covered pixels (measured ≤ 0.4 %
+#: on the bundled scenes at 64×48 … 400×300).
+MIN_COMPARED_SHARE = 0.98
 
 RenderFn = Callable[..., np.ndarray]
 
@@ -40,6 +54,9 @@ class Renders:
     rgba32: np.ndarray  # (H, W, 4) float32
     covered: np.ndarray  # (H, W) bool: the backend drew something there
     seconds: float
+    # The oracle only: which drawable each pixel shows (−1: none) and each drawable's term.
+    drawable: np.ndarray | None = None
+    terms: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -55,10 +72,42 @@ class PairMetrics:
     compared: int  # pixels covered in both
     coverage_mismatch: int  # pixels covered by exactly one of the two
     flip: float = 0.0  # mean FLIP error of the rgba8 images (0 = identical)
+    covered_any: int = 0  # pixels covered by either
+    terms: tuple[TermMetrics, ...] = ()  # against the oracle: per shading term
 
     def exceeds(self, tolerance: float) -> bool:
         """True when the rgba8 max abs difference is above ``tolerance`` (in [0, 1] units)."""
         return not self.max_abs <= tolerance + 1e-12  # NaN exceeds too
+
+    @property
+    def compared_share(self) -> float:
+        """Compared pixels over the pixels either backend covers (0 when neither covers any)."""
+        return self.compared / self.covered_any if self.covered_any else 0.0
+
+    def failures(self, tolerance: float) -> list[str]:
+        """Why this pair fails, one short reason each (empty: it passes): too few pixels
+        compared, the max abs over ``tolerance`` — or, against the oracle, a term over its
+        stated bound."""
+        out = []
+        if self.compared == 0:
+            out.append(f"compared no pixels ({self.coverage_mismatch} covered by one only)")
+        elif self.compared_share < MIN_COMPARED_SHARE:
+            out.append(
+                f"compared {self.compared} of the {self.covered_any} pixels either covers "
+                f"({self.compared_share:.1%}, under the {MIN_COMPARED_SHARE:.0%} required)"
+            )
+        if self.terms:
+            for t in self.terms:
+                if t.exceeds():
+                    inner, band = t.bounds
+                    out.append(
+                        f"{t.term}: {t.interior_max * 255:.0f}/255 interior (bound "
+                        f"{inner * 255:.0f}), {t.silhouette_max * 255:.0f}/255 silhouette band "
+                        f"(bound {band * 255:.0f})"
+                    )
+        elif self.exceeds(tolerance):
+            out.append(f"max abs {self.max_abs * 255:.0f}/255 over {tolerance * 255:g}/255")
+        return out
 
     @property
     def pair(self) -> str:
@@ -84,7 +133,15 @@ def render_backend(
     shifted = dataclasses.replace(scene, background=other_background(scene.background))
     alt = render_fn(shifted, size, backend=backend, target_format="rgba32float")
     covered = coverage(rgba32, alt)
-    return Renders(backend, rgba8, rgba32, covered, time.perf_counter() - start)
+    drawable, terms = None, ()
+    if backend == "oracle":  # the object map that splits its differences by term and region
+        from ..backends.oracle import trace
+        from .oracle_terms import term_of
+
+        drawable = trace(scene, *size).drawable
+        terms = tuple(term_of(scene, i) for i in range(len(scene.drawables())))
+    seconds = time.perf_counter() - start
+    return Renders(backend, rgba8, rgba32, covered, seconds, drawable, terms)
 
 
 def coverage(image: np.ndarray, other_background_image: np.ndarray) -> np.ndarray:
@@ -115,9 +172,15 @@ def compare_pair(a: Renders, b: Renders) -> PairMetrics:
     both = a.covered & b.covered
     n = int(both.sum())
     mismatch = int((a.covered ^ b.covered).sum())
+    union = int((a.covered | b.covered).sum())
     flip = flip_mean(a.rgba8, b.rgba8)
     if n == 0:
-        return PairMetrics(a.backend, b.backend, 0.0, 0.0, 0.0, 0.0, 0, mismatch, flip)
+        return PairMetrics(a.backend, b.backend, 0.0, 0.0, 0.0, 0.0, 0, mismatch, flip, union)
+    oracle, other = (a, b) if a.drawable is not None else (b, a)
+    terms: tuple[TermMetrics, ...] = ()
+    if oracle.drawable is not None:
+        terms = tuple(term_metrics(oracle.terms, oracle.drawable, oracle.rgba8, other.rgba8,
+                                   both))  # fmt: skip
     d8 = np.abs(a.rgba8[..., :3].astype(np.int32) - b.rgba8[..., :3].astype(np.int32))[both]
     d8 = d8.astype(np.float64) / 255.0
     df = _float_difference(a.rgba32[..., :3][both], b.rgba32[..., :3][both])
@@ -131,6 +194,8 @@ def compare_pair(a: Renders, b: Renders) -> PairMetrics:
         compared=n,
         coverage_mismatch=mismatch,
         flip=flip,
+        covered_any=union,
+        terms=terms,
     )
 
 
@@ -218,8 +283,9 @@ def format_table(rows: Sequence[tuple[str, PairMetrics]], tolerance: float) -> s
     )
     lines = [header, "-" * len(header)]
     for scene, m in rows:
-        verdict = "OVER" if m.exceeds(tolerance) else "ok"
-        if m.coverage_mismatch:
+        failures = m.failures(tolerance)
+        verdict = "FAIL: " + "; ".join(failures) if failures else "ok"
+        if m.coverage_mismatch and m.compared:
             verdict += f" ({m.coverage_mismatch} px covered by one only)"
         lines.append(
             f"{scene:<28} {m.pair:<16} {m.max_abs * 255:>5.0f}/255 {m.rmse:>9.2e} "

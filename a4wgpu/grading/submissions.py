@@ -11,6 +11,8 @@ import stat
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..scene.shader_files import shader_file_key
+
 # The assignment's shader names (course order); each is a NAME.vert + NAME.frag pair.
 COURSE_SHADERS = ("CookTorrance", "ReflectionMap", "Environment", "NormalMapped", "DispMapped",
                   "Phong")  # fmt: skip
@@ -79,11 +81,14 @@ def read_submission(folder: Path, name: str | None = None) -> Submission:
 
 
 def _course_files(folder: Path) -> dict[str, Path]:
-    """``NAME.vert``/``NAME.frag`` (course names, case-insensitive) → the shallowest match.
+    """``NAME.vert``/``NAME.frag`` (course names, under the naming rule of
+    ``a4wgpu.scene.shader_files``: case-insensitive, the exact spelling first) → the shallowest
+    match.
 
     os.walk with followlinks=False never enters a linked folder; a linked file is returned
     (and refused when read) so the report can say why it was not graded."""
-    wanted = {f"{s}.{e}".lower(): f"{s}.{e}" for s in COURSE_SHADERS for e in ("vert", "frag")}
+    wanted = {shader_file_key(f"{s}.{e}"): f"{s}.{e}" for s in COURSE_SHADERS
+              for e in ("vert", "frag")}  # fmt: skip
     found: dict[str, tuple[int, str, Path]] = {}
     seen = 0
     for dirpath, dirnames, filenames in os.walk(folder, followlinks=False):
@@ -93,7 +98,7 @@ def _course_files(folder: Path) -> dict[str, Path]:
         )
         seen += len(dirnames) + len(filenames)
         for name in filenames:
-            canonical = wanted.get(name.lower())
+            canonical = wanted.get(shader_file_key(name))
             if canonical is None:
                 continue
             # exact spelling first, then shallowest, then by path: the same choice every run

@@ -26,6 +26,7 @@ from .model import (
     SceneObject,
     TextureDecl,
 )
+from .shader_files import expected_files, find_shader_file
 
 ASSET_PATH_ENV = "A4WGPU_ASSET_PATH"
 MESH_OPTION_WRAPPERS = ("genOptions", "generator")
@@ -223,22 +224,26 @@ class ResourceReader(ElementReader):
         if name in SHADERS and not self.override_builtins:
             return name, None
         if name and name.isidentifier():
-            for suffix in (".wgsl", ".vert"):
-                candidate = self.shader_dir / f"{name}{suffix}"
-                if exists(candidate):
-                    if suffix == ".vert" and not exists(candidate.with_suffix(".frag")):
-                        raise self.error(
-                            f"user shader {name!r}: found {candidate} but not "
-                            f"{candidate.with_suffix('.frag')}; a GLSL shader needs both",
-                            el,
-                        )
-                    return name, candidate.resolve()
+            wgsl = find_shader_file(self.shader_dir, name, ".wgsl")
+            if wgsl is not None:
+                return name, wgsl.resolve()
+            vert = find_shader_file(self.shader_dir, name, ".vert")
+            frag = find_shader_file(self.shader_dir, name, ".frag")
+            if vert is not None or frag is not None:
+                if vert is None or frag is None:
+                    found, lack = (vert, f"{name}.frag") if frag is None else (frag, f"{name}.vert")
+                    raise self.error(
+                        f"user shader {name!r}: found {found} but no {lack} in "
+                        f"{self.shader_dir}; a GLSL shader needs both",
+                        el,
+                    )
+                return name, vert.resolve()
         if name in SHADERS:  # --shader-dir has no replacement for this built-in
             return name, None
         raise self.error(
             f"unknown shader type {text!r}; built-in shaders: {', '.join(SHADERS)}; "
-            f"or put {name}.wgsl or {name}.vert + {name}.frag in the shader directory "
-            f"({self.shader_dir}, set with --shader-dir)",
+            f"or put {expected_files(name)} in the shader directory "
+            f"({self.shader_dir}, set with --shader-dir; names compare case-insensitively)",
             el,
         )
 

@@ -20,10 +20,10 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-from ..errors import A4Warning
+from ..errors import A4Error, A4Warning
 from ..resources.loader import register_all
 from .declarations import ASSET_PATH_ENV, MissingFile, ResourceReader
-from .elements import read_xml, text_of
+from .elements import exists, read_xml, text_of
 from .model import (
     CubeMapDecl,
     GeneratorRef,
@@ -72,6 +72,12 @@ def load_scene(
     """
     register_all()
     path = Path(path)
+    for option, folder in [("--shader-dir", shader_dir)] * (shader_dir is not None) + [
+        ("--asset-path", p) for p in asset_path
+    ]:
+        if not exists(Path(folder), directory=True):
+            raise A4Error(f"{option} {folder} is not a folder; give an existing folder (or "
+                          "leave the option out)")  # fmt: skip
     root = read_xml(path)
     search = [path.parent.resolve(), *map(Path, asset_path)]
     search += [Path(p) for p in os.environ.get(ASSET_PATH_ENV, "").split(os.pathsep) if p]

@@ -63,6 +63,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from ...errors import ShaderError
+from ...scene.shader_files import find_shader_file
 from ..providers import PROVIDERS, strip_comments
 from ..sources import read_source, source_dir
 from .interface import Block, Member, interface_blocks, provider_source, used_slots
@@ -84,13 +85,15 @@ __all__ = [
 def glsl_shader_paths(shader: str, shader_file: Path | None = None) -> tuple[Path, Path]:
     """The ``.vert`` and ``.frag`` files of a built-in shader, or of the user's ``NAME.vert``."""
     if shader_file is not None:
-        if shader_file.suffix != ".vert":
+        if shader_file.suffix.casefold() != ".vert":
             raise ShaderError(
                 f"user shader {shader!r} is WGSL ({shader_file.name}), which the glsl backend "
                 "cannot run; render it with --backend wgsl (or write NAME.vert + NAME.frag)",
                 file=shader_file,
             )
-        return shader_file, shader_file.with_suffix(".frag")
+        # the .frag beside it under the one naming rule (its spelling may differ)
+        frag = find_shader_file(shader_file.parent, shader, ".frag")
+        return shader_file, frag or shader_file.with_suffix(".frag")
     folder = source_dir("glsl_ref")
     return folder / f"{shader}.vert", folder / f"{shader}.frag"
 
