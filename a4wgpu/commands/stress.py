@@ -1,11 +1,14 @@
-"""``a4wgpu stress [CASE ...] [-o DIR] [--backends wgsl,glsl,numpy] [--size WxH]``.
+"""``a4wgpu stress [CASE ...] [-o DIR] [--backends wgsl,glsl,numpy] [--size WxH[,WxH]]``.
 
 Renders every case of the numerical-stability catalogue (``scenes/stress/*.xml``,
-docs/stability.md) through each backend into rgba32float and prints, per case and backend: NaN
-and Inf counts, the largest value, and the largest difference to the numpy float64 reference
-(absolute, and relative to max(1, the reference's peak)).  ``reject_*`` cases must be refused
-at load: their error is printed.  Exit code 1 when any image holds NaN or Inf, or a case ends
-otherwise than expected (a reject_ case that loads, another case that is refused).
+docs/stability.md) through each backend into rgba32float, at 64×48 and at the odd size 161×121
+by default, and prints, per case, size and backend: NaN and Inf counts, the largest value, and
+the largest difference to the numpy float64 reference (absolute, and relative to max(1, the
+reference's peak)) beside the case's stated bound (``a4wgpu.diagnostics.stress_bounds``:
+textured cases against numpy with lavapipe's 8-bit filter emulated).  ``reject_*`` cases must be
+refused at load: their error is printed.  Exit code 1 when any image holds NaN or Inf, a
+difference is over its case's bound, or a case ends otherwise than expected (a reject_ case that
+loads, another case that is refused).
 """
 
 from __future__ import annotations
@@ -20,6 +23,7 @@ import numpy as np
 
 from ..api import render
 from ..backends import BACKENDS
+from ..diagnostics.stress_bounds import CaseBound, case_bound, reference_filtering
 from ..errors import A4Error
 from ..io.files import (
     check_writable,
@@ -34,15 +38,24 @@ from ..shaders.sources import source_dir
 from . import add_scene_options, load, parse_size
 
 REJECT_PREFIX = "reject_"
+STRESS_BACKENDS = ("wgsl", "glsl", "numpy")  # the oracle draws few of the cases
+DEFAULT_SIZES = [(64, 48), (161, 121)]
+
+
+def parse_sizes(text: str) -> list[tuple[int, int]]:
+    """``64x48,161x121`` → [(64, 48), (161, 121)]."""
+    return [parse_size(part) for part in text.split(",") if part.strip()] or [parse_size(text)]
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser(
-        "stress", help="render the numerical-stability cases; exit 1 on any NaN/Inf",
+        "stress",
+        help="render the numerical-stability cases; exit 1 on NaN/Inf or a bound exceeded",
         description="Render each stress case (default: every scene under scenes/stress/) into "
-        "rgba32float through each backend and print NaN/Inf counts, the largest value and the "
-        "largest difference to numpy. reject_* cases must be refused at load (their error is "
-        "printed). Exit code 1 on any NaN/Inf or unexpected outcome.",
+        "rgba32float through each backend at each size and print NaN/Inf counts, the largest "
+        "value and the largest difference to numpy against the case's stated bound. reject_* "
+        "cases must be refused at load (their error is printed). Exit code 1 on any NaN/Inf, "
+        "a difference over its bound, or an unexpected outcome.",
     )  # fmt: skip
     p.add_argument("cases", nargs="*", metavar="CASE",
                    help="case names (e.g. roughness_0) or scene files; default: all")  # fmt: skip
@@ -50,12 +63,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="also write CASE.BACKEND.npy (float32) and .png (clamped) and "
                    "stress.txt (the table) there")  # fmt: skip
     p.add_argument(
-        "--backends", default=",".join(BACKENDS), metavar="LIST",
-        help=f"comma-separated backends (default: {','.join(BACKENDS)}; those not installed "
-        "are skipped with a note)",
+        "--backends", default=",".join(STRESS_BACKENDS), metavar="LIST",
+        help=f"comma-separated backends (default: {','.join(STRESS_BACKENDS)}; those not "
+        "installed are skipped with a note)",
     )  # fmt: skip
-    p.add_argument("--size", type=parse_size, default=(64, 48), metavar="WxH",
-                   help="image size (default 64x48)")  # fmt: skip
+    p.add_argument("--size", type=parse_sizes, default=DEFAULT_SIZES, metavar="WxH[,WxH]",
+                   help="image sizes, comma-separated (default 64x48,161x121: the bounds "
+                   "must hold at an odd size too)")  # fmt: skip
     add_scene_options(p)
     p.set_defaults(run=run)
 
@@ -108,6 +122,10 @@ class Result:
     diff: float | None  # max |image − numpy| over rgb, None without a numpy reference
     rel: float | None  # diff / max(1, numpy peak)
 
+    def within(self, bound: CaseBound) -> bool:
+        """Finite, and within ``bound`` where there is a reference to measure against."""
+        return self.nan + self.inf == 0 and (self.rel is None or bound.holds(self.rel))
+
 
 def measure(case: str, backend: str, image: np.ndarray, reference: np.ndarray | None) -> Result:
     rgb = image[..., :3].astype(np.float64)
@@ -124,19 +142,35 @@ def measure(case: str, backend: str, image: np.ndarray, reference: np.ndarray | 
                   diff, rel)  # fmt: skip
 
 
+def render_case(scene, size: tuple[int, int], backends: list[str]) -> dict[str, np.ndarray]:
+    """rgba32float renders of one case: each backend, and numpy as the reference with the
+    texture filter the case's bound is stated against (``stress_bounds``)."""
+    images = {}
+    for backend in backends:
+        if backend == "numpy" and len(backends) > 1:
+            from ..backends.numpy import render_numpy
+
+            images[backend] = render_numpy(scene, *size, target_format="rgba32float",
+                                           filtering=reference_filtering(scene))  # fmt: skip
+        else:
+            images[backend] = render(scene, size, backend=backend, target_format="rgba32float")
+    return images
+
+
 def run(args: argparse.Namespace) -> int:
     paths = case_paths(args.cases)
     backends, notes = available_backends([b for b in args.backends.split(",") if b])
     if "numpy" not in backends:
         notes.append("no numpy reference: the Δnumpy columns are left empty")
-    size = args.size
+    sizes = args.size if isinstance(args.size, list) else [args.size]
     out = folder_option("-o", args.output) if args.output else None
+    suffixes = [""] if len(sizes) == 1 else [f".{w}x{h}" for w, h in sizes]
     if out is not None:
         # Two cases of one name (a/x.xml b/x.xml) would write one set of files.
         refuse_shared("-o", paths, [out / f"{p.stem}.npy" for p in paths])
         check_writable([out / "stress.txt"], "-o")
-    lines = [f"{'case':24s} {'backend':7s} {'NaN':>5s} {'Inf':>5s} {'max':>10s} "
-             f"{'Δnumpy':>9s} {'Δ/peak':>9s}"]  # fmt: skip
+    lines = [f"{'case':24s} {'size':>7s} {'backend':7s} {'NaN':>5s} {'Inf':>5s} {'max':>10s} "
+             f"{'Δnumpy':>9s} {'Δ/peak':>9s} {'bound':>9s}  result"]  # fmt: skip
     print(lines[0])
     bad = 0
 
@@ -159,34 +193,42 @@ def run(args: argparse.Namespace) -> int:
             bad += 1
             emit(f"{case:24s} LOADED, but it should be rejected at load")
             continue
-        images: dict[str, np.ndarray] = {}
-        for backend in backends:
+        bound = case_bound(case, scene)
+        for size, suffix in zip(sizes, suffixes):
+            shown = f"{size[0]}x{size[1]}"
             try:
-                images[backend] = render(scene, size, backend=backend,
-                                         target_format="rgba32float")  # fmt: skip
+                images = render_case(scene, size, backends)
             except A4Error as exc:
                 bad += 1
-                emit(f"{case:24s} {backend:7s} error: {exc}")
-        reference = images.get("numpy")
-        for backend, image in images.items():
-            r = measure(case, backend, image, reference if backend != "numpy" else None)
-            bad += r.nan + r.inf > 0
-            diff = "" if r.diff is None else f"{r.diff:9.2e}"
-            rel = "" if r.rel is None else f"{r.rel:9.2e}"
-            emit(f"{case:24s} {backend:7s} {r.nan:5d} {r.inf:5d} {r.peak:10.3e} {diff:>9s} "
-                 f"{rel:>9s}")  # fmt: skip
-            if out is not None:
-                write_npy(out / f"{case}.{backend}.npy", image)
-                write_png(out / f"{case}.{backend}.png", image)
+                emit(f"{case:24s} {shown:>7s} error: {exc}")
+                continue
+            reference = images.get("numpy")
+            for backend, image in images.items():
+                r = measure(case, backend, image, reference if backend != "numpy" else None)
+                ok = r.within(bound)
+                bad += not ok
+                diff = "" if r.diff is None else f"{r.diff:9.2e}"
+                rel = "" if r.rel is None else f"{r.rel:9.2e}"
+                limit = "" if r.rel is None else ("none" if bound.rel is None
+                                                  else f"{bound.rel:9.0e}")  # fmt: skip
+                emit(f"{case:24s} {shown:>7s} {backend:7s} {r.nan:5d} {r.inf:5d} {r.peak:10.3e} "
+                     f"{diff:>9s} {rel:>9s} {limit:>9s}  {'ok' if ok else 'OVER'}")  # fmt: skip
+                if out is not None:
+                    write_npy(out / f"{case}{suffix}.{backend}.npy", image)
+                    write_png(out / f"{case}{suffix}.{backend}.png", image)
     for note in notes:
         emit(f"note: {note}")
-    summary = (f"{len(paths)} cases, {size[0]}x{size[1]}, backends {','.join(backends)}: "
-               + ("all finite, every case as expected" if not bad
-                  else f"{bad} problem(s) (NaN/Inf or unexpected outcome)"))  # fmt: skip
+    shown = ", ".join(f"{w}x{h}" for w, h in sizes)
+    summary = (f"{len(paths)} cases, {shown}, backends {','.join(backends)}: "
+               + ("all finite, every case within its bound and as expected" if not bad
+                  else f"{bad} problem(s) (NaN/Inf, a bound exceeded or an unexpected "
+                  "outcome)"))  # fmt: skip
     emit(summary)
     if out is not None:
         write_text(out / "stress.txt", "\n".join(lines) + "\n")
     if bad:
-        print("a4wgpu: stress: NaN/Inf or an unexpected outcome; see above", file=sys.stderr)
+        print("a4wgpu: stress: NaN/Inf, a difference over its bound or an unexpected outcome; "
+              "see above (the bounds and their reasons: docs/stability.md)",
+              file=sys.stderr)  # fmt: skip
         return 1
     return 0
