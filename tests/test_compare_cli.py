@@ -35,7 +35,8 @@ def test_exact_filter_is_still_there_and_differs(gpu, capsys):
     code = main(["compare", "TestSceneDispMapped", "--backends", "wgsl,numpy", "--numpy-filter",
                  "exact", "--size", "160x120"])  # fmt: skip
     out, err = capsys.readouterr()
-    assert code == 1 and "over tolerance: TestSceneDispMapped (wgsl vs numpy)" in err
+    assert code == 1
+    assert "a4wgpu: compare failed: TestSceneDispMapped (wgsl vs numpy): max abs " in err
     assert "with the exact float64 bilinear filter" in out
 
 

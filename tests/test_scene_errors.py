@@ -69,7 +69,8 @@ def test_unknown_shader_type(tmp_path):
     assert message(tmp_path, text) == (
         "FILE:3: unknown shader type 'Glass'; built-in shaders: Ambient, Phong, CookTorrance, "
         "ReflectionMap, Environment, NormalMapped, DispMapped; or put Glass.wgsl or Glass.vert "
-        "+ Glass.frag in the shader directory (DIR, set with --shader-dir)"
+        "+ Glass.frag in the shader directory (DIR, set with --shader-dir; names compare "
+        "case-insensitively)"
     )
 
 

@@ -10,6 +10,8 @@ import numpy as np
 import pytest
 
 from a4wgpu.api import render
+from a4wgpu.diagnostics.stress_bounds import CASES as CASE_BOUNDS
+from a4wgpu.diagnostics.stress_bounds import case_bound, reference_filtering, uses_texture
 from a4wgpu.errors import A4Error
 from a4wgpu.scene.parser import load_scene
 
@@ -17,28 +19,13 @@ STRESS = Path(__file__).resolve().parents[1] / "scenes" / "stress"
 SIZE = (64, 48)
 CASES = sorted(p.stem for p in STRESS.glob("*.xml") if not p.stem.startswith("reject_"))
 
-# |GPU − numpy| ≤ bound · max(1, numpy's peak), over rgb.  Untextured: float32 shading only
-# (measured ≤ 5e-6).  Textured: lavapipe's bilinear weights are 8-bit fixed point, numpy's are
-# exact, so a normal or height map's filtered value differs by up to 1/512 of a texel step
-# (measured ≤ 9e-3).
-BOUND_UNTEXTURED = 1e-4
+# |GPU − numpy| ≤ bound · max(1, numpy's peak), over rgb: each case's bound and its reason are
+# a4wgpu.diagnostics.stress_bounds (the table ``a4wgpu stress`` checks).  Textured cases are
+# also held to BOUND_TEXTURED against numpy's exact filter: lavapipe's bilinear weights are
+# 8-bit fixed point, numpy's exact, so a normal or height map's filtered value differs by up to
+# 1/512 of a texel step (measured ≤ 9e-3 at 64×48; at 161×121 a displaced vertex moves enough
+# to turn a silhouette pixel, 1.5e-1, so the filter-independent bound is the emulated one).
 BOUND_TEXTURED = 2e-2
-# Textured, against numpy with lavapipe's 8-bit filter emulated (filtering="unorm8"): only
-# float32 vs float64 remains, amplified by the stiff terms (measured ≤ 3.6e-4: disp_normals_huge,
-# positions displaced by up to 1e6 and P'_u × P'_v ≈ 1e12; shininess_1e4 1.7e-4; the rest
-# ≤ 1e-5).  The displaced normal is rebuilt from raw texels (textureLoad) on both sides; when
-# numpy still differenced filtered samples, lavapipe's 8-bit rounding of those made
-# disp_normals_huge differ by 1.1e-2 here.
-BOUND_TEXTURED_UNORM8 = 1e-3
-# Cases where no agreement bound exists (see the doc).
-NO_BOUND = {
-    # Texels 127/128 filtered to ≈ (127.5/255)·2 − 1 ≈ 0: the decoded normal is rounding noise
-    # of the filter weights, its direction differs between any two implementations.
-    "normal_texel_128": "direction of a filtered ~zero normal is undefined",
-}
-# The stiff regime: D's float32 error is input-bound, ≈ 2t·δθ/m (t = tan θh / m, δθ ≈ 1e-7 the
-# direction error of rounded unit vectors): measured 8.9e-5 at t = 1.5, m = 1e-3.
-STIFF_BOUND = {"highlight_sharp": 5e-4}
 # Rejected at load: case → (line, exact message).
 REJECTED = {
     "bump_radius_negative": (
@@ -72,12 +59,6 @@ REJECTED = {
 }
 
 
-def uses_texture(scene) -> bool:
-    return any(
-        inp.is_texture for m in scene.materials.values() for inp in m.inputs().values()
-    ) or any(m.shader in ("ReflectionMap", "Environment") for m in scene.materials.values())
-
-
 def rgb(image: np.ndarray) -> np.ndarray:
     return image[..., :3].astype(np.float64)
 
@@ -91,24 +72,42 @@ def test_case_finite_and_matches_numpy(gpu, case):
         assert np.isfinite(image).all(), f"{case}/{backend}: {(~np.isfinite(image)).sum()} NaN/Inf"
     reference = rgb(render(scene, SIZE, backend="numpy", target_format="rgba32float"))
     assert np.isfinite(reference).all()
-    if case in NO_BOUND:
-        return  # finite is all that is defined (NO_BOUND says why)
-    textured = uses_texture(scene)
-    bound = BOUND_TEXTURED if textured else STIFF_BOUND.get(case, BOUND_UNTEXTURED)
-    references = {"exact": (reference, bound)}
-    if textured:
+    bound = case_bound(case, scene)
+    if bound.rel is None:
+        return  # finite is all that is defined (stress_bounds says why)
+    exact = max(BOUND_TEXTURED, bound.rel) if uses_texture(scene) else bound.rel
+    references = {"exact": (reference, exact)}
+    if uses_texture(scene):
         from a4wgpu.backends.numpy import render_numpy
 
         emulated = render_numpy(scene, *SIZE, target_format="rgba32float", filtering="unorm8")
-        references["unorm8"] = (rgb(emulated), BOUND_TEXTURED_UNORM8)
-    for filtering, (ref, bound) in references.items():
+        references["unorm8"] = (rgb(emulated), bound.rel)
+    for filtering, (ref, limit) in references.items():
         scale = max(1.0, float(np.abs(ref).max()))
         for backend, image in images.items():
             rel = float(np.abs(image - ref).max()) / scale
-            assert rel <= bound, (
+            assert rel <= limit, (
                 f"{case}/{backend} vs numpy ({filtering} filtering): |GPU − numpy| / peak = "
-                f"{rel:.3g} > {bound:g}"
+                f"{rel:.3g} > {limit:g}"
             )
+
+
+# The cases with a bound of their own, and two of each default kind, at the odd size 161×121
+# (where the 64×48 figures did not hold: docs/stability.md).
+ODD_SIZE = (161, 121)
+ODD_CASES = sorted({*CASE_BOUNDS} - {"normal_texel_128"} | {"roughness_1", "shininess_1e4"})
+
+
+@pytest.mark.parametrize("case", ODD_CASES)
+def test_case_within_its_bound_at_an_odd_size(gpu, case):
+    from a4wgpu.backends.numpy import render_numpy
+
+    scene = load_scene(STRESS / f"{case}.xml")
+    image = rgb(render(scene, ODD_SIZE, target_format="rgba32float"))
+    ref = rgb(render_numpy(scene, *ODD_SIZE, target_format="rgba32float",
+                           filtering=reference_filtering(scene)))  # fmt: skip
+    rel = float(np.abs(image - ref).max()) / max(1.0, float(np.abs(ref).max()))
+    assert np.isfinite(image).all() and rel <= case_bound(case, scene).rel, (case, rel)
 
 
 @pytest.mark.parametrize("case", sorted(REJECTED))
@@ -213,7 +212,8 @@ def test_stress_command(tmp_path, capsys):
     out = capsys.readouterr().out
     assert code == 0
     assert "zero_scale" in out and "<zPlanes> needs 0 < near < far, got '0 1000'" in out
-    assert (tmp_path / "zero_scale.wgsl.npy").is_file()
+    assert (tmp_path / "zero_scale.64x48.wgsl.npy").is_file()  # one set per size
+    assert (tmp_path / "zero_scale.161x121.wgsl.npy").is_file()
     assert (tmp_path / "stress.txt").is_file()
 
 
