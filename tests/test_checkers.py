@@ -1,4 +1,4 @@
-"""Checkers that fail (issue 21): ``compare`` with a backend that draws nothing, or draws only
+"""Checkers that fail: ``compare`` with a backend that draws nothing, or draws only
 part of what the other does; a ``glsl:DIR`` whose files replace nothing; a missing
 ``--shader-dir`` or ``--asset-path``; one case-insensitive naming rule for user shaders in the
 loader and in ``grade``; ``stress`` over a case's bound.  Exit codes and exact messages."""
