@@ -98,7 +98,8 @@ CASES: dict[str, tuple[str, str, str]] = {
                        ":2: unknown shader type 'Glass'; built-in shaders: Ambient, Phong, "
                        "CookTorrance, ReflectionMap, Environment, NormalMapped, DispMapped; or "
                        "put Glass.wgsl or Glass.vert + Glass.frag in the shader directory "
-                       f"({CORPUS}/scenes, set with --shader-dir)"),
+                       f"({CORPUS}/scenes, set with --shader-dir; names compare "
+                       "case-insensitively)"),
     "unknown generator": ("scene", "scenes/unknown_generator.xml",
                           ":2: unknown mesh generator type 'MeshGenTorus'; known types: "
                           "MeshGenCube, MeshGenCylinder, MeshGenPlane, MeshGenSkyBox, "
@@ -146,7 +147,8 @@ CASES: dict[str, tuple[str, str, str]] = {
                              f":2: unknown shader type '{LONG}'; built-in shaders: Ambient, "
                              "Phong, CookTorrance, ReflectionMap, Environment, NormalMapped, "
                              f"DispMapped; or put {LONG}.wgsl or {LONG}.vert + {LONG}.frag in "
-                             f"the shader directory ({CORPUS}/scenes, set with --shader-dir)"),
+                             f"the shader directory ({CORPUS}/scenes, set with --shader-dir; "
+                             "names compare case-insensitively)"),
     "singular camera": ("scene", "scenes/singular_camera.xml",
                         ":2: the transform of camera 'Cam' (its own times its parents') cannot "
                         "be inverted into a view matrix: a zero or near-zero <scale> or a "

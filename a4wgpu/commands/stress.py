@@ -22,7 +22,6 @@ from pathlib import Path
 import numpy as np
 
 from ..api import render
-from ..backends import BACKENDS
 from ..diagnostics.stress_bounds import CaseBound, case_bound, reference_filtering
 from ..errors import A4Error
 from ..io.files import (
@@ -38,7 +37,7 @@ from ..shaders.sources import source_dir
 from . import add_scene_options, load, parse_size
 
 REJECT_PREFIX = "reject_"
-STRESS_BACKENDS = ("wgsl", "glsl", "numpy")  # the oracle draws few of the cases
+STRESS_BACKENDS = ("wgsl", "glsl", "numpy")  # not the oracle: it draws few of the cases
 DEFAULT_SIZES = [(64, 48), (161, 121)]
 
 
@@ -99,9 +98,9 @@ def available_backends(requested: list[str]) -> tuple[list[str], list[str]]:
     """(usable backends, notes about the skipped ones)."""
     usable, notes = [], []
     for name in requested:
-        if name not in BACKENDS:
+        if name not in STRESS_BACKENDS:
             raise A4Error(
-                f"unknown backend {name!r} in --backends; choose from {', '.join(BACKENDS)}"
+                f"unknown backend {name!r} in --backends; choose from {', '.join(STRESS_BACKENDS)}"
             )
         module = {"wgsl": "a4wgpu.backends.wgsl", "glsl": "a4wgpu.backends.glsl",
                   "numpy": "a4wgpu.backends.numpy"}[name]  # fmt: skip
