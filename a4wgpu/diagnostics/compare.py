@@ -38,8 +38,8 @@ ONE_LEVEL = 1.0 / 255.0
 #: The least share of the pixels covered by either backend that both must cover for a pair to
 #: count as compared.  Backends that rasterise the same meshes cover the same pixels (measured:
 #: 0 px differ between wgsl, glsl and numpy on every bundled scene); the oracle's exact
-#: silhouettes differ from tessellated ones by under 1 % of the covered pixels (measured ≤ 0.4 %
-#: on the bundled scenes at 64×48 … 400×300).
+#: silhouettes differ from tessellated ones by well under 1 % of the covered pixels (measured
+#: ≤ 0.07 % on the bundled scenes at 64×48 and 400×300, ≤ 0.25 % on the stress cases at 64×48).
 MIN_COMPARED_SHARE = 0.98
 
 RenderFn = Callable[..., np.ndarray]
