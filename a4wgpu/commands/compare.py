@@ -171,7 +171,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "--backends", type=parse_backends, default=["wgsl", "glsl"], metavar="A,B[,C]",
         help=f"backends to compare, comma-separated, from {', '.join(BACKENDS)} "
         "(default: wgsl,glsl); glsl:DIR runs DIR's NAME.vert + NAME.frag for materials of type "
-        "NAME (e.g. a student's CookTorrance against the package's own: glsl:DIR,wgsl)",
+        "NAME (e.g. a student's CookTorrance against the package's own: glsl:DIR,wgsl); oracle "
+        "is the independent ray-caster of the analytic shapes, judged per shading term",
     )  # fmt: skip
     p.add_argument(
         "--diff", metavar="DIR",
