@@ -59,8 +59,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("cases", nargs="*", metavar="CASE",
                    help="case names (e.g. roughness_0) or scene files; default: all")  # fmt: skip
     p.add_argument("-o", "--output", metavar="DIR",
-                   help="also write CASE.BACKEND.npy (float32) and .png (clamped) and "
-                   "stress.txt (the table) there")  # fmt: skip
+                   help="also write CASE.WxH.BACKEND.npy (float32; CASE.BACKEND.npy with one "
+                   "--size) and .png (clamped) and stress.txt (the table) there")  # fmt: skip
     p.add_argument(
         "--backends", default=",".join(STRESS_BACKENDS), metavar="LIST",
         help=f"comma-separated backends (default: {','.join(STRESS_BACKENDS)}; those not "

@@ -64,14 +64,13 @@ def face_of(direction: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 def _texel_direction(face: np.ndarray, sc: np.ndarray, tc: np.ndarray) -> np.ndarray:
     """The point M + sc·S + tc·T on the face plane (|M| = 1) of face coordinates (sc, tc)."""
     out = np.zeros((len(face), 3))
-    rows = np.arange(len(face))
     for f in range(6):
         on = face == f
         (ma, ms), (sa, ss), (ta, ts) = _MAJOR[f], _SC[f], _TC[f]
         out[on, ma] += ms
         out[on, sa] += ss * sc[on]
         out[on, ta] += ts * tc[on]
-    return out[rows]
+    return out
 
 
 def _cube_texel(faces: np.ndarray, face, col, row) -> tuple[np.ndarray, np.ndarray]:
