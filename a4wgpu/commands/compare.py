@@ -304,11 +304,11 @@ def run(args: argparse.Namespace) -> int:
     print(format_table(rows, args.tolerance))
     for scene, m in rows:
         for t in m.terms:
-            inner, band = t.bounds
+            inner, share = t.bounds
             print(f"  {scene} {m.pair}: {t.term:<22} interior {t.interior_max * 255:3.0f}/255 "
-                  f"(bound {inner * 255:.0f}, {t.interior_px} px), silhouette band "
-                  f"{t.silhouette_max * 255:3.0f}/255 (bound {band * 255:.0f}, "
-                  f"{t.silhouette_px} px)")  # fmt: skip
+                  f"(bound {inner * 255:.0f}, {t.interior_px} px); silhouette band up to "
+                  f"{t.silhouette_max * 255:3.0f}/255, {t.silhouette_share:.1%} of its "
+                  f"{t.silhouette_px} px over {inner * 255:.0f} (allowed {share:.0%})")  # fmt: skip
     if timings:
         print(
             "time for the three renders of each backend (the first backend of a scene also "

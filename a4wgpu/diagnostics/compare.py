@@ -99,11 +99,11 @@ class PairMetrics:
         if self.terms:
             for t in self.terms:
                 if t.exceeds():
-                    inner, band = t.bounds
+                    inner, share = t.bounds
                     out.append(
                         f"{t.term}: {t.interior_max * 255:.0f}/255 interior (bound "
-                        f"{inner * 255:.0f}), {t.silhouette_max * 255:.0f}/255 silhouette band "
-                        f"(bound {band * 255:.0f})"
+                        f"{inner * 255:.0f}), {t.silhouette_share:.1%} of the silhouette band "
+                        f"over {inner * 255:.0f}/255 (allowed {share:.0%})"
                     )
         elif self.exceeds(tolerance):
             out.append(f"max abs {self.max_abs * 255:.0f}/255 over {tolerance * 255:g}/255")
