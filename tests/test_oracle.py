@@ -202,3 +202,19 @@ def test_a_shared_guard_mutated_in_the_wgsl_chunk_is_caught(gpu):
     covered = frame.drawable >= 0
     terms = {t.term: t for t in term_metrics(labels, frame.drawable, oracle8, wgsl8, covered)}
     assert terms["CookTorrance"].exceeds() and not terms["Phong"].exceeds()
+
+
+def test_a_mirrored_object_is_not_turned_inside_out(tmp_path):
+    """Scale (−1, 1, 1) flips a mesh's winding; the oracle's front surface is the side the
+    normals point to, so a mirrored constant-colour sphere renders as the sphere itself."""
+    text = (SCENES / "TwoSpheresCookTorrance.xml").read_text(encoding="utf-8")
+    mirrored = text.replace(
+        "<translation>-1.2 0 0</translation>",
+        "<scale>-1 1 1</scale><translation>-1.2 0 0</translation>",
+    )
+    assert mirrored != text
+    (tmp_path / "mirrored.xml").write_text(mirrored, encoding="utf-8")
+    plain = trace(load_scene(SCENES / "TwoSpheresCookTorrance.xml"), *SIZE)
+    flipped = trace(load_scene(tmp_path / "mirrored.xml"), *SIZE)
+    assert (flipped.drawable == plain.drawable).all() and (plain.drawable == 0).sum() > 100
+    np.testing.assert_allclose(flipped.color, plain.color, rtol=1e-12, atol=1e-14)
