@@ -72,9 +72,9 @@ def load_scene(
     """
     register_all()
     path = Path(path)
-    for option, folder in [("--shader-dir", shader_dir)] * (shader_dir is not None) + [
-        ("--asset-path", p) for p in asset_path
-    ]:
+    folders = [("--shader-dir", shader_dir)] if shader_dir is not None else []
+    folders += [("--asset-path", p) for p in asset_path]
+    for option, folder in folders:
         if not exists(Path(folder), directory=True):
             raise A4Error(f"{option} {folder} is not a folder; give an existing folder (or "
                           "leave the option out)")  # fmt: skip
