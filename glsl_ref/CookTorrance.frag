@@ -18,12 +18,21 @@ varying vec2 uv;
 // wgsl/chunks/math.wgsl and lighting.wgsl: same constants, same order of operations.
 // (GLSL 1.20 has no #include, so each file is self-contained like a student's;
 // tests/test_glsl.py checks that every copy of a function is the same text.)
-const float MIN_LEN2 = 1e-12;       // shorter vectors have no direction (e.g. H when L = -V)
-
-// normalize(v), or the zero vector when v has no usable direction.
+// normalize(v), or the zero vector for the zero vector: divided by its largest component
+// first, |v|² neither underflows nor overflows, whatever the scene's units.
 vec3 safe_normalize(vec3 v) {
-    float len2 = dot(v, v);
-    return len2 > MIN_LEN2 ? v * inversesqrt(len2) : vec3(0.0);
+    float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    vec3 u = v / (m > 0.0 ? m : 1.0);
+    return m > 0.0 ? u * inversesqrt(dot(u, u)) : vec3(0.0);
+}
+
+const float MIN_LEN2 = 1e-12;       // |L + V|² of unit L, V below this: L = -V, H has no direction
+
+// H = normalize(L + V) of unit L and V, or the zero vector where L = -V to rounding.
+vec3 half_vector(vec3 L, vec3 V) {
+    vec3 s = L + V;
+    float len2 = dot(s, s);
+    return len2 > MIN_LEN2 ? s * inversesqrt(len2) : vec3(0.0);
 }
 
 const float PI = 3.141592653589793;
@@ -32,17 +41,21 @@ const float MIN_ROUGHNESS = 1e-3;   // Beckmann m is clamped here: D stays finit
 const float MIN_N_DOT_V = 1e-4;     // Cook-Torrance denominator floor (silhouettes)
 const float MIN_V_DOT_H = 1e-4;     // G denominator floor
 const float MIN_N_DOT_H = 1e-4;     // D's cos^4 stays a normal float
-const float MIN_R2 = 1e-12;         // a light on the surface: finite I/r²
+const float MIN_R2_REL = 1e-10;     // r² below this × (|P|² + |light|²): d is rounding noise
 
 struct LightSample {
     vec3 L;             // unit direction to the light
     vec3 irradiance;    // I / r²
 };
 
+// A light closer to the point than the rounding of their positions lights nothing there.
 LightSample light_sample(int i, vec3 worldPos) {
-    vec3 d = lightPosition[i] - worldPos;
-    float r2 = max(dot(d, d), MIN_R2);
-    return LightSample(d * inversesqrt(r2), lightIntensity[i] / r2);
+    vec3 p = lightPosition[i];
+    vec3 d = p - worldPos;
+    float r2 = dot(d, d);
+    bool lit = r2 > MIN_R2_REL * (dot(worldPos, worldPos) + dot(p, p));
+    return LightSample(lit ? d * inversesqrt(r2) : vec3(0.0),
+                       lit ? lightIntensity[i] / r2 : vec3(0.0));
 }
 
 // Schlick: F0 + (1 − F0)(1 − V·H)^5, the base clamped to [0, 1].
@@ -80,9 +93,9 @@ vec3 cook_torrance(vec3 N, vec3 V, vec3 worldPos, vec3 kd, vec3 ks, float roughn
         if (n_dot_l <= 0.0) {
             continue;
         }
-        vec3 H = safe_normalize(light.L + V);
+        vec3 H = half_vector(light.L, V);
         float n_dot_h = clamp(dot(N, H), 0.0, 1.0);
-        float v_dot_h = clamp(dot(V, H), 0.0, 1.0);
+        float v_dot_h = clamp(0.5 * length(light.L + V), 0.0, 1.0);  // = V·H, exact at L ≈ -V
         float F = fresnel_schlick(v_dot_h);
         vec3 NxH = cross(N, H);
         float D = beckmann_d(n_dot_h, dot(NxH, NxH), m);

@@ -18,15 +18,24 @@ varying vec2 uv;
 // wgsl/chunks/math.wgsl and lighting.wgsl: same constants, same order of operations.
 // (GLSL 1.20 has no #include, so each file is self-contained like a student's;
 // tests/test_glsl.py checks that every copy of a function is the same text.)
-const float MIN_LEN2 = 1e-12;       // shorter vectors have no direction (e.g. H when L = -V)
-
-// normalize(v), or the zero vector when v has no usable direction.
+// normalize(v), or the zero vector for the zero vector: divided by its largest component
+// first, |v|² neither underflows nor overflows, whatever the scene's units.
 vec3 safe_normalize(vec3 v) {
-    float len2 = dot(v, v);
-    return len2 > MIN_LEN2 ? v * inversesqrt(len2) : vec3(0.0);
+    float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    vec3 u = v / (m > 0.0 ? m : 1.0);
+    return m > 0.0 ? u * inversesqrt(dot(u, u)) : vec3(0.0);
 }
 
-const float MIN_R2 = 1e-12;         // a light on the surface: finite I/r²
+const float MIN_LEN2 = 1e-12;       // |L + V|² of unit L, V below this: L = -V, H has no direction
+
+// H = normalize(L + V) of unit L and V, or the zero vector where L = -V to rounding.
+vec3 half_vector(vec3 L, vec3 V) {
+    vec3 s = L + V;
+    float len2 = dot(s, s);
+    return len2 > MIN_LEN2 ? s * inversesqrt(len2) : vec3(0.0);
+}
+
+const float MIN_R2_REL = 1e-10;     // r² below this × (|P|² + |light|²): d is rounding noise
 const float MIN_POW_BASE = 1e-30;   // pow(0, s) is undefined in SPIR-V: clamp the base
 
 struct LightSample {
@@ -34,10 +43,14 @@ struct LightSample {
     vec3 irradiance;    // I / r²
 };
 
+// A light closer to the point than the rounding of their positions lights nothing there.
 LightSample light_sample(int i, vec3 worldPos) {
-    vec3 d = lightPosition[i] - worldPos;
-    float r2 = max(dot(d, d), MIN_R2);
-    return LightSample(d * inversesqrt(r2), lightIntensity[i] / r2);
+    vec3 p = lightPosition[i];
+    vec3 d = p - worldPos;
+    float r2 = dot(d, d);
+    bool lit = r2 > MIN_R2_REL * (dot(worldPos, worldPos) + dot(p, p));
+    return LightSample(lit ? d * inversesqrt(r2) : vec3(0.0),
+                       lit ? lightIntensity[i] / r2 : vec3(0.0));
 }
 
 // max(cos, 0)^exponent without pow(0, 0) = NaN; cos above 1 (rounding) counts as 1.
@@ -50,7 +63,7 @@ vec3 blinn_phong(vec3 N, vec3 V, vec3 worldPos, vec3 kd, vec3 ks, float shinines
     vec3 sum = vec3(0.0);
     for (int i = 0; i < numLights; i++) {
         LightSample light = light_sample(i, worldPos);
-        vec3 H = safe_normalize(light.L + V);
+        vec3 H = half_vector(light.L, V);
         vec3 diffuse = kd * max(dot(N, light.L), 0.0);
         vec3 specular = ks * specular_power(dot(N, H), shininess);
         sum += light.irradiance * (diffuse + specular);

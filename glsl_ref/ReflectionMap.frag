@@ -11,12 +11,12 @@ varying vec2 uv;
 // The vector helper of wgsl/chunks/math.wgsl, copied: same constant, same operations.
 // (GLSL 1.20 has no #include, so each file is self-contained like a student's;
 // tests/test_glsl.py checks that every copy of a function is the same text.)
-const float MIN_LEN2 = 1e-12;       // shorter vectors have no direction (e.g. H when L = -V)
-
-// normalize(v), or the zero vector when v has no usable direction.
+// normalize(v), or the zero vector for the zero vector: divided by its largest component
+// first, |v|² neither underflows nor overflows, whatever the scene's units.
 vec3 safe_normalize(vec3 v) {
-    float len2 = dot(v, v);
-    return len2 > MIN_LEN2 ? v * inversesqrt(len2) : vec3(0.0);
+    float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    vec3 u = v / (m > 0.0 ? m : 1.0);
+    return m > 0.0 ? u * inversesqrt(dot(u, u)) : vec3(0.0);
 }
 
 void main() {

@@ -39,7 +39,7 @@ STAGES = "a4wgpu/backends/numpy/stages.py"
 MUTATIONS = [
     # --- WGSL
     (W, "Lambert diffuse sign", LIGHT, "max(dot(N, light.L), 0.0)", "max(-dot(N, light.L), 0.0)", 1),
-    (W, "Blinn-Phong half vector", LIGHT, "safe_normalize(light.L + V)", "safe_normalize(light.L - V)", 1),
+    (W, "Blinn-Phong half vector", LIGHT, "half_vector(light.L, V)", "half_vector(light.L, -V)", 1),
     (W, "Blinn-Phong ambient sign", LIGHT, "sum + frame.ambientLightIntensity * kd", "sum - frame.ambientLightIntensity * kd", 1),
     (W, "1/r² attenuation", LIGHT, "frame.lightIntensity[i] / r2", "frame.lightIntensity[i] / sqrt(r2)", 1),
     (W, "Blinn-Phong exponent", LIGHT, "specular_power(dot(N, H), shininess)", "specular_power(dot(N, H), shininess * 1.1)", 1),
@@ -64,7 +64,7 @@ MUTATIONS = [
     (W, "displaced-normal gradient sign", "wgsl/DispMapped.wgsl", "height_gradient(uv) * material.dispMagnitude", "height_gradient(uv) * -material.dispMagnitude", 1),
     # --- GLSL 1.20 reference
     (G, "Lambert diffuse sign", "glsl_ref/Phong.frag", "max(dot(N, light.L), 0.0)", "max(-dot(N, light.L), 0.0)", 1),
-    (G, "Blinn-Phong half vector", "glsl_ref/Phong.frag", "safe_normalize(light.L + V)", "safe_normalize(light.L - V)", 1),
+    (G, "Blinn-Phong half vector", "glsl_ref/Phong.frag", "half_vector(light.L, V)", "half_vector(light.L, -V)", 1),
     (G, "Blinn-Phong ambient sign", "glsl_ref/Phong.frag", "sum + ambientLightIntensity * kd", "sum - ambientLightIntensity * kd", 1),
     (G, "1/r² attenuation", "glsl_ref/Phong.frag", "lightIntensity[i] / r2", "lightIntensity[i] / sqrt(r2)", 1),
     (G, "Blinn-Phong exponent", "glsl_ref/Phong.frag", "specular_power(dot(N, H), shininess)", "specular_power(dot(N, H), shininess * 1.1)", 1),
@@ -89,7 +89,7 @@ MUTATIONS = [
     (G, "DispMapped Blinn-Phong ambient", "glsl_ref/DispMapped.frag", "sum + ambientLightIntensity * kd", "sum - ambientLightIntensity * kd", 1),
     # --- numpy float64 backend
     (N, "Lambert diffuse sign", SHADING, "np.maximum(dot(N, L), 0.0)", "np.maximum(-dot(N, L), 0.0)", 1),
-    (N, "Blinn-Phong half vector", SHADING, "H = safe_normalize(L + V)\n        diffuse", "H = safe_normalize(L - V)\n        diffuse", 1),
+    (N, "Blinn-Phong half vector", SHADING, "H = half_vector(L, V)\n        diffuse", "H = half_vector(L, -V)\n        diffuse", 1),
     (N, "Blinn-Phong ambient sign", SHADING, "return total + ambient * kd", "return total - ambient * kd", 1),
     (N, "1/r² attenuation", SHADING, "light_intensity / r2[..., None]", "light_intensity / np.sqrt(r2)[..., None]", 1),
     (N, "Blinn-Phong exponent", SHADING, "specular_power(dot(N, H), shininess)", "specular_power(dot(N, H), shininess * 1.1)", 1),

@@ -1,7 +1,8 @@
 """The GPU renderer shared by the ``wgsl`` and ``glsl`` backends (they differ only in modules).
 
 Draw state as the course framework: depth test less-equal with depth write, back-face culling,
-counter-clockwise front faces, clear to the scene background.  Pipelines are cached by variant
+counter-clockwise front faces (clockwise for an object whose world matrix mirrors it, det < 0),
+clear to the scene background.  Pipelines are cached by variant
 key and the digest of the assembled shader source (an edited user shader is compiled again);
 meshes and textures are uploaded once per version of their file and only when a drawn object
 needs them.  Every cache is a bounded LRU with one slot per variant or file (``SlotCache``).
@@ -11,7 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -23,6 +24,7 @@ from ..resources.loader import ResourceCache, SlotCache, decl_slot, located
 from ..resources.lod import scene_meshes
 from ..resources.mesh import Mesh
 from ..resources.uv_frame import uv_derivatives
+from ..scene import transforms
 from ..scene.model import MaterialDecl, MeshDecl, Scene, SceneObject
 from ..shaders import interface
 from ..shaders.providers import MATERIAL_UNIFORM_BINDING, SAMPLER_BINDING, TEXTURE_BINDINGS
@@ -52,13 +54,27 @@ GPU_SLOTS = 64
 
 @dataclass
 class _Pipeline:
+    """A variant's pipeline (front faces counter-clockwise) and, built when a mirrored object
+    first needs it, its twin with clockwise front faces."""
+
     pipeline: Any
     material_layout: Any
+    build: Callable[[str], Any] | None = None
+    mirrored: Any = None
+
+    def for_winding(self, mirrored: bool) -> Any:
+        """The pipeline for an object whose world matrix keeps (or reverses) orientation."""
+        if not mirrored:
+            return self.pipeline
+        if self.mirrored is None:
+            assert self.build is not None
+            self.mirrored = self.build("cw")
+        return self.mirrored
 
 
 @dataclass
 class _Draw:
-    pipeline: _Pipeline
+    pipeline: Any  # the wgpu render pipeline, for the draw's winding
     buffers: list[Any]
     index_buffer: Any
     index_count: int
@@ -237,28 +253,31 @@ class GpuRenderer:
             fmt, stride = ATTRIBUTE_FORMATS[name]
             attr = {"format": fmt, "offset": 0, "shader_location": location}
             buffers.append({"array_stride": stride, "step_mode": "vertex", "attributes": [attr]})
-        pipeline = self.device.create_render_pipeline(
-            label=variant.key,
-            layout=layout,
-            vertex={"module": vs, "entry_point": vs_entry, "buffers": buffers},
-            primitive={
-                "topology": wgpu.PrimitiveTopology.triangle_list,
-                "front_face": wgpu.FrontFace.ccw,
-                "cull_mode": wgpu.CullMode.back,
-            },
-            depth_stencil={
-                "format": DEPTH_FORMAT,
-                "depth_write_enabled": True,
-                "depth_compare": wgpu.CompareFunction.less_equal,
-            },
-            multisample={"count": variant.sample_count},
-            fragment={
-                "module": fs,
-                "entry_point": fs_entry,
-                "targets": [{"format": variant.target_format}],
-            },
-        )
-        return _Pipeline(pipeline, material_layout)
+
+        def build(front_face: str) -> Any:
+            return self.device.create_render_pipeline(
+                label=variant.key if front_face == "ccw" else f"{variant.key} (mirrored)",
+                layout=layout,
+                vertex={"module": vs, "entry_point": vs_entry, "buffers": buffers},
+                primitive={
+                    "topology": wgpu.PrimitiveTopology.triangle_list,
+                    "front_face": front_face,
+                    "cull_mode": wgpu.CullMode.back,
+                },
+                depth_stencil={
+                    "format": DEPTH_FORMAT,
+                    "depth_write_enabled": True,
+                    "depth_compare": wgpu.CompareFunction.less_equal,
+                },
+                multisample={"count": variant.sample_count},
+                fragment={
+                    "module": fs,
+                    "entry_point": fs_entry,
+                    "targets": [{"format": variant.target_format}],
+                },
+            )
+
+        return _Pipeline(build(wgpu.FrontFace.ccw), material_layout, build)
 
     def _material_entries(self, variant: Variant) -> list[dict[str, Any]]:
         stages = self.wgpu.ShaderStage.VERTEX | self.wgpu.ShaderStage.FRAGMENT
@@ -359,16 +378,19 @@ class GpuRenderer:
         self.check_size(width, height, TARGET_FORMATS[target_format][0])
         meshes = self.mesh_decls(scene, width, height, lod)
         variants = self.preflight(scene, backend, target_format, sample_count, meshes)
+        frame = interface.frame_values(scene, width, height)
         draws = [
-            self._draw(scene, obj, variant, mesh)
+            self._draw(scene, obj, variant, mesh, frame.origin)
             for obj, variant, mesh in zip(scene.drawables(), variants, meshes, strict=True)
         ]
-        frame = interface.frame_values(scene, width, height)
         return PreparedFrame(
             self, scene, width, height, target_format, sample_count, draws, frame, lod
         )
 
-    def _draw(self, scene: Scene, obj: SceneObject, variant: Variant, mesh: MeshDecl) -> _Draw:
+    def _draw(
+        self, scene: Scene, obj: SceneObject, variant: Variant, mesh: MeshDecl, origin: np.ndarray
+    ) -> _Draw:
+        """One object's draw; its mWorld packed relative to the frame's render ``origin``."""
         material = scene.material_of(obj)
         pipe = self.pipeline(variant)
         buffers, index_buffer, count = self.mesh_buffers(mesh, variant.attributes)
@@ -377,7 +399,7 @@ class GpuRenderer:
             entries=[
                 {
                     "binding": 0,
-                    "resource": {"buffer": self.uniform_buffer(interface.pack_object(obj))},
+                    "resource": {"buffer": self.uniform_buffer(interface.pack_object(obj, origin))},
                 }
             ],
         )
@@ -398,8 +420,9 @@ class GpuRenderer:
             view = self.texture_view(scene, slot, material)
             entries.append({"binding": TEXTURE_BINDINGS[slot], "resource": view})
         material_group = self.device.create_bind_group(layout=pipe.material_layout, entries=entries)
+        pipeline = pipe.for_winding(transforms.mirrors(obj.world))
         return _Draw(
-            pipe, buffers, index_buffer, count, object_group, material_group,
+            pipeline, buffers, index_buffer, count, object_group, material_group,
             variant.attributes, mesh,
         )  # fmt: skip
 
@@ -427,6 +450,9 @@ class PreparedFrame:
         self.target_format = target_format
         self.sample_count = sample_count
         self.draws = draws
+        # The render origin the objects' mWorld were packed relative to: set_frame's values
+        # must use it too (a viewer's moved camera keeps it).
+        self.origin = frame.origin
         self.frame_buffer = renderer.uniform_buffer(interface.pack_frame(frame))
         self.frame_group = self.device.create_bind_group(
             layout=renderer._uniform_layout,
@@ -475,7 +501,9 @@ class PreparedFrame:
         self._index_format = renderer.wgpu.IndexFormat.uint32
 
     def set_frame(self, frame: interface.FrameValues) -> None:
-        """Replace the per-frame uniforms (camera, exposure, lights), e.g. from a viewer."""
+        """Replace the per-frame uniforms (camera, exposure, lights), e.g. from a viewer; they
+        must be relative to this frame's ``origin``."""
+        assert np.array_equal(frame.origin, self.origin), "frame values of another origin"
         self.device.queue.write_buffer(self.frame_buffer, 0, interface.pack_frame(frame))
 
     def update_lod(self, camera: Any) -> int:
@@ -513,8 +541,8 @@ class PreparedFrame:
         rpass.set_bind_group(0, self.frame_group)
         pipeline = None
         for draw in self.draws:
-            if draw.pipeline.pipeline is not pipeline:
-                pipeline = draw.pipeline.pipeline
+            if draw.pipeline is not pipeline:
+                pipeline = draw.pipeline
                 rpass.set_pipeline(pipeline)
             rpass.set_bind_group(1, draw.object_group)
             rpass.set_bind_group(2, draw.material_group)

@@ -15,9 +15,20 @@ from .elements import FLOAT32_MAX, ElementReader, text_of
 from .model import MAX_POINT_LIGHTS, Camera, Light, MaterialDecl, MeshDecl, SceneObject
 
 OBJECT_TYPES = ("SceneObject", "SceneCamera", "SceneLight")
-# Exposure × total light intensity: with r² ≥ 1e-12 and the Cook-Torrance factor ≤ 1.2e11, 16
-# lights stay below float32's 3.4e38 with a margin of 28 (docs/stability.md).
-MAX_EXPOSED_INTENSITY = 1e14
+# Exposure × Σ I / (near² + |light − eye|²): a light lights a point only beyond 1e-5 of their
+# distances from the eye (r² > 1e-10·(|P|² + |light|²), and |P| ≥ near), so with the
+# Cook-Torrance factor ≤ 1.2e11 16 lights stay below float32's 3.4e38 with a margin of 28
+# (docs/stability.md).  A ratio of intensity to squared length: the same for the scene in any
+# unit.
+MAX_EXPOSED_IRRADIANCE = 1e16
+MAX_EXPOSED_AMBIENT = 1e36  # exposure × ambient intensity (× kd ≤ 1): within float32
+# The projection's 2·near/width (2·near/height): at most 1e7, a field of view of 2e-7 rad, where
+# float32's relative rounding of eye-relative positions (6e-8) still places a vertex.
+MAX_PROJECTION_SCALE = 1e7
+# The camera's distance from the world origin over its near distance: float64 subtracts the eye
+# from every position (the render origin) with an error of |eye|·1.1e-16, which must stay a
+# ten-thousandth of near; beyond, the scene must be moved nearer the origin.
+MAX_EYE_OVER_NEAR = 1e12
 
 
 class ObjectReader(ElementReader):
@@ -181,23 +192,74 @@ class ObjectReader(ElementReader):
                 f"ignoring {dropped}"
             )
             lights = lights[:MAX_POINT_LIGHTS]
-        self.check_light_range(cameras[0], lights, ambient, by_name[cameras[0].name]["el"])
+        camera_el = by_name[cameras[0].name]["el"]
+        self.check_camera_range(cameras[0], camera_el)
+        self.check_light_range(cameras[0], lights, ambient, camera_el)
         return objects, cameras[0], lights, (ambient[0], ambient[1], ambient[2])
 
     def check_light_range(
         self, camera: Camera, lights: list[Light], ambient: list[float], el: ET.Element
     ) -> None:
-        """Exposure × total intensity ≤ MAX_EXPOSED_INTENSITY, so float32 shading stays finite
-        (docs/stability.md: per light, I/r² ≤ I·1e12 and the Cook-Torrance factor ≤ 1.2e11)."""
-        channels = zip(ambient, *(light.intensity for light in lights))
-        total = max(sum(channel) for channel in channels)
-        if camera.exposure * total > MAX_EXPOSED_INTENSITY:
+        """Exposure × Σ I/(near² + |light − eye|²) ≤ MAX_EXPOSED_IRRADIANCE and exposure ×
+        ambient ≤ MAX_EXPOSED_AMBIENT, so float32 shading stays finite (docs/stability.md):
+        bounds of the scene's own scale, not of its units."""
+        eye = camera.position
+        per_channel = [0.0, 0.0, 0.0]
+        for light in lights:
+            d = light.position - eye
+            reach = camera.near**2 + float(d @ d)
+            per_channel = [t + c / reach for t, c in zip(per_channel, light.intensity)]
+        worst = camera.exposure * max(per_channel)
+        if worst > MAX_EXPOSED_IRRADIANCE:
             raise self.error(
-                f"the camera's exposure ({camera.exposure:g}) × the total light intensity "
-                f"({total:g}) is {camera.exposure * total:g}, above {MAX_EXPOSED_INTENSITY:g}: "
-                "float32 shading could overflow to Inf (a light touching a surface multiplies its "
-                "intensity by up to 1e12, a sharp Cook-Torrance highlight by up to 1e11); lower "
-                "<exposure> or the <intensity> values",
+                f"the camera's exposure ({camera.exposure:g}) × the lights' intensity over their "
+                f"squared distance from the eye (Σ I/(near² + |light − eye|²) = "
+                f"{max(per_channel):g}) is {worst:g}, above the supported "
+                f"{MAX_EXPOSED_IRRADIANCE:g}: float32 shading could overflow to Inf (a light "
+                "1e-5 of its distance from a surface multiplies its intensity by up to 1e10, a "
+                "sharp Cook-Torrance highlight by up to 1e11); lower <exposure> or the "
+                "<intensity> values",
+                el,
+            )
+        if camera.exposure * max(ambient) > MAX_EXPOSED_AMBIENT:
+            raise self.error(
+                f"the camera's exposure ({camera.exposure:g}) × the ambient intensity "
+                f"({max(ambient):g}) is {camera.exposure * max(ambient):g}, above the supported "
+                f"{MAX_EXPOSED_AMBIENT:g} (float32's range); lower <exposure> or the ambient "
+                "<intensity>",
+                el,
+            )
+
+    def check_camera_range(self, camera: Camera, el: ET.Element) -> None:
+        """The projection and the render origin within what float32/float64 resolve."""
+        if not camera.orthographic:
+            w, h = camera.image_size
+            scale = 2 * camera.near / min(w, h)
+            if scale > MAX_PROJECTION_SCALE:
+                raise self.error(
+                    f"the camera's <perspective> {w:g} {h:g} at near {camera.near:g} gives a "
+                    f"projection scale 2·near/size of {scale:g}, above the supported "
+                    f"{MAX_PROJECTION_SCALE:g} (a field of view under 2e-7 rad, which float32 "
+                    "positions cannot resolve); give a larger image-plane size or a smaller "
+                    "near distance",
+                    el,
+                )
+        else:
+            proj = camera.projection_matrix(1, 1)
+            if not (abs(proj) <= FLOAT32_MAX).all():
+                raise self.error(
+                    f"the camera's <orthographic> size {camera.image_size[0]:g} "
+                    f"{camera.image_size[1]:g} gives a projection beyond float32's range "
+                    "(±3.4e38); give a larger size",
+                    el,
+                )
+        distance = float(abs(camera.position).max())
+        if distance > MAX_EYE_OVER_NEAR * camera.near:
+            raise self.error(
+                f"the camera is {distance:g} from the world origin, {distance / camera.near:g} "
+                f"times its near distance ({camera.near:g}); the supported ratio is at most "
+                f"{MAX_EYE_OVER_NEAR:g}, beyond which float64 cannot place positions relative to "
+                "the eye to a ten-thousandth of near; move the whole scene nearer the origin",
                 el,
             )
 

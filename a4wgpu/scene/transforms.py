@@ -25,14 +25,40 @@ def rotation_xyz(rx: float, ry: float, rz: float) -> np.ndarray:
     return r_z @ r_y @ r_x
 
 
-def normal_matrix(world: np.ndarray) -> np.ndarray | None:
-    """Inverse transpose of the upper 3×3 (mWorldIT); None when the matrix is singular."""
-    upper = world[:3, :3]
-    det = np.linalg.det(upper)
-    scale = max(np.abs(upper).max(), 1e-300) ** 3
-    if not np.isfinite(det) or abs(det) <= 1e-12 * scale:
-        return None
-    return np.linalg.inv(upper).T
+def normal_matrix(world: np.ndarray) -> np.ndarray:
+    """mWorldIT up to a positive factor: the cofactor matrix of the upper 3×3 times the sign of
+    its determinant (= |det|·M⁻ᵀ wherever M inverts), scaled so its largest entry is 1.
+
+    A positive factor leaves every normalised normal as the inverse transpose makes it, but
+    this matrix exists for every M: a uniform scale s gives the identity (not I/s, whose normals
+    fall to |n| = 1/s), a flattened object such as scale (1, 1, 1e-13) or (1, 1, 0) keeps the
+    normals of its plane, and a mirrored one (det < 0) keeps its outward normals.  Zeros only
+    where M has rank ≤ 1 (no surface left to have a normal)."""
+    upper = np.asarray(world, dtype=np.float64)[:3, :3]
+    peak = np.abs(upper).max()
+    if not np.isfinite(peak) or peak == 0.0:
+        return np.zeros((3, 3))
+    a, b, c = (upper / peak).T  # the columns, scaled: the products neither over- nor underflow
+    cof = np.stack([np.cross(b, c), np.cross(c, a), np.cross(a, b)], axis=1)
+    size = np.abs(cof).max()
+    if size == 0.0:
+        return np.zeros((3, 3))
+    sign = -1.0 if np.dot(a, np.cross(b, c)) < 0.0 else 1.0
+    return cof * (sign / size)
+
+
+def mirrors(world: np.ndarray) -> bool:
+    """Whether ``world`` reverses orientation (det < 0): its triangles' winding flips on screen,
+    so the front faces of its draw are the clockwise ones."""
+    return bool(np.linalg.det(np.asarray(world, dtype=np.float64)[:3, :3]) < 0.0)
+
+
+def relative_to(world: np.ndarray, origin: np.ndarray) -> np.ndarray:
+    """``world`` with ``origin`` subtracted from its translation, in float64: the matrix that
+    places an object relative to a render origin (the eye) without float32 cancellation."""
+    out = np.array(world, dtype=np.float64)
+    out[:3, 3] -= origin
+    return out
 
 
 def widen_to_aspect(w: float, h: float, aspect: float) -> tuple[float, float]:

@@ -21,13 +21,13 @@ uses those directly — and packed to float32 here for the GPU backends.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cache
 
 import numpy as np
 
 from ..scene.model import MAX_POINT_LIGHTS, MaterialDecl, Scene, SceneObject
-from ..scene.transforms import normal_matrix
+from ..scene import transforms
 from .providers import MATERIAL_UNIFORM_BINDING
 
 
@@ -246,7 +246,15 @@ def glsl_block(block: UniformBlock) -> str:
 
 @dataclass(frozen=True, eq=False)
 class FrameValues:
-    """Per-frame uniforms in float64 (row-major matrices, column vectors)."""
+    """Per-frame uniforms in float64 (row-major matrices, column vectors).
+
+    Positions are relative to ``origin`` (the render origin, the scene camera's eye): the view
+    matrix has the eye's translation removed, ``camera_position`` and ``light_positions`` are
+    eye-relative, and every object's mWorld has the origin subtracted (:func:`pack_object`), all
+    in float64 before the float32 rounding, so a scene far from the world origin renders like
+    the same scene at it (docs/stability.md, "Large coordinates").  The picture is the same as
+    with world coordinates: every shader depends on positions only through their differences.
+    """
 
     view: np.ndarray
     proj: np.ndarray
@@ -257,30 +265,48 @@ class FrameValues:
     light_positions: np.ndarray  # (numLights, 3)
     light_intensities: np.ndarray  # (numLights, 3)
     background: np.ndarray
+    origin: np.ndarray = field(default_factory=lambda: np.zeros(3))
 
 
-def frame_values(scene: Scene, width: int, height: int) -> FrameValues:
+def render_origin(scene: Scene) -> np.ndarray:
+    """The point positions are made relative to: the eye of the scene's own camera."""
+    return scene.camera.position
+
+
+def frame_values(
+    scene: Scene, width: int, height: int, origin: np.ndarray | None = None
+) -> FrameValues:
+    """The frame block's values for ``scene``, relative to ``origin`` (default: the scene
+    camera's eye; a viewer that moves the camera keeps the origin its objects were packed at)."""
     camera = scene.camera
-    view = camera.view_matrix()
+    origin = render_origin(scene) if origin is None else np.asarray(origin, dtype=np.float64)
+    view = np.linalg.inv(transforms.relative_to(camera.world, origin))
     proj = camera.projection_matrix(width, height)
     lights = scene.lights
+    positions = np.array([light.position for light in lights]).reshape(-1, 3)
     return FrameValues(
         view=view,
         proj=proj,
         view_projection=proj @ view,
-        camera_position=camera.position,
+        camera_position=camera.position - origin,
         exposure=camera.exposure,
         ambient=np.array(scene.ambient, dtype=np.float64),
-        light_positions=np.array([light.position for light in lights]).reshape(-1, 3),
+        light_positions=positions - origin,
         light_intensities=np.array([light.intensity for light in lights]).reshape(-1, 3),
         background=np.array(scene.background, dtype=np.float64),
+        origin=origin,
     )
 
 
+def object_world(obj: SceneObject, origin: np.ndarray) -> np.ndarray:
+    """The object's mWorld relative to the render origin (float64)."""
+    return transforms.relative_to(obj.world, origin)
+
+
 def object_normal_matrix(obj: SceneObject) -> np.ndarray:
-    """mWorldIT; a singular mWorld (a zero scale) gives zeros, so normals have no direction."""
-    it = normal_matrix(obj.world)
-    return np.zeros((3, 3)) if it is None else it
+    """mWorldIT: the normalised, sign-corrected cofactor matrix (``transforms.normal_matrix``),
+    a positive multiple of the inverse transpose; zeros only for a rank ≤ 1 mWorld."""
+    return transforms.normal_matrix(obj.world)
 
 
 def pack_frame(values: FrameValues) -> bytes:
@@ -300,8 +326,11 @@ def pack_frame(values: FrameValues) -> bytes:
     )
 
 
-def pack_object(obj: SceneObject) -> bytes:
-    return pack_block(OBJECT, {"mWorld": obj.world, "mWorldIT": object_normal_matrix(obj)})
+def pack_object(obj: SceneObject, origin: np.ndarray) -> bytes:
+    """The Object block: mWorld relative to ``origin`` (the frame's ``FrameValues.origin``)
+    and mWorldIT."""
+    world = object_world(obj, origin)
+    return pack_block(OBJECT, {"mWorld": world, "mWorldIT": object_normal_matrix(obj)})
 
 
 def material_colors(material: MaterialDecl) -> dict[str, np.ndarray]:

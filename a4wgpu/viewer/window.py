@@ -400,7 +400,9 @@ class Viewer:
     def frame_values(self) -> interface.FrameValues:
         """Per-frame uniforms for the controller's camera (the parsed scene stays untouched)."""
         scene = dataclasses.replace(self.scene, camera=self.controller.camera())
-        return interface.frame_values(scene, self.frame.width, self.frame.height)
+        return interface.frame_values(
+            scene, self.frame.width, self.frame.height, origin=self.frame.origin
+        )
 
     def _draw(self) -> None:
         # rendercanvas logs and swallows exceptions from the draw function; keep ours so

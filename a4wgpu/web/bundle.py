@@ -24,6 +24,7 @@ from .. import limits
 from ..backends.gpu import ATTRIBUTE_FORMATS, material_bindings, vertex_arrays
 from ..backends.wgsl import WGSL
 from ..resources.loader import ResourceCache, decl_key, located
+from ..scene import transforms
 from ..scene.model import Scene
 from ..shaders import interface
 from ..shaders.providers import TEXTURE_BINDINGS
@@ -100,7 +101,7 @@ def build_bundle(
     limits.check_render_size(width, height, WEBGPU_MAX_TEXTURE_2D, WEBGPU_MAX_BUFFER, 4)
     resources = resources or ResourceCache()
     blob = _Blob()
-    pipelines: dict[Variant, int] = {}
+    pipelines: dict[tuple[Variant, bool], int] = {}
     pipeline_list: list[dict[str, Any]] = []
     meshes: dict[tuple[Any, ...], dict[str, Any]] = {}
     textures: dict[tuple[Any, ...], int] = {}
@@ -138,14 +139,18 @@ def build_bundle(
             )
         return textures[key]
 
+    values = interface.frame_values(scene, width, height)
+    origin = values.origin  # objects are packed relative to it, as GpuRenderer.prepare does
     for obj in scene.drawables():
         material = scene.material_of(obj)
         variant = derive_variant(scene, material, "wgsl", WGSL.scan_source)
-        if variant not in pipelines:
-            pipelines[variant] = len(pipeline_list)
+        mirrored = transforms.mirrors(obj.world)  # clockwise front faces, as the GPU renderer
+        if (variant, mirrored) not in pipelines:
+            pipelines[variant, mirrored] = len(pipeline_list)
             pipeline_list.append(
                 {
                     "key": variant.key,
+                    "frontFace": "cw" if mirrored else "ccw",
                     "code": assemble_wgsl(variant),
                     "attributes": [
                         {
@@ -177,9 +182,9 @@ def build_bundle(
         draws.append(
             {
                 "name": obj.name,
-                "pipeline": pipelines[variant],
+                "pipeline": pipelines[variant, mirrored],
                 **meshes[mesh_key],
-                "object": blob.add(interface.pack_object(obj)),
+                "object": blob.add(interface.pack_object(obj, origin)),
                 "material": blob.add(interface.pack_material(material)),
                 "textures": [
                     [TEXTURE_BINDINGS[slot], texture(slot, material)]
@@ -188,7 +193,6 @@ def build_bundle(
             }
         )
 
-    values = interface.frame_values(scene, width, height)
     camera = scene.camera
     description = {
         "format": FORMAT_VERSION,
@@ -201,6 +205,7 @@ def build_bundle(
             "floats": FRAME_FLOATS,
             "proj": values.proj.ravel().tolist(),  # row-major float64
             "world": camera.world.astype(np.float64).ravel().tolist(),
+            "origin": [float(c) for c in origin],  # the render origin positions are relative to
             "exposure": float(camera.exposure),
         },
         "controls": controls(),

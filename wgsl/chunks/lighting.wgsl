@@ -10,7 +10,7 @@ const MIN_ROUGHNESS: f32 = 1e-3;    // Beckmann m is clamped here: D stays finit
 const MIN_N_DOT_V: f32 = 1e-4;      // Cook-Torrance denominator floor (silhouettes)
 const MIN_V_DOT_H: f32 = 1e-4;      // G denominator floor
 const MIN_N_DOT_H: f32 = 1e-4;      // D's cos^4 stays a normal float
-const MIN_R2: f32 = 1e-12;          // a light on the surface: finite I/r²
+const MIN_R2_REL: f32 = 1e-10;      // r² below this × (|P|² + |light|²): d is rounding noise
 const MIN_POW_BASE: f32 = 1e-30;    // pow(0, s) is undefined in SPIR-V: clamp the base
 
 struct LightSample {
@@ -18,14 +18,20 @@ struct LightSample {
     irradiance: vec3<f32>,    // I / r²
 };
 
+// A light closer to the point than the rounding of their positions (relative to the positions'
+// size, so whatever the units; positions are relative to the eye) has no direction from it:
+// it lights nothing there, on every backend (docs/stability.md).
 fn light_sample(i: i32, worldPos: vec3<f32>) -> LightSample {
-    let d = frame.lightPosition[i] - worldPos;
-#if UNGUARDED
+    let p = frame.lightPosition[i];
+    let d = p - worldPos;
     let r2 = dot(d, d);
-#else
-    let r2 = max(dot(d, d), MIN_R2);
-#endif
+#if UNGUARDED
     return LightSample(d * inverseSqrt(r2), frame.lightIntensity[i] / r2);
+#else
+    let lit = r2 > MIN_R2_REL * (dot(worldPos, worldPos) + dot(p, p));
+    return LightSample(select(vec3<f32>(0.0), d * inverseSqrt(r2), lit),
+                       select(vec3<f32>(0.0), frame.lightIntensity[i] / r2, lit));
+#endif
 }
 
 // max(cos, 0)^exponent without pow(0, 0) = NaN; cos above 1 (rounding) counts as 1.
@@ -43,7 +49,7 @@ fn blinn_phong(N: vec3<f32>, V: vec3<f32>, worldPos: vec3<f32>, kd: vec3<f32>, k
     var sum = vec3<f32>(0.0);
     for (var i = 0; i < frame.numLights; i++) {
         let light = light_sample(i, worldPos);
-        let H = safe_normalize(light.L + V);
+        let H = half_vector(light.L, V);
         let diffuse = kd * max(dot(N, light.L), 0.0);
         let specular = ks * specular_power(dot(N, H), shininess);
         sum += light.irradiance * (diffuse + specular);
@@ -108,13 +114,14 @@ fn cook_torrance(N: vec3<f32>, V: vec3<f32>, worldPos: vec3<f32>, kd: vec3<f32>,
         if (n_dot_l <= 0.0) {
             continue;
         }
-        let H = safe_normalize(light.L + V);
+        let H = half_vector(light.L, V);
+        // V·H = ½|L + V| for unit L, V: exact where the dot product cancels (L ≈ −V).
 #if UNGUARDED
         let n_dot_h = dot(N, H);
-        let v_dot_h = dot(V, H);
+        let v_dot_h = 0.5 * length(light.L + V);
 #else
         let n_dot_h = clamp(dot(N, H), 0.0, 1.0);
-        let v_dot_h = clamp(dot(V, H), 0.0, 1.0);
+        let v_dot_h = clamp(0.5 * length(light.L + V), 0.0, 1.0);
 #endif
         let F = fresnel_schlick(v_dot_h);
         let NxH = cross(N, H);

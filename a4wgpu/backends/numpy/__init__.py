@@ -25,6 +25,7 @@ import numpy as np
 
 from ...errors import A4Error
 from ...resources.loader import ResourceCache
+from ...scene import transforms
 from ...scene.model import Scene
 from ...shaders import interface
 from ...shaders.variants import derive_variant
@@ -150,8 +151,10 @@ def rasterize_and_shade(
     buffer = raster.FragmentBuffer.empty(width, height)
     screens = []
     triangles = covered = 0
-    for index, (_draw, prims) in enumerate(prepared.draws):
-        screen = raster.to_screen(prims, width, height, jitter)
+    for index, (draw, prims) in enumerate(prepared.draws):
+        screen = raster.to_screen(
+            prims, width, height, jitter, clockwise=transforms.mirrors(draw.obj.world)
+        )
         triangles += len(screen.triangles)
         covered += raster.rasterize(screen, buffer, index)
         screens.append(screen)

@@ -15,7 +15,8 @@ What the GPU does, step by step, and what this module does the same way:
   llvmpipe), after which every coverage decision is exact integer arithmetic; interpolation
   (depth and varyings) uses the unsnapped positions, as llvmpipe's setup does.
 * **Culling**: front faces are counter-clockwise in normalised device coordinates (y up), i.e.
-  negative signed area in the y-down framebuffer; back faces and zero-area triangles are dropped.
+  negative signed area in the y-down framebuffer (clockwise for a mirrored object's draw); back
+  faces and zero-area triangles are dropped.
 * **Coverage**: pixel (px, py) is sampled at its centre (px + ½, py + ½).  A centre exactly on
   an edge belongs to the triangle only if the edge is a *top* edge (horizontal, interior below)
   or a *left* edge (interior to its right): the top-left rule of Vulkan and D3D, so a pixel on
@@ -163,12 +164,19 @@ class ScreenTriangles:
 
 
 def to_screen(
-    prims: Primitives, width: int, height: int, offset: tuple[float, float] = (0.0, 0.0)
+    prims: Primitives,
+    width: int,
+    height: int,
+    offset: tuple[float, float] = (0.0, 0.0),
+    *,
+    clockwise: bool = False,
 ) -> ScreenTriangles:
     """Viewport transform, sub-pixel snapping and back-face culling of clipped primitives.
 
     ``offset`` (in pixels) moves the sample point of every pixel from its centre to centre +
     offset (the geometry moves the other way): sub-pixel jitter for a supersampled reference.
+    ``clockwise``: front faces are the clockwise ones (a mirrored object's draw, as the GPU
+    renderer's pipeline for det(mWorld) < 0).
     """
     clip = prims.clip
     w = clip[:, 3]
@@ -188,7 +196,7 @@ def to_screen(
     )
     # CCW in NDC (y up) is negative area in the y-down framebuffer: those are the front faces.
     # Swapping two vertices makes the area positive, the orientation the edge functions use.
-    front = tris[area < 0][:, [0, 2, 1]]
+    front = tris[area > 0] if clockwise else tris[area < 0][:, [0, 2, 1]]
     return ScreenTriangles(front, fixed, np.stack([x, y], 1), clip[:, 2] / safe_w, 1.0 / safe_w)
 
 

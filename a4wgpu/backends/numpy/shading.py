@@ -20,9 +20,9 @@ MIN_ROUGHNESS = 1e-3  # Beckmann m is clamped here
 MIN_N_DOT_V = 1e-4  # Cook-Torrance denominator floor (silhouettes)
 MIN_V_DOT_H = 1e-4  # G denominator floor
 MIN_N_DOT_H = 1e-4  # D's cos^4 floor
-MIN_R2 = 1e-12  # a light on the surface: finite I/r²
+MIN_R2_REL = 1e-10  # r² below this × (|P|² + |light|²): d is rounding noise
 MIN_POW_BASE = 1e-30  # pow(0, s) is undefined in SPIR-V: clamp the base
-MIN_LEN2 = 1e-12  # shorter vectors have no direction (math.wgsl)
+MIN_LEN2 = 1e-12  # |L + V|² of unit L, V below this: H has no direction (math.wgsl)
 
 # Name in the WGSL source → value here; the probes test that the two agree.
 WGSL_CONSTANTS = {
@@ -32,7 +32,7 @@ WGSL_CONSTANTS = {
     "MIN_N_DOT_V": MIN_N_DOT_V,
     "MIN_V_DOT_H": MIN_V_DOT_H,
     "MIN_N_DOT_H": MIN_N_DOT_H,
-    "MIN_R2": MIN_R2,
+    "MIN_R2_REL": MIN_R2_REL,
     "MIN_POW_BASE": MIN_POW_BASE,
     "MIN_LEN2": MIN_LEN2,
 }
@@ -43,11 +43,22 @@ def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def safe_normalize(v: np.ndarray) -> np.ndarray:
-    """normalize(v), or the zero vector when |v|² ≤ MIN_LEN2 (math.wgsl)."""
-    len2 = dot(v, v)
+    """normalize(v), or the zero vector for the zero vector (math.wgsl): v is divided by its
+    largest component first, so the result does not depend on the units of v."""
+    m = np.abs(v).max(axis=-1)
+    ok = m > 0.0
+    u = v / np.where(ok, m, 1.0)[..., None]
+    inv = 1.0 / np.sqrt(dot(u, u))
+    return np.where(ok[..., None], u * inv[..., None], 0.0)
+
+
+def half_vector(L: np.ndarray, V: np.ndarray) -> np.ndarray:
+    """H = normalize(L + V) of unit L and V, or zero where |L + V|² ≤ MIN_LEN2 (math.wgsl)."""
+    s = L + V
+    len2 = dot(s, s)
     ok = len2 > MIN_LEN2
     inv = 1.0 / np.sqrt(np.where(ok, len2, 1.0))
-    return np.where(ok[..., None], v * inv[..., None], 0.0)
+    return np.where(ok[..., None], s * inv[..., None], 0.0)
 
 
 def reflection_dir(N: np.ndarray, V: np.ndarray) -> np.ndarray:
@@ -58,10 +69,14 @@ def reflection_dir(N: np.ndarray, V: np.ndarray) -> np.ndarray:
 def light_sample(
     light_position: np.ndarray, light_intensity: np.ndarray, world_pos: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
-    """(L, I/r²) for one light: r² floored at MIN_R2 so a light on the surface stays finite."""
+    """(L, I/r²) for one light; (0, 0) where the light is closer to the point than the rounding
+    of their positions, r² ≤ MIN_R2_REL·(|P|² + |light|²) (lighting.wgsl): it lights nothing."""
     d = light_position - world_pos
-    r2 = np.maximum(dot(d, d), MIN_R2)
-    return d / np.sqrt(r2)[..., None], light_intensity / r2[..., None]
+    r2 = dot(d, d)
+    lit = r2 > MIN_R2_REL * (dot(world_pos, world_pos) + dot(light_position, light_position))
+    safe_r2 = np.where(lit, r2, 1.0)[..., None]
+    L = np.where(lit[..., None], d / np.sqrt(safe_r2), 0.0)
+    return L, np.where(lit[..., None], light_intensity / r2[..., None], 0.0)
 
 
 def specular_power(cos_angle: np.ndarray, exponent: np.ndarray | float) -> np.ndarray:
@@ -108,9 +123,10 @@ def cook_torrance_specular(
     n_dot_v = np.maximum(dot(N, V), MIN_N_DOT_V)
     n_dot_l = dot(N, L)
     lit = n_dot_l > 0.0
-    H = safe_normalize(L + V)
+    H = half_vector(L, V)
     n_dot_h = np.clip(dot(N, H), 0.0, 1.0)
-    v_dot_h = np.clip(dot(V, H), 0.0, 1.0)
+    s = L + V
+    v_dot_h = np.clip(0.5 * np.sqrt(dot(s, s)), 0.0, 1.0)  # = V·H for unit L, V
     F = fresnel_schlick(v_dot_h)
     NxH = np.cross(N, H)
     D = beckmann_d(n_dot_h, dot(NxH, NxH), m)
@@ -133,7 +149,7 @@ def blinn_phong(
     total = np.zeros_like(kd)
     for position, intensity in zip(*lights):
         L, irradiance = light_sample(position, intensity, world_pos)
-        H = safe_normalize(L + V)
+        H = half_vector(L, V)
         diffuse = kd * np.maximum(dot(N, L), 0.0)[..., None]
         specular = ks * specular_power(dot(N, H), shininess)[..., None]
         total += irradiance * (diffuse + specular)

@@ -167,7 +167,7 @@ def vertex_stage(
 
             dpdu, dpdv = (d.astype(np.float64) for d in uv_derivatives(mesh))
             n = displaced_normal(draw, n, uv, dpdu, dpdv)
-    world_m = draw.obj.world
+    world_m = interface.object_world(draw.obj, frame.origin)  # eye-relative, as the GPU's
     world = p @ world_m[:3, :3].T + world_m[:3, 3]
     clip = world @ frame.view_projection[:, :3].T + frame.view_projection[:, 3]
     parts = [world, n @ draw.normal_matrix.T, uv]

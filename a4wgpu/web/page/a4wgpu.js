@@ -265,7 +265,7 @@
             attributes: [{ format: a.format, offset: 0, shaderLocation: i }],
           })),
         },
-        primitive: { topology: "triangle-list", frontFace: "ccw", cullMode: "back" },
+        primitive: { topology: "triangle-list", frontFace: p.frontFace, cullMode: "back" },
         depthStencil: { format: "depth32float", depthWriteEnabled: true, depthCompare: "less-equal" },
         multisample: { count: 1 },
         fragment: { module, entryPoint: "fs_main", targets: [{ format: "rgba8unorm" }] },
@@ -322,7 +322,10 @@
       const f = homeFrame.slice();
       if (controller.atHome) return f;
       const at = scene.frame.floats;
-      const view = mat.inverse(controller.world);
+      // Positions are relative to the exported render origin (interface.FrameValues).
+      const eye = controller.world.slice();
+      for (let r = 0; r < 3; r++) eye[r * 4 + 3] -= scene.frame.origin[r];
+      const view = mat.inverse(eye);
       const vp = mat.mul(scene.frame.proj, view);
       for (let c = 0; c < 4; c++) {
         for (let r = 0; r < 4; r++) {  // WGSL matrices are column-major
@@ -330,7 +333,7 @@
           f[at.mViewProjection + c * 4 + r] = vp[r * 4 + c];
         }
       }
-      for (let r = 0; r < 3; r++) f[at.worldCam + r] = controller.world[r * 4 + 3];
+      for (let r = 0; r < 3; r++) f[at.worldCam + r] = eye[r * 4 + 3];
       f[at.exposure] = controller.exposure;
       return f;
     }

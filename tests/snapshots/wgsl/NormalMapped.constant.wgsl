@@ -78,14 +78,25 @@ fn surface_varyings(objectPos: vec3<f32>, objectNormal: vec3<f32>, uv: vec2<f32>
 // The Blinn-Phong fragment stage, shared by Phong, NormalMapped (with the mapped normal) and
 // DispMapped: exposure · blinn_phong(N, V, ...) with the material's kd, ks and shininess.
 // The fragment set-up the shaders share, in the notation of docs/design.md §4.
-// Vector helpers shared by all shaders.
+// Vector helpers shared by all shaders.  No guard here depends on the scene's units: a vector
+// is divided by its largest component before its length is taken, so |v|² neither underflows
+// nor overflows, whether the scene is measured in metres or micrometres (docs/stability.md).
 
-const MIN_LEN2: f32 = 1e-12;        // shorter vectors have no direction (e.g. H when L = -V)
+const MIN_LEN2: f32 = 1e-12;        // |L + V|² of unit L, V below this: L = −V, H has no direction
 
-// normalize(v), or the zero vector when v has no usable direction (UNGUARDED: normalize(v)).
+// normalize(v), or the zero vector for the zero vector (UNGUARDED: normalize(v)).
 fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
-    let len2 = dot(v, v);
-    return select(vec3<f32>(0.0), v * inverseSqrt(len2), len2 > MIN_LEN2);
+    let m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    let u = v / select(1.0, m, m > 0.0);
+    return select(vec3<f32>(0.0), u * inverseSqrt(dot(u, u)), m > 0.0);
+}
+
+// H = normalize(L + V) of unit L and V, or the zero vector where L = −V to rounding: |L + V|
+// lies in [0, 2] whatever the units, so the floor MIN_LEN2 is relative.
+fn half_vector(L: vec3<f32>, V: vec3<f32>) -> vec3<f32> {
+    let s = L + V;
+    let len2 = dot(s, s);
+    return select(vec3<f32>(0.0), s * inverseSqrt(len2), len2 > MIN_LEN2);
 }
 
 // Mirror direction of V about N: R = 2(N·V)N − V (ReflectionMap; probed by a4wgpu probe).
@@ -120,7 +131,7 @@ const MIN_ROUGHNESS: f32 = 1e-3;    // Beckmann m is clamped here: D stays finit
 const MIN_N_DOT_V: f32 = 1e-4;      // Cook-Torrance denominator floor (silhouettes)
 const MIN_V_DOT_H: f32 = 1e-4;      // G denominator floor
 const MIN_N_DOT_H: f32 = 1e-4;      // D's cos^4 stays a normal float
-const MIN_R2: f32 = 1e-12;          // a light on the surface: finite I/r²
+const MIN_R2_REL: f32 = 1e-10;      // r² below this × (|P|² + |light|²): d is rounding noise
 const MIN_POW_BASE: f32 = 1e-30;    // pow(0, s) is undefined in SPIR-V: clamp the base
 
 struct LightSample {
@@ -128,10 +139,16 @@ struct LightSample {
     irradiance: vec3<f32>,    // I / r²
 };
 
+// A light closer to the point than the rounding of their positions (relative to the positions'
+// size, so whatever the units; positions are relative to the eye) has no direction from it:
+// it lights nothing there, on every backend (docs/stability.md).
 fn light_sample(i: i32, worldPos: vec3<f32>) -> LightSample {
-    let d = frame.lightPosition[i] - worldPos;
-    let r2 = max(dot(d, d), MIN_R2);
-    return LightSample(d * inverseSqrt(r2), frame.lightIntensity[i] / r2);
+    let p = frame.lightPosition[i];
+    let d = p - worldPos;
+    let r2 = dot(d, d);
+    let lit = r2 > MIN_R2_REL * (dot(worldPos, worldPos) + dot(p, p));
+    return LightSample(select(vec3<f32>(0.0), d * inverseSqrt(r2), lit),
+                       select(vec3<f32>(0.0), frame.lightIntensity[i] / r2, lit));
 }
 
 // max(cos, 0)^exponent without pow(0, 0) = NaN; cos above 1 (rounding) counts as 1.
@@ -145,7 +162,7 @@ fn blinn_phong(N: vec3<f32>, V: vec3<f32>, worldPos: vec3<f32>, kd: vec3<f32>, k
     var sum = vec3<f32>(0.0);
     for (var i = 0; i < frame.numLights; i++) {
         let light = light_sample(i, worldPos);
-        let H = safe_normalize(light.L + V);
+        let H = half_vector(light.L, V);
         let diffuse = kd * max(dot(N, light.L), 0.0);
         let specular = ks * specular_power(dot(N, H), shininess);
         sum += light.irradiance * (diffuse + specular);
@@ -189,9 +206,10 @@ fn cook_torrance(N: vec3<f32>, V: vec3<f32>, worldPos: vec3<f32>, kd: vec3<f32>,
         if (n_dot_l <= 0.0) {
             continue;
         }
-        let H = safe_normalize(light.L + V);
+        let H = half_vector(light.L, V);
+        // V·H = ½|L + V| for unit L, V: exact where the dot product cancels (L ≈ −V).
         let n_dot_h = clamp(dot(N, H), 0.0, 1.0);
-        let v_dot_h = clamp(dot(V, H), 0.0, 1.0);
+        let v_dot_h = clamp(0.5 * length(light.L + V), 0.0, 1.0);
         let F = fresnel_schlick(v_dot_h);
         let NxH = cross(N, H);
         let D = beckmann_d(n_dot_h, dot(NxH, NxH), m);

@@ -72,14 +72,25 @@ fn surface_varyings(objectPos: vec3<f32>, objectNormal: vec3<f32>, uv: vec2<f32>
     return out;
 }
 
-// Vector helpers shared by all shaders.
+// Vector helpers shared by all shaders.  No guard here depends on the scene's units: a vector
+// is divided by its largest component before its length is taken, so |v|² neither underflows
+// nor overflows, whether the scene is measured in metres or micrometres (docs/stability.md).
 
-const MIN_LEN2: f32 = 1e-12;        // shorter vectors have no direction (e.g. H when L = -V)
+const MIN_LEN2: f32 = 1e-12;        // |L + V|² of unit L, V below this: L = −V, H has no direction
 
-// normalize(v), or the zero vector when v has no usable direction (UNGUARDED: normalize(v)).
+// normalize(v), or the zero vector for the zero vector (UNGUARDED: normalize(v)).
 fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
-    let len2 = dot(v, v);
-    return select(vec3<f32>(0.0), v * inverseSqrt(len2), len2 > MIN_LEN2);
+    let m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    let u = v / select(1.0, m, m > 0.0);
+    return select(vec3<f32>(0.0), u * inverseSqrt(dot(u, u)), m > 0.0);
+}
+
+// H = normalize(L + V) of unit L and V, or the zero vector where L = −V to rounding: |L + V|
+// lies in [0, 2] whatever the units, so the floor MIN_LEN2 is relative.
+fn half_vector(L: vec3<f32>, V: vec3<f32>) -> vec3<f32> {
+    let s = L + V;
+    let len2 = dot(s, s);
+    return select(vec3<f32>(0.0), s * inverseSqrt(len2), len2 > MIN_LEN2);
 }
 
 // Mirror direction of V about N: R = 2(N·V)N − V (ReflectionMap; probed by a4wgpu probe).
