@@ -38,7 +38,10 @@ NO_BOUND = {
 }
 # The stiff regime: D's float32 error is input-bound, ≈ 2t·δθ/m (t = tan θh / m, δθ ≈ 1e-7 the
 # direction error of rounded unit vectors): measured 8.9e-5 at t = 1.5, m = 1e-3.
-STIFF_BOUND = {"highlight_sharp": 5e-4}
+# light_on_surface: d = light − P cancels in float32 at |P| ≈ 5, the eye distance (positions are
+# eye-relative, docs/stability.md): r ≈ 1e-2 from the light, r's relative error ≈ 1e-4, measured
+# 2.0e-4 at 64×48 (with world coordinates, |P| ≈ 1: 2.9e-5).
+STIFF_BOUND = {"highlight_sharp": 5e-4, "light_on_surface": 5e-4}
 # Rejected at load: case → (line, exact message).
 REJECTED = {
     "bump_radius_negative": (
@@ -48,10 +51,11 @@ REJECTED = {
     "exposure_negative": (34, "<exposure> must be ≥ 0, got -2"),
     "exposure_overflow": (
         28,
-        "the camera's exposure (1e+12) × the total light intensity (1e+06) is 1e+18, above "
-        "1e+14: float32 shading could overflow to Inf (a light touching a surface multiplies its "
-        "intensity by up to 1e12, a sharp Cook-Torrance highlight by up to 1e11); lower "
-        "<exposure> or the <intensity> values",
+        "the camera's exposure (1e+12) × the lights' intensity over their squared distance from "
+        "the eye (Σ I/(near² + |light − eye|²) = 444365) is 4.44365e+17, above the supported "
+        "1e+16: float32 shading could overflow to Inf (a light 1e-5 of its distance from a "
+        "surface multiplies its intensity by up to 1e10, a sharp Cook-Torrance highlight by up "
+        "to 1e11); lower <exposure> or the <intensity> values",
     ),
     "intensity_inf": (25, "<intensity>: 'inf' is not a finite number"),
     "intensity_negative": (25, "<intensity> must be ≥ 0, got '-1 1 1'"),
@@ -155,7 +159,8 @@ def test_beckmann_cross_product_form_reduces_float32_error(probes):
 
 def test_cross_product_form_in_a_render(gpu):
     """highlight_sharp: a pixel at θh = 1.5 m on a roughness-1e-3 plane; the earlier, unguarded
-    chunk misses numpy's value by 11 %, the current one by 9e-5 (measured)."""
+    chunk misses numpy's value by 1.4 % (11 % before positions were eye-relative: the rounding
+    of H moved), the current one by 9e-5 (measured)."""
     from a4wgpu.diagnostics.stability import legacy_lighting_chunk, render_with_lighting
 
     scene = load_scene(STRESS / "highlight_sharp.xml")
@@ -164,7 +169,7 @@ def test_cross_product_form_in_a_render(gpu):
     before = rgb(render_with_lighting(scene, SIZE, legacy_lighting_chunk()))
     peak = ref.max()
     assert peak > 1e4  # the highlight is in the image
-    assert np.abs(before - ref).max() / peak > 5e-2
+    assert np.abs(before - ref).max() / peak > 1e-2
     assert np.abs(now - ref).max() / peak < 5e-4
 
 
