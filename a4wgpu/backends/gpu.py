@@ -54,8 +54,8 @@ GPU_SLOTS = 64
 
 @dataclass
 class _Pipeline:
-    """A variant's pipeline (front faces counter-clockwise) and, built when a mirrored object
-    first needs it, its twin with clockwise front faces."""
+    """A variant's pipeline (counter-clockwise front faces) and its clockwise twin, built when
+    a mirrored object first needs it."""
 
     pipeline: Any
     material_layout: Any
@@ -63,13 +63,10 @@ class _Pipeline:
     mirrored: Any = None
 
     def for_winding(self, mirrored: bool) -> Any:
-        """The pipeline for an object whose world matrix keeps (or reverses) orientation."""
-        if not mirrored:
-            return self.pipeline
-        if self.mirrored is None:
+        if mirrored and self.mirrored is None:
             assert self.build is not None
             self.mirrored = self.build("cw")
-        return self.mirrored
+        return self.mirrored if mirrored else self.pipeline
 
 
 @dataclass

@@ -26,12 +26,15 @@ fn light_sample(i: i32, worldPos: vec3<f32>) -> LightSample {
     let d = p - worldPos;
     let r2 = dot(d, d);
 #if UNGUARDED
-    return LightSample(d * inverseSqrt(r2), frame.lightIntensity[i] / r2);
+    let lit = true;
+    let L = d * inverseSqrt(r2);
+    let irradiance = frame.lightIntensity[i] / r2;
 #else
     let lit = r2 > MIN_R2_REL * (dot(worldPos, worldPos) + dot(p, p));
-    return LightSample(select(vec3<f32>(0.0), d * inverseSqrt(r2), lit),
-                       select(vec3<f32>(0.0), frame.lightIntensity[i] / r2, lit));
+    let L = select(vec3<f32>(0.0), d * inverseSqrt(r2), lit);
+    let irradiance = select(vec3<f32>(0.0), frame.lightIntensity[i] / r2, lit);
 #endif
+    return LightSample(L, irradiance);
 }
 
 // max(cos, 0)^exponent without pow(0, 0) = NaN; cos above 1 (rounding) counts as 1.

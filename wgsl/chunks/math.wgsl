@@ -6,10 +6,11 @@ const MIN_LEN2: f32 = 1e-12;        // |L + V|Â² of unit L, V below this: L = âˆ
 
 // normalize(v), or the zero vector for the zero vector (UNGUARDED: normalize(v)).
 fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
-#if UNGUARDED
-    return normalize(v);
-#else
     let m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+#if UNGUARDED
+    let u = v;
+    return normalize(u);
+#else
     let u = v / select(1.0, m, m > 0.0);
     return select(vec3<f32>(0.0), u * inverseSqrt(dot(u, u)), m > 0.0);
 #endif

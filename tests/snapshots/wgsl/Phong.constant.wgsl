@@ -142,8 +142,9 @@ fn light_sample(i: i32, worldPos: vec3<f32>) -> LightSample {
     let d = p - worldPos;
     let r2 = dot(d, d);
     let lit = r2 > MIN_R2_REL * (dot(worldPos, worldPos) + dot(p, p));
-    return LightSample(select(vec3<f32>(0.0), d * inverseSqrt(r2), lit),
-                       select(vec3<f32>(0.0), frame.lightIntensity[i] / r2, lit));
+    let L = select(vec3<f32>(0.0), d * inverseSqrt(r2), lit);
+    let irradiance = select(vec3<f32>(0.0), frame.lightIntensity[i] / r2, lit);
+    return LightSample(L, irradiance);
 }
 
 // max(cos, 0)^exponent without pow(0, 0) = NaN; cos above 1 (rounding) counts as 1.
