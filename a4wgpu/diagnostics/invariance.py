@@ -30,8 +30,16 @@ import numpy as np
 
 from ..errors import A4Error
 from ..scene import transforms
-from ..scene.model import Camera, GeneratorRef, Light, MaterialDecl, MeshDecl, Origin, Scene
-from ..scene.model import TextureDecl
+from ..scene.model import (
+    Camera,
+    GeneratorRef,
+    Light,
+    MaterialDecl,
+    MeshDecl,
+    Origin,
+    Scene,
+    TextureDecl,
+)
 
 SCALES = (1e-6, 1e-3, 1e3, 1e6)
 TRANSLATIONS = (1e3, 1e5, 1e7)
@@ -273,7 +281,9 @@ def format_outcome(o: Outcome) -> str:
     if o.error is not None:
         return f"{head} FAILED: {o.error}"
     status = "ok" if o.ok else "OVER"
-    return f"{head} Δ {o.delta:3d}/255 ({o.over:4d} px > {o.bound.delta})  bound {o.bound}  {status}"
+    return (
+        f"{head} Δ {o.delta:3d}/255 ({o.over:4d} px > {o.bound.delta})  bound {o.bound}  {status}"
+    )
 
 
 __all__ = [

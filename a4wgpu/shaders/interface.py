@@ -26,8 +26,8 @@ from functools import cache
 
 import numpy as np
 
-from ..scene.model import MAX_POINT_LIGHTS, MaterialDecl, Scene, SceneObject
 from ..scene import transforms
+from ..scene.model import MAX_POINT_LIGHTS, MaterialDecl, Scene, SceneObject
 from .providers import MATERIAL_UNIFORM_BINDING
 
 

@@ -128,9 +128,9 @@ def prepare(
         assert obj.mesh is not None
         mesh = resources.mesh(scene.meshes[obj.mesh], tangents="TANGENTS" in variant.flags)
         clip, varyings = stages.vertex_stage(draw, mesh, frame)
-        draws.append(
-            (draw, raster.clip_primitives(stages.primitives(clip, varyings, mesh.indices)))
-        )
+        prims = stages.primitives(clip, varyings, mesh.indices)
+        near_w = scene.camera.near if not scene.camera.orthographic else 1.0
+        draws.append((draw, raster.clip_primitives(prims, frame.view_projection, near_w)))
     return PreparedScene(width, height, frame, draws)
 
 

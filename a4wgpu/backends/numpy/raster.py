@@ -93,14 +93,93 @@ def drop_non_finite(prims: Primitives) -> Primitives:
     return Primitives(np.where(bad[:, None], 0.0, clip), prims.varyings, prims.triangles[keep])
 
 
-def clip_primitives(prims: Primitives) -> Primitives:
+# A triangle whose clip coordinates exceed this × its smallest |w| scale is clipped exactly:
+# interpolating a vertex near the eye between two 1e36 away cancels to an error of 1e20 in
+# float64, which moves a huge ground plane's near-plane edge anywhere (docs/stability.md).
+EXACT_CLIP_RANGE = 1e9
+
+
+def clip_primitives(
+    prims: Primitives, view_projection: np.ndarray | None = None, near_w: float = 0.0
+) -> Primitives:
     """Drop triangles with non-finite vertices (:func:`drop_non_finite`), then clip every
     triangle against the near, far and guard-band planes (Sutherland-Hodgman, one plane at a
-    time, vectorised over triangles); winding is preserved."""
+    time, vectorised over triangles); winding is preserved.
+
+    With ``view_projection`` (the frame's VP; the varyings' first three columns are the world
+    position, as ``stages`` packs them), a triangle that crosses a plane with clip coordinates
+    beyond ``EXACT_CLIP_RANGE`` × ``near_w`` (the clip w at the near plane) is clipped in exact
+    rational arithmetic from its world positions (:func:`clip_exactly`), as a float32 GPU that
+    clips in its own range keeps such a triangle's visible part."""
     prims = drop_non_finite(prims)
+    exact = None
+    if view_projection is not None and len(prims.triangles):
+        huge = np.abs(prims.clip[prims.triangles]).max(axis=(1, 2)) > EXACT_CLIP_RANGE * near_w
+        if huge.any():
+            exact = clip_exactly(prims, prims.triangles[huge], view_projection)
+            prims = Primitives(prims.clip, prims.varyings, prims.triangles[~huge])
     for plane in _clip_planes():
         prims = _clip_plane(prims, plane)
-    return prims
+    if exact is None or not len(exact.triangles):
+        return prims
+    base = len(prims.clip)
+    return Primitives(
+        np.concatenate([prims.clip, exact.clip]),
+        np.concatenate([prims.varyings, exact.varyings]),
+        np.concatenate([prims.triangles, exact.triangles + base]),
+    )
+
+
+def clip_exactly(
+    prims: Primitives, triangles: np.ndarray, view_projection: np.ndarray
+) -> Primitives:
+    """Clip ``triangles`` of ``prims`` against the six planes in exact rationals (Python
+    ``Fraction``s of the float64 inputs): each clip position is VP·worldPos computed exactly,
+    each new vertex interpolates the varyings with an exact t, and only the final vertices are
+    rounded to float64, so a vertex near the eye has the precision of its own size.  Slow
+    (pure Python), for the few huge triangles that cross a plane."""
+    from fractions import Fraction
+
+    vp = [[Fraction(float(x)) for x in row] for row in view_projection]
+    planes = [[Fraction(float(x)) for x in plane] for plane in _clip_planes()]
+    clips: list[list[float]] = []
+    varyings: list[list[float]] = []
+    out: list[list[int]] = []
+    for tri in triangles:
+        polygon = []
+        for v in tri:
+            var = [Fraction(float(x)) for x in prims.varyings[v]]
+            world = [*var[:3], Fraction(1)]
+            polygon.append(([sum(r[k] * world[k] for k in range(4)) for r in vp], var))
+        for plane in planes:
+            kept = []
+            for i, (c, var) in enumerate(polygon):
+                c2, var2 = polygon[(i + 1) % len(polygon)]
+                d1 = sum(p * x for p, x in zip(plane, c))
+                d2 = sum(p * x for p, x in zip(plane, c2))
+                if d1 >= 0:
+                    kept.append((c, var))
+                if (d1 >= 0) != (d2 >= 0):
+                    t = d1 / (d1 - d2)
+                    v = [a + t * (b - a) for a, b in zip(var, var2)]
+                    world = [*v[:3], Fraction(1)]
+                    kept.append(([sum(r[k] * world[k] for k in range(4)) for r in vp], v))
+            polygon = kept
+            if len(polygon) < 3:
+                break
+        if len(polygon) < 3:
+            continue
+        first = len(clips)
+        for c, var in polygon:
+            clips.append([float(x) for x in c])
+            varyings.append([float(x) for x in var])
+        out += [[first, first + k, first + k + 1] for k in range(1, len(polygon) - 1)]
+    width = prims.varyings.shape[1]
+    return Primitives(
+        np.array(clips, dtype=np.float64).reshape(-1, 4),
+        np.array(varyings, dtype=np.float64).reshape(-1, width),
+        np.array(out, dtype=np.int64).reshape(-1, 3),
+    )
 
 
 def _clip_plane(prims: Primitives, plane: np.ndarray) -> Primitives:
