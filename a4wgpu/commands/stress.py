@@ -56,6 +56,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )  # fmt: skip
     p.add_argument("--size", type=parse_size, default=(64, 48), metavar="WxH",
                    help="image size (default 64x48)")  # fmt: skip
+    p.add_argument("--invariance", action="store_true",
+                   help="instead, run the invariance checks (scale, translation, rotation, "
+                   "split light, exposure, mirror, order, unused declarations) on the "
+                   "named scenes (default: the bundled ones); exit 1 when one is over "
+                   "its bound")  # fmt: skip
     add_scene_options(p)
     p.set_defaults(run=run)
 
@@ -125,6 +130,11 @@ def measure(case: str, backend: str, image: np.ndarray, reference: np.ndarray | 
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.invariance:
+        from . import stress_invariance
+
+        usable, _ = available_backends([b for b in args.backends.split(",") if b])
+        return stress_invariance.run(args, usable)
     paths = case_paths(args.cases)
     backends, notes = available_backends([b for b in args.backends.split(",") if b])
     if "numpy" not in backends:

@@ -12,7 +12,8 @@ bound of the check.  The transformations (docs/stability.md, "Invariance checks"
 * ``rotate``: world and camera rotated together (skipped where a cube map is sampled: the
   environment is fixed in the world, so its picture does turn).
 * ``split light``: the first point light replaced by two at its place, of half its intensity.
-* ``exposure ×K``: exposure × K, every light (ambient included) ÷ K.
+* ``exposure ×K``: exposure × K, every light (ambient included) ÷ K (not applicable where a
+  sky box or mirror shows the environment, which exposure scales with no light to trade).
 * ``mirror``: each object whose generated mesh is symmetric under x → −x and whose material
   reads no texture, mirrored in its own x (scale (−1, 1, 1) first): the same surface, drawn
   with the winding reversed and a negative determinant.
@@ -31,13 +32,12 @@ import numpy as np
 from ..errors import A4Error
 from ..scene import transforms
 from ..scene.model import (
-    Camera,
     GeneratorRef,
-    Light,
     MaterialDecl,
     MeshDecl,
     Origin,
     Scene,
+    SceneObject,
     TextureDecl,
 )
 
@@ -48,9 +48,8 @@ EXPOSURE_FACTOR = 1000.0
 # Meshes whose generated surface is symmetric under x → −x in object space.
 MIRROR_SYMMETRIC = ("MeshGenSphere", "MeshGenCube", "MeshGenPlane", "MeshGenCylinder")
 
-# Bounds in 1/255 steps of rgba8unorm (the largest channel difference of any pixel).
-# Scale and translation change every float32 rounding of positions, so edge pixels may flip
-# coverage: ``pixels`` is how many pixels may exceed ``delta``; ``worst`` caps them.
+# Bounds in 1/255 steps of rgba8unorm (the largest channel difference of any pixel):
+# ``pixels`` is how many pixels may exceed ``delta``; ``worst`` caps them.
 Render = Callable[[Scene, tuple[int, int]], np.ndarray]
 
 
@@ -73,9 +72,14 @@ class Bound:
         return text
 
 
-GEOMETRY_BOUND = Bound(2, pixels=4, worst=255)  # a changed rounding of positions: edges flip
-EXACT_BOUND = Bound(0)
+# Scale, translation, rotation, mirroring change every float32 rounding of positions: shading
+# moves by a rounding step, and a pixel centre on an edge (to rounding) may change triangle.
+GEOMETRY_BOUND = Bound(1, pixels=2, worst=255)
+# Intensities halved / traded against exposure: float32 products in another order.
 SHADING_BOUND = Bound(1)
+# Reordered objects, unused declarations: the same draws (no coplanar surfaces in the bundled
+# scenes), the same pixels.
+EXACT_BOUND = Bound(0)
 
 
 @dataclass(frozen=True)
@@ -174,8 +178,16 @@ def split_light(scene: Scene) -> Scene:
     return dataclasses.replace(scene, lights=twins + scene.lights[1:])
 
 
+UNLIT_SHADERS = ("Environment", "ReflectionMap")  # exposure × the environment: no light to trade
+
+
 def exposure_traded(scene: Scene, k: float = EXPOSURE_FACTOR) -> Scene:
     """Exposure × k, every light intensity (ambient included) ÷ k."""
+    unlit = sorted(
+        {m.shader for m in map(scene.material_of, scene.drawables())} & set(UNLIT_SHADERS)
+    )
+    if unlit:
+        raise NotApplicable(f"{', '.join(unlit)} scale(s) the environment by exposure, not a light")
     lights = tuple(
         dataclasses.replace(light, intensity=tuple(c / k for c in light.intensity))
         for light in scene.lights
@@ -185,7 +197,7 @@ def exposure_traded(scene: Scene, k: float = EXPOSURE_FACTOR) -> Scene:
     return dataclasses.replace(scene, camera=camera, lights=lights, ambient=ambient)
 
 
-def _mirrorable(scene: Scene, obj) -> bool:
+def _mirrorable(scene: Scene, obj: SceneObject) -> bool:
     if obj.mesh is None:
         return False
     mesh = scene.meshes[obj.mesh]
@@ -227,7 +239,9 @@ def with_unused_declarations(scene: Scene) -> Scene:
     )
 
 
-def checks(scales: Iterable[float] = SCALES, translations: Iterable[float] = TRANSLATIONS):
+def checks(
+    scales: Iterable[float] = SCALES, translations: Iterable[float] = TRANSLATIONS
+) -> list[Check]:
     """The checks in the order they run, each with its bound."""
     out = [Check(f"scale {s:g}", lambda sc, s=s: scaled(sc, s), GEOMETRY_BOUND) for s in scales]
     out += [
@@ -288,9 +302,7 @@ def format_outcome(o: Outcome) -> str:
 
 __all__ = [
     "Bound",
-    "Camera",
     "Check",
-    "Light",
     "NotApplicable",
     "Outcome",
     "channel_delta",
