@@ -41,8 +41,8 @@ from ..scene.model import (
     TextureDecl,
 )
 
-SCALES = (1e-6, 1e-3, 1e3, 1e6)
-TRANSLATIONS = (1e3, 1e5, 1e7)
+SCALES = (1e-9, 1e-6, 1e-3, 1e3, 1e6, 1e9)
+TRANSLATIONS = (1e3, 1e5, 1e7, 1e9)
 ROTATION_DEGREES = (37.0, -23.0, 61.0)
 EXPOSURE_FACTOR = 1000.0
 # Meshes whose generated surface is symmetric under x → −x in object space.
