@@ -108,14 +108,22 @@ def test_a_guard_in_the_scenes_units_is_caught(gpu, scenes_dir):
     assert not outcome.ok and outcome.delta > 100, invariance.format_outcome(outcome)
 
 
-COPLANAR = """<scene>
-  <material><name>Red</name><data><type>Ambient</type><diffuse><color>255 0 0 255</color></diffuse></data></material>
-  <material><name>Blue</name><data><type>Ambient</type><diffuse><color>0 0 255 255</color></diffuse></data></material>
-  <object><name>A</name><data><mesh>Plane</mesh><material>Red</material><rotation>90 0 0</rotation></data></object>
-  <object><name>B</name><data><mesh>Plane</mesh><material>Blue</material><rotation>90 0 0</rotation></data></object>
-  <object><name>Camera</name><data type="SceneCamera"><translation>0 0 6</translation></data></object>
-</scene>
-"""
+def plane(name: str, material: str) -> str:
+    return (f"<object><name>{name}</name><data><mesh>Plane</mesh><material>{material}</material>"
+            "<rotation>90 0 0</rotation></data></object>")  # fmt: skip
+
+
+def ambient(name: str, color: str) -> str:
+    return (f"<material><name>{name}</name><data><type>Ambient</type><diffuse><color>{color}"
+            "</color></diffuse></data></material>")  # fmt: skip
+
+
+COPLANAR = (
+    "<scene>" + ambient("Red", "255 0 0 255") + ambient("Blue", "0 0 255 255")
+    + plane("A", "Red") + plane("B", "Blue")
+    + '<object><name>Camera</name><data type="SceneCamera"><translation>0 0 6</translation>'
+    "</data></object></scene>"
+)  # fmt: skip
 
 
 def test_cli_reports_each_check_and_exits_1_when_one_is_over(capsys, tmp_path, scenes_dir):
