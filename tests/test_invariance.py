@@ -127,8 +127,9 @@ COPLANAR = (
 
 
 def test_cli_reports_each_check_and_exits_1_when_one_is_over(capsys, tmp_path, scenes_dir):
+    phong = str(scenes_dir / "TwoSpheresPhong.xml")
     code, out, err = run_cli(capsys, "stress", "--invariance", "--backends", "wgsl",
-                             "--size", "48x36", str(scenes_dir / "TwoSpheresPhong.xml"))  # fmt: skip
+                             "--size", "48x36", phong)  # fmt: skip
     assert code == 0, err
     assert "TwoSpheresPhong" in out and "scale 1e-09" in out and "translate 1e+09" in out
     assert "every check within its bound" in out
