@@ -201,8 +201,9 @@ def test_exposure_limit_is_relative_to_the_scenes_scale(tmp_path):
     for s, intensity in ((1.0, "1e13"), (1e6, "1e25")):
         body = sphere(f"{s} {s} {s}").replace("10 10 10", f"{intensity} {intensity} {intensity}")
         body = body.replace("3 3 5", f"{3 * s} {3 * s} {5 * s}")
-        scene_of(tmp_path, body, f"<translation>0 0 {6 * s}</translation><zPlanes>{0.02 * s} "
-                 f"{1000 * s}</zPlanes><perspective>{0.01 * s} {0.01 * s}</perspective>")  # fmt: skip
+        camera = (f"<translation>0 0 {6 * s}</translation><zPlanes>{0.02 * s} {1000 * s}"
+                  f"</zPlanes><perspective>{0.01 * s} {0.01 * s}</perspective>")  # fmt: skip
+        scene_of(tmp_path, body, camera)
     with pytest.raises(A4Error, match="above the supported 1e\\+16"):
         scene_of(tmp_path, sphere("1 1 1").replace("10 10 10", "1e17 1e17 1e17"))
 
