@@ -342,7 +342,12 @@ def test_camera_and_exposure_keys_are_the_viewers(browser, tmp_path, monkeypatch
         camera = viewer.camera()
         assert camera.exposure == pytest.approx(2.0 * 2**0.25, rel=1e-15)
         moved = dataclasses.replace(scene, camera=camera)
-        want = np.frombuffer(interface.pack_frame(interface.frame_values(moved, W, H)), np.float32)
+        want = np.frombuffer(
+            interface.pack_frame(
+                interface.frame_values(moved, W, H, interface.render_origin(scene))
+            ),
+            np.float32,
+        )
         got = np.array(page.evaluate("window.a4wgpu.frameUniforms()"), np.float32)
         # float64 in both, rounded once to float32: equal up to one float32 step.
         np.testing.assert_allclose(got, want, rtol=2.5e-7, atol=1e-7)
@@ -496,7 +501,12 @@ def test_mouse_drag_and_wheel_in_the_page(browser, tmp_path):
         viewer.pointer_move(90, 60)  # no button: no turn
         viewer.wheel(-100.0)
         moved = dataclasses.replace(scene, camera=viewer.camera())
-        want = np.frombuffer(interface.pack_frame(interface.frame_values(moved, W, H)), np.float32)
+        want = np.frombuffer(
+            interface.pack_frame(
+                interface.frame_values(moved, W, H, interface.render_origin(scene))
+            ),
+            np.float32,
+        )
         got = np.array(page.evaluate("window.a4wgpu.frameUniforms()"), np.float32)
         np.testing.assert_allclose(got, want, rtol=2.5e-7, atol=1e-7)
         assert not np.allclose(got[:16], np.frombuffer(interface.pack_frame(
