@@ -62,9 +62,16 @@ def scale_sweep(size):
         print(f"  {path.stem:24s} " + " ".join(cells), flush=True)
 
 
+def textured(scene) -> bool:
+    drawn = [scene.material_of(o) for o in scene.drawables()]
+    return any(i.is_texture for m in drawn for i in m.inputs().values())
+
+
 def translation_sweep(size):
-    print("translate: Δ (1/255) of wgsl against numpy, the scene moved by (T, −T/2, T/3); "
-          "T:Δ, and /Δ against numpy with lavapipe's 8-bit filter emulated where textured")  # fmt: skip
+    print(
+        "translate: Δ (1/255) of wgsl against numpy, the scene moved by (T, −T/2, T/3); "
+        "T:Δ, and /Δ against numpy with lavapipe's 8-bit filter emulated (textured)"
+    )
     for path in bundled_scenes():
         scene = load_scene(path)
         cells = []
@@ -72,11 +79,7 @@ def translation_sweep(size):
             moved = translated(scene, t) if t else scene
             gpu = render(moved, size)
             cell = f"{t:g}:{channel_delta(gpu, render(moved, size, backend='numpy')).max()}"
-            if any(
-                m.inputs()[s].is_texture
-                for m in moved.materials.values()
-                for s in ("diffuse", "normal", "specular")
-            ):
+            if textured(moved):
                 emulated = render_numpy(moved, *size, filtering="unorm8")
                 cell += f"/{channel_delta(gpu, emulated).max()}"
             cells.append(cell)
