@@ -160,7 +160,7 @@ def test_beckmann_cross_product_form_reduces_float32_error(probes):
 def test_cross_product_form_in_a_render(gpu):
     """highlight_sharp: a pixel at θh = 1.5 m on a roughness-1e-3 plane; the earlier, unguarded
     chunk misses numpy's value by 1.4 % (11 % before positions were eye-relative: the rounding
-    of H moved), the current one by 9e-5 (measured)."""
+    of H moved), the current one by 1.9e-4 (measured)."""
     from a4wgpu.diagnostics.stability import legacy_lighting_chunk, render_with_lighting
 
     scene = load_scene(STRESS / "highlight_sharp.xml")
