@@ -114,7 +114,11 @@ def clip_primitives(
     prims = drop_non_finite(prims)
     exact = None
     if view_projection is not None and len(prims.triangles):
-        huge = np.abs(prims.clip[prims.triangles]).max(axis=(1, 2)) > EXACT_CLIP_RANGE * near_w
+        corners = prims.clip[prims.triangles]  # (T, 3, 4)
+        huge = np.abs(corners).max(axis=(1, 2)) > EXACT_CLIP_RANGE * near_w
+        dist = corners @ np.stack(_clip_planes(), axis=1)  # (T, 3, planes)
+        crossing = ((dist >= 0).any(axis=1) & (dist < 0).any(axis=1)).any(axis=1)
+        huge &= crossing  # one outside a plane entirely is dropped; one inside needs no clip
         if huge.any():
             exact = clip_exactly(prims, prims.triangles[huge], view_projection)
             prims = Primitives(prims.clip, prims.varyings, prims.triangles[~huge])

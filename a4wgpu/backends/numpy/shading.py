@@ -76,7 +76,7 @@ def light_sample(
     lit = r2 > MIN_R2_REL * (dot(world_pos, world_pos) + dot(light_position, light_position))
     safe_r2 = np.where(lit, r2, 1.0)[..., None]
     L = np.where(lit[..., None], d / np.sqrt(safe_r2), 0.0)
-    return L, np.where(lit[..., None], light_intensity / r2[..., None], 0.0)
+    return L, np.where(lit[..., None], light_intensity / safe_r2, 0.0)
 
 
 def specular_power(cos_angle: np.ndarray, exponent: np.ndarray | float) -> np.ndarray:
