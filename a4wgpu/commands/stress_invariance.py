@@ -1,4 +1,4 @@
-"""``a4wgpu stress --invariance [SCENE ...] [--backends LIST] [--size WxH]``.
+"""``a4wgpu stress --invariance [SCENE ...] [--backends LIST] [--size WxH[,WxH]]``.
 
 Runs the invariance checks of :mod:`a4wgpu.diagnostics.invariance` on each scene (default: the
 bundled ones) through each backend: the whole scene scaled, translated, rotated with its camera,
@@ -22,22 +22,27 @@ from . import load, scene_paths
 
 
 def run(args: argparse.Namespace, backends: list[str]) -> int:
-    """The checks on ``args.cases`` (scene names or files) through ``backends``."""
+    """The checks on ``args.cases`` (scene names or files) through ``backends``, at each of
+    ``args.size`` (a list of sizes)."""
     paths = scene_paths(args.cases)
-    size = args.size
-    print(f"{'backend':6s} {'scene':26s} {'check':22s} Δ against the untransformed render")
+    sizes = args.size
+    print(f"{'backend':6s} {'size':7s} {'scene':26s} {'check':22s} Δ against the untransformed "
+          "render")  # fmt: skip
     bad = 0
     for path in progress(paths, desc="invariance"):
         scene = load(path, args)
-        for backend in backends:
+        for size in sizes:
+            for backend in backends:
 
-            def draw(variant: Scene, at: tuple[int, int], backend: str = backend) -> np.ndarray:
-                return render(variant, at, backend=backend)
+                def draw(variant: Scene, at: tuple[int, int], backend: str = backend) -> np.ndarray:
+                    return render(variant, at, backend=backend)
 
-            for outcome in invariance.run_checks(scene, size, draw):
-                bad += not outcome.ok
-                write(f"{backend:6s} {invariance.format_outcome(outcome)}")
-    checked = f"{len(paths)} scene(s), {size[0]}x{size[1]}, backends {','.join(backends)}"
+                for outcome in invariance.run_checks(scene, size, draw):
+                    bad += not outcome.ok
+                    where = f"{size[0]}x{size[1]}"
+                    write(f"{backend:6s} {where:7s} {invariance.format_outcome(outcome)}")
+    shown = ",".join(f"{w}x{h}" for w, h in sizes)
+    checked = f"{len(paths)} scene(s), {shown}, backends {','.join(backends)}"
     if bad:
         print(f"{checked}: {bad} check(s) over their bound")
         print("a4wgpu: stress --invariance: a picture changed under a transformation that must "
