@@ -37,19 +37,19 @@ CASES: dict[str, CaseBound] = {
         5e-4,
         "the stiff regime: D's float32 error is input-bound, "
         "≈ 2t·δθ/m with δθ ≈ 1e-7 the direction error of rounded unit "
-        "vectors (8.9e-5 → 6.4e-5)",
+        "vectors (1.9e-4 → 6.8e-5)",
     ),
     "grazing": CaseBound(
         2e-3,
         "shininess 1e4 and roughness 1e-3 at N·V → 0: pow and D amplify "
         "the ~1e-7 direction error of the rounded inputs by s·tan θh ≈ 1e4 at "
-        "the silhouette pixel (1.4e-6 → 8.4e-4)",
+        "the silhouette pixel (1.4e-6 → 3.0e-4)",
     ),
     "light_on_surface": CaseBound(
         1e-3,
         "I/r² at r → 0 amplifies the float32 rounding of the "
-        "positions, δr ≈ 6e-8·|p|, by 2/r: a pixel centre nearer the "
-        "light is worse (2.9e-5 → 3.5e-4)",
+        "positions, δr ≈ 6e-8·|p| (|p| ≈ 5, eye-relative), by 2/r: a pixel "
+        "centre nearer the light is worse (2.0e-4 → 5.3e-4)",
     ),
     "bump_radius_0.5": CaseBound(
         5e-3,
