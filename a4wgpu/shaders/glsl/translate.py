@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from ...errors import ShaderError
-from ..providers import PROVIDERS
+from ..providers import PROVIDERS, strip_comments
 from .emit import emit
 from .glslang import check_stages_with_glslang, wants_reference_check
 from .interface import (
@@ -17,10 +17,12 @@ from .interface import (
 )  # fmt: skip
 from .lexer import Source, Token, significant, tok_error, tokenize
 from .names import (
+    BIT_OPERATOR_ERROR,
     BIT_OPERATORS,
     BITANGENT,
     FALLBACK_ATTRIBUTES,
     NOT_IN_120,
+    PRECISION_ERROR,
     PRECISIONS,
     QUALIFIERS,
     RESERVED_120,
@@ -32,6 +34,7 @@ from .names import (
     VARYING_TYPES,
 )  # fmt: skip
 from .preprocessor import Macro, glsl_int, group_directives, preprocess
+from .shapes import TYPES
 from .sourcemap import Translation
 from .stage import Stage, Var
 from .toplevel import TopItem, split_top_level
@@ -132,12 +135,13 @@ def _analyse(
     pre = preprocess(src, flags)
     _check_dialect(pre.items)
     items = split_top_level(pre.items)
-    called = set(used_slots(pre.text()))  # #define bodies included
+    code = strip_comments(pre.text())  # a commented-out call is no call (nor a declaration)
+    called = set(used_slots(code))  # #define bodies included
     stage_providers = [(slot, kind) for slot, kind in providers if slot in called]
     missing = called - {slot for slot, _ in stage_providers}
     if missing:  # the variant was made from other text than this: a bug, but say it plainly
         raise ShaderError(f"{stage} stage calls providers {sorted(missing)} the variant lacks")
-    text = provider_source(stage_providers) + fiber_source(pre.text())
+    text = provider_source(stage_providers) + fiber_source(code)
     gen = Source("<providers>", text)
     provider_items = split_top_level(group_directives(tokenize(gen)))
     st = Stage(stage, src, pre, items, provider_items)
@@ -150,14 +154,37 @@ def _analyse(
                 "remove your definition and call it as the assignment does",
             )
     if "main" not in defined:
-        at = items[0].first if items else Token("ws", "", src, 0)
-        raise tok_error(at, f"the {stage} shader has no main()")
+        # at the first code of the file; a file of only comments, blank lines or inactive
+        # #if blocks has none, and is told so at its first line
+        at = next((it.first for it in items if it.body), Token("ws", "", src, 0))
+        raise tok_error(
+            at, f"the {stage} shader has no main()",
+            "a stage needs 'void main() { ... }'" if any(it.body for it in items) else
+            "the file holds no code (only comments, blank lines or inactive #if blocks); "
+            "write 'void main() { ... }'",
+        )  # fmt: skip
+    _check_main(defined["main"])
     consts = _int_constants(items, pre.macros)
     for it in provider_items + items:
         if it.kind == "decl":
             _declare(st, it, consts)
     _check_const_initializers(st)
     return st
+
+
+def _check_main(main: TopItem) -> None:
+    """``void main()``: no parameters, no result (GLSL 1.20 §7; naga would say less, later)."""
+    sig = significant(main.tokens)
+    at = next(k for k, t in enumerate(sig) if t.text == "main")
+    params = []
+    for t in sig[at + 2 :]:
+        if t.text == ")":
+            break
+        params.append(t)
+    if params and [t.text for t in params] != ["void"]:
+        raise tok_error(sig[at], "main() takes no parameters", "declare it 'void main()'")
+    if [t.text for t in sig[:at]] != ["void"]:
+        raise tok_error(sig[at], "main() returns nothing", "declare it 'void main()'")
 
 
 def _check_const_initializers(st: Stage) -> None:
@@ -196,9 +223,8 @@ def _check_dialect(items: list) -> None:
     """Refuse what GLSL 1.20 does not have but a 450 compiler would take (as glslang does), and
     what is too deep for naga."""
     depth = statement = 0
-    for tok in items:
-        if not isinstance(tok, Token) or tok.trivia:
-            continue
+    sig = [tok for tok in items if isinstance(tok, Token) and not tok.trivia]
+    for k, tok in enumerate(sig):
         depth += tok.text in ("(", "[", "{")
         depth -= tok.text in (")", "]", "}")
         statement = 0 if tok.text in (";", "{", "}") else statement + 1
@@ -213,16 +239,26 @@ def _check_dialect(items: list) -> None:
             fix = "use if/else instead" if tok.text in ("switch", "case", "default") else \
                 "use another name"  # fmt: skip
             raise tok_error(tok, f"'{tok.text}' is a reserved word in GLSL 1.20", fix)
-        if tok.kind == "id" and tok.text in NOT_IN_120:
+        after = sig[k + 1].text if k + 1 < len(sig) else ""
+        at_statement_start = k == 0 or sig[k - 1].text in (";", "}")
+        if (
+            depth == 0
+            and at_statement_start
+            and tok.text in ("in", "out", "inout")
+            and (after in TYPES or after in ("centroid", "smooth", "flat", "invariant"))
+        ):  # in file order with the rest, so the first of these errors is the one reported
             raise tok_error(
-                tok, f"'{tok.text}' is not part of GLSL 1.20 (precision qualifiers came with "
-                "GLSL ES and 1.30)", "remove it: desktop GLSL 1.20 computes in full float",
+                tok, f"'{tok.text}' at global scope is GLSL 1.30+, not 1.20",
+                "use 'attribute' (vertex inputs) or 'varying' as the assignment does",
             )  # fmt: skip
+        if tok.kind == "id" and tok.text in NOT_IN_120 and (after in TYPES or after in PRECISIONS):
+            # a qualifier (`precision highp float;`, `lowp vec4 c`); as a name (`float lowp;`)
+            # it is legal 1.20, as glslang takes it, and renamed (a keyword in 450)
+            message, fix = PRECISION_ERROR
+            raise tok_error(tok, message.format(word=tok.text), fix)
         if tok.kind == "punct" and tok.text in BIT_OPERATORS:
-            raise tok_error(
-                tok, f"'{tok.text}' is not part of GLSL 1.20 (integer bit operators and % came "
-                "in 1.30)", "use mod() on floats, or arithmetic (* 2, / 2) for shifts",
-            )  # fmt: skip
+            message, fix = BIT_OPERATOR_ERROR
+            raise tok_error(tok, message.format(word=tok.text), fix)
 
 
 def _int_constants(items: list[TopItem], macros: dict[str, Macro]) -> dict[str, int]:
@@ -257,10 +293,9 @@ def _declare(st: Stage, it: TopItem, consts: dict[str, int]) -> None:
         for q in quals:
             if q.text in ("in", "out", "inout"):
                 raise tok_error(
-                    q,
-                    f"'{q.text}' at global scope is GLSL 1.30+, not 1.20",
-                    "use 'attribute' or 'varying' as the assignment does",
-                )
+                    q, f"'{q.text}' at global scope is GLSL 1.30+, not 1.20",
+                    "use 'attribute' (vertex inputs) or 'varying' as the assignment does",
+                )  # fmt: skip
         return
     if len(storage) > 1:
         raise tok_error(storage[1], f"'{storage[0].text} {storage[1].text}' is not valid")
