@@ -53,7 +53,7 @@
     </data>
   </object>
   <object>
-    <name>LightObj1</name>
+    <name>LightObj0</name>
     <data>
       <mesh>Sphere</mesh>
       <material>Ambient</material>
@@ -62,14 +62,14 @@
     </data>
   </object>
   <object>
-    <name>Light1</name>
+    <name>Light0</name>
     <data type="SceneLight">
-      <parent>LightObj1</parent>
+      <parent>LightObj0</parent>
       <intensity>1 1 1</intensity>
     </data>
   </object>
   <object>
-    <name>LightObj2</name>
+    <name>LightObj1</name>
     <data>
       <mesh>Sphere</mesh>
       <material>Ambient</material>
@@ -78,9 +78,9 @@
     </data>
   </object>
   <object>
-    <name>Light2</name>
+    <name>Light1</name>
     <data type="SceneLight">
-      <parent>LightObj2</parent>
+      <parent>LightObj1</parent>
       <intensity>1 1 1</intensity>
     </data>
   </object>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The course's Blinn-Phong scene: one textured Earth at the origin, no ambient light.
+<!-- The course's Blinn-Phong scene: one textured Earth at the origin, ambient light 0.05.
      Where a file named in <file> is not found (scene folder, asset path, working
      directory), the <generator> beside it stands in for it (README: The scenes). -->
 <scene>
@@ -34,12 +34,28 @@
     </data>
   </object>
   <object>
-    <name>LightObj1</name>
+    <name>LightObj0</name>
     <data>
       <mesh>Sphere</mesh>
       <material>Ambient</material>
       <scale>0.1 0.1 0.1</scale>
       <translation>0.75 1.5 0</translation>
+    </data>
+  </object>
+  <object>
+    <name>Light0</name>
+    <data type="SceneLight">
+      <parent>LightObj0</parent>
+      <intensity>1 1 1</intensity>
+    </data>
+  </object>
+  <object>
+    <name>LightObj1</name>
+    <data>
+      <mesh>Sphere</mesh>
+      <material>Ambient</material>
+      <scale>0.1 0.1 0.1</scale>
+      <translation>-0.75 -1.5 2</translation>
     </data>
   </object>
   <object>
@@ -50,19 +66,10 @@
     </data>
   </object>
   <object>
-    <name>LightObj2</name>
-    <data>
-      <mesh>Sphere</mesh>
-      <material>Ambient</material>
-      <scale>0.1 0.1 0.1</scale>
-      <translation>-0.75 -1.5 2</translation>
-    </data>
-  </object>
-  <object>
-    <name>Light2</name>
+    <name>AmbientLight</name>
     <data type="SceneLight">
-      <parent>LightObj2</parent>
-      <intensity>1 1 1</intensity>
+      <intensity>0.05 0.05 0.05</intensity>
+      <isAmbient>true</isAmbient>
     </data>
   </object>
   <object>

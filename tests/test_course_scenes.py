@@ -33,14 +33,15 @@ def obj(name, mesh=None, material=None, parent=None, *transforms):
 
 AMBIENT_MATERIAL = {"Ambient": mat("Ambient", WHITE)}
 GENERIC = {"Generic": mat("Ambient")}  # built in, in every scene
-# The course's light markers: objects LightObjN carrying the transforms, lights parented to them.
+# The course's light markers: objects LightObj0, LightObj1 carrying the transforms, lights Light0,
+# Light1 parented to them (the course numbers them from 0).
 COURSE_LIGHTS = (
-    obj("LightObj1", "Sphere", "Ambient", None, ("scale", 0.1, 0.1, 0.1),
+    obj("LightObj0", "Sphere", "Ambient", None, ("scale", 0.1, 0.1, 0.1),
         ("translation", 0.75, 1.5, 0)),
-    obj("Light1", None, None, "LightObj1"),
-    obj("LightObj2", "Sphere", "Ambient", None, ("scale", 0.1, 0.1, 0.1),
+    obj("Light0", None, None, "LightObj0"),
+    obj("LightObj1", "Sphere", "Ambient", None, ("scale", 0.1, 0.1, 0.1),
         ("translation", -0.75, -1.5, 2)),
-    obj("Light2", None, None, "LightObj2"),
+    obj("Light1", None, None, "LightObj1"),
 )  # fmt: skip
 COURSE_POINT_LIGHTS = (((0.75, 1.5, 0), (1, 1, 1)), ((-0.75, -1.5, 2), (1, 1, 1)))
 AMBIENT_LIGHT = obj("AmbientLight")
@@ -64,10 +65,11 @@ TABLE = {
         "objects": (
             obj("Earth", "Sphere", "EarthMaterial", None, ("scale", 0.5, 0.5, 0.5)),
             *COURSE_LIGHTS,
+            AMBIENT_LIGHT,
             CAMERA,
         ),
         "lights": COURSE_POINT_LIGHTS,
-        "ambient": (0, 0, 0),
+        "ambient": (0.05, 0.05, 0.05),
         "camera": COURSE_CAMERA,
         "background": (0, 0, 0),
     },
@@ -192,23 +194,23 @@ TABLE = {
                 ("translation", 0, 6, 0),
             ),
             obj(
-                "LightObj1",
+                "LightObj0",
                 "Sphere",
                 "Ambient",
                 None,
                 ("scale", 0.1, 0.1, 0.1),
                 ("translation", 3, 10, -5),
             ),
-            obj("Light1", None, None, "LightObj1"),
+            obj("Light0", None, None, "LightObj0"),
             obj(
-                "LightObj2",
+                "LightObj1",
                 "Sphere",
                 "Ambient",
                 None,
                 ("scale", 0.1, 0.1, 0.1),
                 ("translation", -3, 10, 2),
             ),
-            obj("Light2", None, None, "LightObj2"),
+            obj("Light1", None, None, "LightObj1"),
             AMBIENT_LIGHT,
             obj("Camera", None, None, None, ("rotation", -30, 10, 0), ("translation", 0, 20, 20)),
         ),
