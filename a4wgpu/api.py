@@ -1,19 +1,38 @@
-"""The one-call rendering API over every backend."""
+"""The library API: ``load_scene`` (a path, a folder of one scene or a bundled scene's name)
+and ``render``, the one call over every backend."""
 
 from __future__ import annotations
 
 import os
 import threading
+from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
 
 from .backends import BACKENDS, GPU_BACKENDS
+from .bundled import one_scene
 from .errors import A4Error
+from .scene import parser
 from .scene.model import Scene
 
 # The shared GpuRenderer (one device, caches of pipelines and textures) is not thread-safe;
 # render() serialises its GPU work so that several threads may call it.
 _GPU_LOCK = threading.Lock()
+
+
+def load_scene(
+    scene: str | os.PathLike,
+    *,
+    asset_path: Sequence[str | Path] = (),
+    shader_dir: str | Path | None = None,
+) -> Scene:
+    """Parse and validate a scene: a scene file's path, a folder that holds one scene file, or
+    the name of a bundled scene (``"TestScenePhong"``, from any folder, as the command line
+    takes it).  ``asset_path`` and ``shader_dir`` are those of ``scene.parser.load_scene``.
+    Raises ``A4Error`` (file, line, what is wrong, how to fix it) on any bad input."""
+    path = one_scene(scene, who="load_scene()")
+    return parser.load_scene(path, asset_path=asset_path, shader_dir=shader_dir)
 
 
 def render(
@@ -25,8 +44,8 @@ def render(
     sample_count: int = 1,
     lod: str = "declared",
 ) -> np.ndarray:
-    """Render ``scene`` (a ``Scene``, or the path of a scene file) at ``size`` = (width,
-    height) pixels.
+    """Render ``scene`` (a ``Scene``, or anything ``load_scene`` takes: a scene file's path or a
+    bundled scene's name) at ``size`` = (width, height) pixels.
 
     Returns (H, W, 4), row 0 at the top: uint8 for ``rgba8unorm`` (the shader's values clamped
     to [0, 1], linear, not sRGB), float32 for ``rgba16float``/``rgba32float`` (values before
@@ -37,13 +56,11 @@ def render(
     (GPU renders run one at a time); ``backends.gpu.renderer()`` itself is not.
     """
     if isinstance(scene, str | os.PathLike):
-        from .scene.parser import load_scene
-
         scene = load_scene(scene)
     if not isinstance(scene, Scene):
         raise A4Error(
-            f"render() takes a Scene (from a4wgpu.load_scene) or a scene file's path, got "
-            f"{type(scene).__name__}"
+            f"render() takes a Scene (from a4wgpu.load_scene), a scene file's path or a bundled "
+            f"scene's name, got {type(scene).__name__}"
         )
     width, height = _check_size(size)
     if backend in GPU_BACKENDS:

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import difflib
 import importlib
 import os
 import sys
@@ -14,7 +13,7 @@ import warnings
 from collections.abc import Callable, Sequence
 
 from . import __version__
-from .errors import A4Error, A4Warning
+from .errors import A4Error, A4Warning, did_you_mean
 
 # Subcommand modules under a4wgpu/commands, in the order ``--help`` lists them.
 COMMANDS = (
@@ -63,9 +62,9 @@ def parse_args(parser: argparse.ArgumentParser, argv: Sequence[str] | None) -> a
         message = f"unrecognized arguments: {' '.join(extra)}"
         options = [o for a in sub._actions for o in a.option_strings]
         for word in extra:
-            close = difflib.get_close_matches(word, options, n=1)
+            close = did_you_mean(word, options)
             if word.startswith("-") and close:
-                message += f" (did you mean {close[0]}?)"
+                message += f" (did you mean {close}?)"
                 break
         sub.error(message)
     return args

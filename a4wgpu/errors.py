@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import difflib
+from collections.abc import Iterable
 from pathlib import Path
 
 
@@ -42,3 +44,11 @@ class A4Warning(UserWarning):
     """Something in a scene that renders but is likely not what was meant (two cameras, more
     lights than the shaders take).  Raised through ``warnings.warn`` by ``load_scene``; the
     command line prints each once per command as ``a4wgpu: warning: …``."""
+
+
+def did_you_mean(word: str, choices: Iterable[str]) -> str | None:
+    """The one of ``choices`` closest to a misspelt ``word`` (difflib's ratio ≥ 0.6), or None:
+    the suggestion every "did you mean …?" of the package makes (GLSL identifiers, options,
+    scene names, XML tags, shader types, mesh names)."""
+    close = difflib.get_close_matches(word, [c for c in choices if c != word], n=1)
+    return close[0] if close else None

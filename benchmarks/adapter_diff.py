@@ -26,7 +26,7 @@ from PIL import Image
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from a4wgpu.commands import bundled_scene  # noqa: E402
+from a4wgpu.bundled import bundled_scene  # noqa: E402
 from a4wgpu.commands.compare import render_function  # noqa: E402
 from a4wgpu.diagnostics.compare import flip_mean, off_silhouette, render_backend  # noqa: E402
 from a4wgpu.scene.parser import load_scene  # noqa: E402

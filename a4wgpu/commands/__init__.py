@@ -6,10 +6,10 @@ import argparse
 import re
 from pathlib import Path
 
+from ..bundled import bundled_scenes, one_scene, resolve_scene
 from ..errors import A4Error
 from ..scene.model import Scene
 from ..scene.parser import load_scene
-from ..shaders.sources import source_dir
 
 
 def parse_size(text: str) -> tuple[int, int]:
@@ -52,36 +52,10 @@ def add_gpu_options(parser: argparse.ArgumentParser, lod: str = "declared") -> N
     )  # fmt: skip
 
 
-def bundled_scenes() -> list[Path]:
-    """The test scenes shipped with the package, by name."""
-    return sorted(source_dir("scenes").glob("*.xml"))
-
-
-def bundled_scene(name: str | Path) -> Path | None:
-    """The bundled scene a bare name means: ``TestScenePhong``, ``TestScenePhong.xml`` or
-    ``scenes/TestScenePhong.xml`` (as the README writes it), or None."""
-    path = Path(name)
-    if path.parent not in (Path("."), Path("scenes")) or path.suffix not in ("", ".xml"):
-        return None
-    candidate = source_dir("scenes") / f"{path.stem}.xml"
-    return candidate if candidate.is_file() else None
-
-
-def resolve_scene(name: str | Path) -> Path:
-    """A scene argument as a file: the path itself when it exists, else the bundled scene of
-    that name; a missing file is left for the parser to report (it says where it looked)."""
-    path = Path(name)
-    if path.exists():
-        return path
-    return bundled_scene(name) or path
-
-
 def load(path: str | Path, args: argparse.Namespace) -> Scene:
-    path = resolve_scene(path)
-    if path.is_dir():  # scene_paths() expands folders; this one holds no scene
-        raise A4Error("a folder with no scene files (*.xml) in it; name scene files or a "
-                      "folder that holds some", file=path)  # fmt: skip
-    return load_scene(path, asset_path=args.asset_path, shader_dir=args.shader_dir)
+    """The one scene ``path`` stands for (a file, a bundled name, a folder of one scene),
+    loaded with the command's --asset-path and --shader-dir."""
+    return load_scene(one_scene(path), asset_path=args.asset_path, shader_dir=args.shader_dir)
 
 
 def scene_paths(names: list[str]) -> list[Path]:

@@ -6,7 +6,7 @@ import argparse
 
 from ..backends import GPU_BACKENDS
 from ..io.files import check_writable, folder_option
-from . import add_gpu_options, add_scene_options, parse_size, resolve_scene
+from . import add_gpu_options, add_scene_options, one_scene, parse_size
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -37,7 +37,7 @@ def run(args: argparse.Namespace) -> int:
     from ..viewer.window import Viewer
 
     viewer = Viewer(
-        resolve_scene(args.scene), size=args.size, backend=args.backend, asset_path=args.asset_path,
+        one_scene(args.scene), size=args.size, backend=args.backend, asset_path=args.asset_path,
         shader_dir=args.shader_dir, screenshot_dir=args.screenshot_dir, lod=args.lod,
     )  # fmt: skip
     viewer.run()

@@ -13,7 +13,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from ..errors import A4Error
+from ..errors import A4Error, did_you_mean
 
 # Prefixes under which the course framework (and this package) spell fully qualified type names.
 QUALIFIED_PREFIXES = ("cs4620.", "a4wgpu.")
@@ -113,8 +113,10 @@ class Registry:
     ) -> Generator:
         gen = self.get(type_name)
         if gen is None:
+            close = did_you_mean(short_type_name(type_name), self.names())
             raise A4Error(
-                f"unknown {self.kind} generator type {type_name!r}; known types: "
+                f"unknown {self.kind} generator type {type_name!r}"
+                f"{f' (did you mean {close!r}?)' if close else ''}; known types: "
                 f"{', '.join(self.names())} (short names, or prefixed with cs4620.…)",
                 file=file,
                 line=line,

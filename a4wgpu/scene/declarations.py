@@ -7,15 +7,17 @@ textures; its type a built-in shader or a user shader in the shader directory.
 
 from __future__ import annotations
 
+import math
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Sequence
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from .. import limits
-from ..errors import A4Error
+from ..errors import A4Error, did_you_mean
 from ..resources.registry import CUBEMAPS, MESHES, TEXTURES, Registry, short_type_name
-from .elements import ElementReader, exists, line_of, text_of
+from .elements import FLOAT32_MAX, ElementReader, exists, line_of, text_of
 from .model import (
     SHADERS,
     CubeMapDecl,
@@ -29,6 +31,100 @@ from .model import (
 
 ASSET_PATH_ENV = "A4WGPU_ASSET_PATH"
 MESH_OPTION_WRAPPERS = ("genOptions", "generator")
+# A material's elements after <type>: XML tag → MaterialDecl field.
+MATERIAL_TAGS = {
+    "diffuse": "diffuse", "normal": "normal", "specular": "specular",
+    "shininess": "shininess", "roughness": "roughness", "dispMagnitude": "disp_magnitude",
+    "normalSpace": "normal_space", "displacedNormals": "displaced_normals",
+}  # fmt: skip
+NORMAL_SPACES = ("object", "tangent")
+
+
+def material_value_problem(material: str, tag: str, value: Any) -> str | None:
+    """What is wrong with ``value`` as the ``<tag>`` of ``material`` (shininess, roughness,
+    dispMagnitude: a finite float32 number, the first two ≥ 0; normalSpace: object or
+    tangent), or None.  The one rule of the parser and of ``Scene.with_material``."""
+    if tag == "normalSpace":
+        if value not in NORMAL_SPACES:
+            return f"<normalSpace> must be 'object' or 'tangent', got {value!r}"
+        return None
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return f"<{tag}> of material {material!r} must be a number, got {value!r}"
+    if not math.isfinite(value) or abs(value) > FLOAT32_MAX:
+        return (f"<{tag}> of material {material!r} must be a finite number within float32's "
+                f"range (±3.4e38), got {value!r}")  # fmt: skip
+    if tag != "dispMagnitude" and value < 0:
+        return f"<{tag}> of material {material!r} must be ≥ 0, got {value:g}"
+    return None
+
+
+def color_problem(values: Sequence[Any], where: str, shown: str | None = None) -> str | None:
+    """What is wrong with a ``<color>``'s components (3 or 4 integers 0..255), or None;
+    ``shown`` is how the message writes them (the XML's text; default: their repr)."""
+    ok = len(values) in (3, 4) and all(
+        not isinstance(v, bool) and isinstance(v, int | float) and v == int(v) and 0 <= v <= 255
+        for v in values
+    )
+    got = shown if shown is not None else repr(tuple(values))
+    return None if ok else f"<color> components are integers 0..255, got {got} (in {where})"
+
+
+def color_input(values: Sequence[float]) -> Input:
+    """A constant input from 3 or 4 checked components (alpha 255 when not given)."""
+    rgba = [int(v) for v in values] + [255] * (4 - len(values))
+    return Input(color=tuple(rgba))  # type: ignore[arg-type]
+
+
+def changed_material(
+    material: MaterialDecl, textures: Iterable[str], changes: dict[str, Any]
+) -> MaterialDecl:
+    """``material`` with ``changes`` (MaterialDecl field → value) applied, each value checked by
+    the rule its XML element obeys; ``textures`` are the names an input may use.  Raises
+    ``A4Error`` naming the material, the field and the fix (``Scene.with_material``)."""
+    fields = {field: tag for tag, field in MATERIAL_TAGS.items()} | {"shader": "type"}
+    where = f"with_material({material.name!r})"
+    new: dict[str, Any] = {}
+    for field, value in changes.items():
+        tag = fields.get(field)
+        if tag is None:
+            close = did_you_mean(field, fields)
+            raise A4Error(
+                f"{where}: materials have no field {field!r}"
+                f"{f' (did you mean {close!r}?)' if close else ''}; they have " + ", ".join(fields)
+            )
+        problem = None
+        if field in ("diffuse", "normal", "specular"):
+            if isinstance(value, str):
+                known = sorted(textures)
+                if value not in known:
+                    close = did_you_mean(value, known)
+                    problem = (f"no texture {value!r} is declared"
+                               f"{f' (did you mean {close!r}?)' if close else ''}; declared: "
+                               f"{', '.join(known)}")  # fmt: skip
+                value = Input(texture=value)
+            elif isinstance(value, Sequence):
+                problem = color_problem(value, f"{field} of material {material.name!r}")
+                value = value if problem else color_input(value)
+            elif not isinstance(value, Input):
+                problem = (f"{field} takes a colour (r, g, b[, a]) of integers 0..255 or a "
+                           f"declared texture's name, got {value!r}")  # fmt: skip
+        elif field == "shader":
+            if value not in SHADERS:
+                close = did_you_mean(str(value), SHADERS)
+                problem = (f"unknown shader type {value!r}"
+                           f"{f' (did you mean {close!r}?)' if close else ''}; built-in shaders: "
+                           f"{', '.join(SHADERS)} (user shaders: in the scene file)")  # fmt: skip
+            new["shader_file"] = None
+        elif field == "displaced_normals":
+            if not isinstance(value, bool):
+                problem = f"<displacedNormals> must be True or False, got {value!r}"
+        else:
+            problem = material_value_problem(material.name, tag, value)
+            value = value if problem or tag == "normalSpace" else float(value)
+        if problem:
+            raise A4Error(f"{where}: {problem}")
+        new[field] = value
+    return replace(material, **new)
 
 
 class MissingFile(A4Error):
@@ -193,27 +289,21 @@ class ResourceReader(ElementReader):
                 fields["shader"], fields["shader_file"] = self.shader_type(text_of(child), child)
             elif tag in ("diffuse", "normal", "specular"):
                 fields[tag] = self.material_input(child, name)
-            elif tag in ("shininess", "roughness", "dispMagnitude"):
-                value = self.floats(child, 1)[0]
-                if tag != "dispMagnitude" and value < 0:
-                    raise self.error(
-                        f"<{tag}> of material {name!r} must be ≥ 0, got {text_of(child)}", child
-                    )
-                fields["disp_magnitude" if tag == "dispMagnitude" else tag] = value
-            elif tag == "normalSpace":
-                space = text_of(child)
-                if space not in ("object", "tangent"):
-                    raise self.error(
-                        f"<normalSpace> must be 'object' or 'tangent', got {space!r}", child
-                    )
-                fields["normal_space"] = space
+            elif tag in ("shininess", "roughness", "dispMagnitude", "normalSpace"):
+                value = text_of(child) if tag == "normalSpace" else self.floats(child, 1)[0]
+                problem = material_value_problem(name, tag, value)
+                if problem:
+                    raise self.error(problem, child)
+                fields[MATERIAL_TAGS[tag]] = value
             elif tag == "displacedNormals":
                 fields["displaced_normals"] = self.boolean(child)
             else:
+                close = did_you_mean(tag, ["type", *MATERIAL_TAGS])
                 raise self.error(
-                    f"unknown element <{tag}> in material {name!r}; expected <type>, <diffuse>, "
-                    "<normal>, <specular>, <shininess>, <roughness>, <dispMagnitude>, "
-                    "<normalSpace>, <displacedNormals>",
+                    f"unknown element <{tag}> in material {name!r}"
+                    + (f" (did you mean <{close}>?)" if close else "")
+                    + "; expected <type>, "
+                    + ", ".join(f"<{t}>" for t in MATERIAL_TAGS),
                     child,
                 )
         self.materials[name] = MaterialDecl(name, self.origin(el), **fields)
@@ -235,8 +325,10 @@ class ResourceReader(ElementReader):
                     return name, candidate.resolve()
         if name in SHADERS:  # --shader-dir has no replacement for this built-in
             return name, None
+        close = did_you_mean(name, SHADERS)
         raise self.error(
-            f"unknown shader type {text!r}; built-in shaders: {', '.join(SHADERS)}; "
+            f"unknown shader type {text!r}{f' (did you mean {close!r}?)' if close else ''}; "
+            f"built-in shaders: {', '.join(SHADERS)}; "
             f"or put {name}.wgsl or {name}.vert + {name}.frag in the shader directory "
             f"({self.shader_dir}, set with --shader-dir)",
             el,
@@ -254,14 +346,12 @@ class ResourceReader(ElementReader):
         if child.tag == "texture":
             return Input(texture=text_of(child) or self.empty(child))
         values = self.floats(child, (3, 4))
-        if any(v != int(v) or not 0 <= v <= 255 for v in values):
-            raise self.error(
-                f"<color> components are integers 0..255, got {text_of(child)!r} "
-                f"(in <{el.tag}> of material {material!r})",
-                child,
-            )
-        rgba = [int(v) for v in values] + [255] * (4 - len(values))
-        return Input(color=tuple(rgba))  # type: ignore[arg-type]
+        problem = color_problem(
+            values, f"<{el.tag}> of material {material!r}", repr(text_of(child))
+        )
+        if problem:
+            raise self.error(problem, child)
+        return color_input(values)
 
     def check_material_refs(self, material: MaterialDecl) -> None:
         for slot, inp in material.inputs().items():

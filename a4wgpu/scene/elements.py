@@ -9,13 +9,14 @@ from __future__ import annotations
 
 import math
 import xml.etree.ElementTree as ET
+from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
 import defusedxml
 import defusedxml.ElementTree as DET
 
-from ..errors import A4Error
+from ..errors import A4Error, did_you_mean
 from .model import Origin
 
 # Numbers reach the shaders as float32; beyond this they would be ±Inf (docs/stability.md).
@@ -134,6 +135,12 @@ class ElementReader:
     def error(self, message: str, el: ET.Element | None = None) -> A4Error:
         return A4Error(message, file=self.file, line=line_of(el) if el is not None else None)
 
+    @staticmethod
+    def suggest_tag(tag: str, known: Iterable[str]) -> str:
+        """`` (did you mean <tag>?)`` for a misspelt element name, or ``""``."""
+        close = did_you_mean(tag, known)
+        return f" (did you mean <{close}>?)" if close else ""
+
     def origin(self, el: ET.Element) -> Origin:
         return Origin(self.file, line_of(el))
 
@@ -143,7 +150,8 @@ class ElementReader:
         for child in el:
             if child.tag not in allowed:
                 raise self.error(
-                    f"unknown element <{child.tag}> in <{el.tag}>; expected <name> and <data>",
+                    f"unknown element <{child.tag}> in <{el.tag}>"
+                    f"{self.suggest_tag(child.tag, allowed)}; expected <name> and <data>",
                     child,
                 )
         name_el = el.find("name")

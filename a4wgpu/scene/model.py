@@ -12,13 +12,14 @@ as ints here; providers divide by 255.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
 import numpy as np
 
+from ..errors import A4Error, did_you_mean
 from . import transforms
 
 SHADERS = (
@@ -224,6 +225,25 @@ class Scene:
 
     def material_of(self, obj: SceneObject) -> MaterialDecl:
         return self.materials[obj.material or "Generic"]
+
+    def with_material(self, name: str, **changes: Any) -> Scene:
+        """A copy of this scene with material ``name`` changed, e.g.
+        ``scene.with_material("CookTorranceMaterial", roughness=0.1)``.  Fields: ``shininess``,
+        ``roughness``, ``disp_magnitude``, ``normal_space``, ``displaced_normals``, ``shader``
+        (a built-in type), ``diffuse``/``normal``/``specular`` (a colour (r, g, b[, a]) of
+        integers 0..255 or a declared texture's name).  Each value is checked by the rule of
+        its element in the scene file (a negative roughness is refused); raises ``A4Error``."""
+        from .declarations import changed_material  # declarations builds on this module
+
+        if name not in self.materials:
+            close = did_you_mean(name, self.materials)
+            raise A4Error(
+                f"with_material: the scene has no material {name!r}"
+                f"{f' (did you mean {close!r}?)' if close else ''}; its materials: "
+                + ", ".join(self.materials)
+            )
+        material = changed_material(self.materials[name], self.textures, changes)
+        return replace(self, materials={**self.materials, name: material})
 
     @property
     def environment(self) -> CubeMapDecl | None:

@@ -9,6 +9,7 @@ from __future__ import annotations
 import xml.etree.ElementTree as ET
 from typing import Any
 
+from ..errors import did_you_mean
 from ..resources.registry import short_type_name
 from . import transforms
 from .elements import FLOAT32_MAX, ElementReader, text_of
@@ -54,6 +55,7 @@ class ObjectReader(ElementReader):
                     hint = ' (it belongs to a camera: <data type="SceneCamera">)'
                 elif tag in ("intensity", "isAmbient"):
                     hint = ' (it belongs to a light: <data type="SceneLight">)'
+                hint = hint or self.suggest_tag(tag, allowed)
                 raise self.error(
                     f"unknown element <{tag}> in object {name!r}{hint}; expected one of "
                     + ", ".join(f"<{t}>" for t in sorted(allowed)),
@@ -142,9 +144,11 @@ class ObjectReader(ElementReader):
                 )
             for ref, table in (("mesh", self.meshes), ("material", self.materials)):
                 if f.get(ref) is not None and f[ref] not in table:
+                    close = did_you_mean(f[ref], table)
                     raise self.error(
                         f"object {f['name']!r} uses {ref} {f[ref]!r}, but no {ref} of that name "
-                        f"is declared; declared: {', '.join(sorted(table))}",
+                        f"is declared{f' (did you mean {close!r}?)' if close else ''}; declared: "
+                        f"{', '.join(sorted(table))}",
                         f[ref + "_el"],
                     )
             objects.append(

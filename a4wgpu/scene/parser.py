@@ -116,8 +116,9 @@ class _SceneBuilder(ResourceReader, ObjectReader):
         for child in root:
             handler = handlers.get(child.tag)
             if handler is None:
+                hint = self.suggest_tag(child.tag, handlers)
                 raise self.error(
-                    f"unknown element <{child.tag}> in <scene>; expected one of "
+                    f"unknown element <{child.tag}> in <scene>{hint}; expected one of "
                     + ", ".join(f"<{t}>" for t in handlers),
                     child,
                 )

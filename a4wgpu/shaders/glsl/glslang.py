@@ -12,7 +12,6 @@ The package's own ``glsl_ref/`` shaders are not checked here (the test suite che
 
 from __future__ import annotations
 
-import difflib
 import os
 import re
 import shutil
@@ -22,7 +21,7 @@ from collections.abc import Sequence
 from functools import lru_cache
 from pathlib import Path
 
-from ...errors import ShaderError
+from ...errors import ShaderError, did_you_mean
 from ..sources import source_dir
 from .interface import framework_prelude, interface_uniforms
 from .lexer import Source, error
@@ -225,8 +224,8 @@ def _explain(src: Source, line: int, token: str, message: str) -> tuple[str, str
             kind = made.group(1) if made else "vec4"
             return (f"'new {kind}(...)': GLSL has no 'new'",
                     f"build the value by calling its type: {kind}(...)", "new")  # fmt: skip
-        close = difflib.get_close_matches(token, [w for w in _identifiers(src) if w != token], 1)
-        fix = (f"did you mean '{close[0]}'?" if close else
+        close = did_you_mean(token, _identifiers(src))
+        fix = (f"did you mean '{close}'?" if close else
                "declare it before its first use (the framework sets mWorld, mView, mProj, "
                "mViewProjection, worldCam, lightPosition, lightIntensity, ...)")  # fmt: skip
         return f"undeclared identifier '{token}'", fix, token
