@@ -64,7 +64,7 @@ def one_scene(name: str | Path, who: str = "this command") -> Path:
     if len(scenes) == 1:
         return scenes[0]
     if not scenes:
-        raise A4Error("a folder with no scene files (*.xml) in it; name a scene file or a "
-                      "folder that holds one", file=path)  # fmt: skip
+        raise A4Error("a folder with no scene files (*.xml) in it; name scene files or a "
+                      "folder that holds some", file=path)  # fmt: skip
     listed = ", ".join(p.name for p in scenes[:5]) + (", …" if len(scenes) > 5 else "")
     raise A4Error(f"{who} takes one scene; {path} holds {len(scenes)}: {listed}; name one of them")

@@ -179,8 +179,9 @@ def test_mesh_buffer_limit():
         (
             '<cubemap><name>Sky</name><data><generator type="CubeGenSky"><size>8192</size>'
             "</generator></data></cubemap>",
-            "cubemap 'Sky': CubeGenSky size 8192 is over the cube map limit of 4096 texels per "
-            "face side; use <size>4096</size> or less",
+            # The cube map limit is the size parameter's own range (the one texgen and --list
+            # use too), so the parameter's range check speaks first.
+            "<size> of CubeGenSky in cubemap 'Sky': must be at most 4096, got 8192",
         ),
         (
             '<mesh><name>P</name><data><generator type="MeshGenPlane"><divLatitude>4096'

@@ -35,8 +35,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="image size in pixels (default 800x600)")  # fmt: skip
     p.add_argument(
         "--save-float", metavar="FILE.npy",
-        help="also write the float32 H×W×4 image (rgba32float target, values before clamping): "
-        "a .npy file (one scene), or a folder as for -o",
+        help="also write the float32 H×W×4 image (values before clamping; an rgba32float "
+        "target, or rgba16float with --samples 4, the PNG's samples resolved): a .npy file "
+        "(one scene), or a folder as for -o",
     )  # fmt: skip
     p.add_argument("--backend", choices=BACKENDS, default="wgsl", help="default: wgsl")
     p.add_argument("--samples", type=int, choices=(1, 4), default=1, help="MSAA sample count")
@@ -74,10 +75,12 @@ def run(args: argparse.Namespace) -> int:
             png = write_png(png_path, image)
             message = f"{png}  ({width}x{height}, {args.backend}"
             if args.save_float:
-                floats = render(scene, (width, height), backend=args.backend,
-                                target_format="rgba32float", lod=args.lod)  # fmt: skip
+                # The same samples as the PNG: MSAA resolves only to rgba16float targets.
+                target = "rgba16float" if args.samples > 1 else "rgba32float"
+                floats = render(scene, (width, height), backend=args.backend, lod=args.lod,
+                                target_format=target, sample_count=args.samples)  # fmt: skip
                 npy = write_npy(npy_path, floats)
-                message += f", float32 in {npy}"
+                message += f", {target} in {npy}"
             print(f"{message}, {time.perf_counter() - start:.2f} s)")
         except DeviceError:
             raise  # no GPU (or it was lost): the scenes after this one cannot render either

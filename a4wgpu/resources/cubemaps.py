@@ -27,10 +27,11 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import A4Error
+from ..limits import MAX_CUBE_FACE
 from .images import read_rgba
 from .noise import fractal_noise3
 from .registry import CUBEMAPS, Param
-from .textures import MAX_SIZE, SEED_MAX
+from .textures import SEED_MAX
 
 __all__ = [
     "FACE_FILES",
@@ -47,6 +48,9 @@ __all__ = [
 
 FACE_FILES = ("posx", "negx", "posy", "negy", "posz", "negz")
 FACE_LABELS = ("+X", "-X", "+Y", "-Y", "+Z", "-Z")
+# One limit for a generated face: the scenes' (limits.MAX_CUBE_FACE), so texgen never writes a cube
+# that a scene would refuse.
+FACE_SIZE_DOC = f"face width, at most {MAX_CUBE_FACE} (the cube map limit of scenes)"
 IMAGE_EXTENSIONS = (".jpg", ".jpeg", ".png")
 
 
@@ -243,7 +247,7 @@ def _text_bitmap(text: str) -> np.ndarray:
     return np.concatenate(cols, axis=1)
 
 
-@CUBEMAPS.register("CubeGenValidation", Param("size", int, 256, 1, MAX_SIZE, "face width"))
+@CUBEMAPS.register("CubeGenValidation", Param("size", int, 256, 1, MAX_CUBE_FACE, FACE_SIZE_DOC))
 def validation_cube(size: int) -> np.ndarray:
     """An asymmetric, labelled cube map for checking face order and orientation.
 
@@ -331,7 +335,7 @@ def _sky_rgb(d: np.ndarray, seed: int) -> np.ndarray:
 
 @CUBEMAPS.register(
     "CubeGenSky",
-    Param("size", int, 256, 1, MAX_SIZE, "face width"),
+    Param("size", int, 256, 1, MAX_CUBE_FACE, FACE_SIZE_DOC),
     Param("seed", int, 4620, 0, SEED_MAX, "noise seed of the ground"),
 )
 def sky_cube(size: int, seed: int) -> np.ndarray:
