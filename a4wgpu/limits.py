@@ -122,12 +122,12 @@ def check_render_size(
     if not (1 <= width <= max_side and 1 <= height <= max_side):
         raise A4Error(
             f"render size {width}x{height} is outside what the device allows (1..{max_side} "
-            "per side); choose a smaller --size"
+            "per side); choose a smaller size (--size; size= in Python)"
         )
     needed = width * height * bytes_per_pixel
     if needed > max_buffer:
         raise A4Error(
             f"render size {width}x{height} at {bytes_per_pixel} bytes a pixel needs a "
             f"{_n(needed)}-byte read-back buffer, over the device's max-buffer-size of "
-            f"{_n(max_buffer)} bytes; choose a smaller --size"
+            f"{_n(max_buffer)} bytes; choose a smaller size (--size; size= in Python)"
         )

@@ -125,7 +125,8 @@ def test_render_size_limits(gpu, capsys, tmp_path):
     assert code == 2
     assert err == (
         "a4wgpu: error: render size 20000x10 is outside what the device allows (1..16384 per "
-        "side); choose a smaller --size\na4wgpu: 1 of 1 scenes failed\n"
+        "side); choose a smaller size (--size; size= in Python)\n"
+        "a4wgpu: 1 of 1 scenes failed\n"
     )
     assert listing(tmp_path) == []
     # --save-float reads back 16 bytes a pixel: 12000² of them do not fit one 2 GiB buffer.
@@ -133,7 +134,8 @@ def test_render_size_limits(gpu, capsys, tmp_path):
         gpu.check_size(12000, 12000, 16)
     assert str(info.value) == (
         "render size 12000x12000 at 16 bytes a pixel needs a 2,304,000,000-byte read-back "
-        "buffer, over the device's max-buffer-size of 2,147,483,647 bytes; choose a smaller --size"
+        "buffer, over the device's max-buffer-size of 2,147,483,647 bytes; choose a smaller "
+        "size (--size; size= in Python)"
     )
     gpu.check_size(12000, 12000, 4)
 
@@ -316,8 +318,8 @@ def test_wgpu_errors_other_than_lost_pass_through():
     with pytest.raises(DeviceError) as info, device_mod.device_errors():
         raise wgpu.GPUOutOfMemoryError("Out of memory")
     assert str(info.value) == (
-        "the GPU ran out of memory (Out of memory); try a smaller --size, fewer or smaller "
-        "textures, or --samples 1"
+        "the GPU ran out of memory (Out of memory); try a smaller size (--size; size= in "
+        "Python), fewer or smaller textures, or --samples 1 (sample_count=1)"
     )
 
 

@@ -159,7 +159,8 @@ def adapter_description() -> str:
 
 LOST_HINT = (
     "the Vulkan driver crashed or was reset (out of memory, a watchdog timeout, a driver "
-    "update); run the command again, and if it keeps happening try a smaller --size"
+    "update); run the command again, and if it keeps happening try a smaller size (--size; "
+    "size= in Python)"
 )
 
 
@@ -177,8 +178,9 @@ def device_errors() -> Iterator[None]:
         yield
     except wgpu.GPUOutOfMemoryError as exc:
         raise DeviceError(
-            f"the GPU ran out of memory ({' '.join(str(exc).split())}); try a smaller --size, "
-            "fewer or smaller textures, or --samples 1"
+            f"the GPU ran out of memory ({' '.join(str(exc).split())}); try a smaller size "
+            "(--size; size= in Python), fewer or smaller textures, or --samples 1 "
+            "(sample_count=1)"
         ) from None
     except wgpu.GPUError as exc:
         text = " ".join(str(exc).split())

@@ -49,9 +49,8 @@ def write_atomic(path: str | Path, data: bytes) -> Path:
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     except OSError as exc:
-        raise A4Error(
-            f"cannot write the output ({exc.strerror}); choose another -o", file=path
-        ) from None
+        reason = why_not(exc.errno, path.parent) if exc.errno else exc.strerror
+        raise A4Error(f"cannot write the output ({reason}); choose another -o", file=path) from None
     try:
         os.fchmod(fd, _mode_for(path))
         with os.fdopen(fd, "wb") as f:
@@ -188,8 +187,30 @@ def check_writable(paths: Iterable[Path], option: str) -> None:
         code = None
         if not existing.is_dir():
             code = errno.ENOTDIR
-        elif not os.access(existing, os.W_OK | os.X_OK):
-            code = errno.EACCES
+        else:  # the folder, or the one its missing folders would be made in
+            code = _cannot_create_in(existing)
         if code is not None:
-            raise A4Error(f"cannot write the output ({os.strerror(code)}: {existing}); choose "
+            raise A4Error(f"cannot write the output ({why_not(code, existing)}); choose "
                           f"another {option}", file=path)  # fmt: skip
+
+
+def _cannot_create_in(folder: Path) -> int | None:
+    """The errno of creating a file in the existing ``folder`` (tried: only that tells a
+    read-only or virtual file system, or root's limits, from a writable one), or None."""
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=".a4wgpu-check.", dir=folder)
+    except OSError as exc:
+        return exc.errno or errno.EACCES
+    os.close(fd)
+    os.unlink(tmp)
+    return None
+
+
+def why_not(code: int, folder: Path) -> str:
+    """Why no file can be written in ``folder``, from the errno of the attempt: what the system
+    says, made specific where its words mislead."""
+    if code == errno.EROFS:
+        return f"{folder} is on a read-only file system"
+    if code == errno.ENOENT and folder.is_dir():  # /proc, /sys: the folder is there
+        return f"{folder} is on a virtual file system that takes no new files, such as /proc"
+    return f"{os.strerror(code)}: {folder}"

@@ -97,7 +97,7 @@ def prepare(
     if not (min(width, height) >= 1 and width * height <= MAX_PIXELS):
         raise A4Error(
             f"render size {width}x{height} is outside what the numpy backend renders "
-            f"(1 to {MAX_PIXELS} pixels); choose a smaller --size"
+            f"(1 to {MAX_PIXELS} pixels); choose a smaller size (--size; size= in Python)"
         )
     from ..wgsl import WGSL
 
