@@ -7,10 +7,12 @@ import argparse
 import contextlib
 import importlib
 import os
+import re
 import sys
 import traceback
 import warnings
 from collections.abc import Callable, Sequence
+from typing import NoReturn
 
 from . import __version__
 from .errors import A4Error, A4Warning, did_you_mean
@@ -27,14 +29,29 @@ EXIT_INTERRUPTED = 130
 EXIT_BROKEN_PIPE = 141  # 128 + SIGPIPE, what a shell reports for a tool killed by the signal
 
 
+class ArgumentParser(argparse.ArgumentParser):
+    """argparse's parser, its errors one paragraph as every error of the package: what is
+    wrong, the closest choice where a word is misspelt, and where the usage is (exit 2)."""
+
+    def error(self, message: str) -> NoReturn:
+        m = re.match(r"argument (\S+): invalid choice: '(.*?)' \(choose from (.*)\)$", message)
+        if m:
+            choices = re.findall(r"'([^']*)'", m.group(3))
+            close = did_you_mean(m.group(2), choices)
+            message = (f"argument {m.group(1)}: invalid choice {m.group(2)!r}"
+                       f"{f' (did you mean {close}?)' if close else ''}; choose from "
+                       + ", ".join(choices))  # fmt: skip
+        self.exit(EXIT_USER_ERROR, f"{self.prog}: error: {message}; see '{self.prog} --help'\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog="a4wgpu",
         description="Render the CS 4620 shader scenes through WebGPU (WGSL), the translated "
         "GLSL 1.20 reference, or a numpy float64 reference.",
     )
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
-    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMANDS:
         importlib.import_module(f".commands.{name}", __package__).register(subparsers)
     scenes = subparsers.add_parser(
@@ -57,6 +74,8 @@ def parse_args(parser: argparse.ArgumentParser, argv: Sequence[str] | None) -> a
     """Like ``parser.parse_args``, but an unknown option is reported by its subcommand (with
     that command's usage and the closest option), not by the top-level parser."""
     args, extra = parser.parse_known_args(argv)
+    if args.command is None:
+        parser.error(f"name a COMMAND before {' '.join(extra)}".rstrip())
     if extra:
         sub = _subparser(parser, args.command)
         message = f"unrecognized arguments: {' '.join(extra)}"
@@ -80,6 +99,9 @@ def _subparser(parser: argparse.ArgumentParser, name: str) -> argparse.ArgumentP
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``a4wgpu`` console script; returns the exit code."""
     parser = build_parser()
+    if not (sys.argv[1:] if argv is None else list(argv)):  # plain `a4wgpu`: what it can do
+        parser.print_help()
+        return 0
     args = parse_args(parser, argv)
     try:
         if getattr(args, "adapter", None):

@@ -589,7 +589,7 @@ def test_view_command_exits_130_on_ctrl_c(display):
 
 def test_lod_is_on_by_default_follows_the_camera_and_l_toggles_it(open_viewer):
     viewer = open_viewer()
-    assert viewer.lod == "auto" and "declared" not in viewer._title_text(0.0)
+    assert viewer.lod == "auto" and "declared" not in viewer._title_text(None)
     viewer.step(0.0)
     coarse = [d.index_count for d in viewer.frame.draws]
     declared = [d.index_count for d in viewer.gpu.prepare(viewer.scene, *SIZE).draws]

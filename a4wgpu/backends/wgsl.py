@@ -20,7 +20,8 @@ class WgslBackend:
             raise ShaderError(
                 f"user shader {shader!r} is GLSL 1.20 ({shader_file.name} + "
                 f"{shader_file.with_suffix('.frag').name}), which the wgsl backend cannot run; "
-                "render it with --backend glsl (or write a .wgsl twin)",
+                "render it with --backend glsl, compare it with the built-in WGSL through "
+                f"--backends glsl:{shader_file.parent},wgsl, or write a .wgsl twin",
                 file=shader_file,
             )
         return scan_wgsl(shader, shader_file, flags)

@@ -19,12 +19,14 @@ from ..diagnostics.compare import (
     compare_renders,
     diff_image,
     flip_image,
-    format_table,
     render_backend,
+    table_header,
+    table_row,
+    table_widths,
 )
 from ..errors import A4Error
 from ..io.files import check_writable, folder_option, refuse_shared, write_png
-from ..io.progress import progress
+from ..io.progress import progress, write
 from ..scene.parser import load_scene
 from . import add_gpu_options, add_scene_options, load, parse_size, scene_paths
 
@@ -188,6 +190,19 @@ def diff_paths(args: argparse.Namespace, paths: list[Path]) -> dict[Path, list[P
     return planned
 
 
+def print_table_head(args: argparse.Namespace, filtering: str) -> None:
+    """The lines above the table: size, tolerance, and how numpy filters."""
+    width, height = args.size
+    print(f"{width}x{height}, tolerance {args.tolerance * 255:g}/255 on rgba8")
+    if "numpy" in args.backends:
+        print(
+            "numpy samples textures "
+            + ("with lavapipe's 8-bit filter emulated (--numpy-filter exact for the float64 "
+               "bilinear reference)" if filtering == "unorm8"
+               else "with the exact float64 bilinear filter")
+        )  # fmt: skip
+
+
 def run(args: argparse.Namespace) -> int:
     paths = scene_paths(args.scenes)
     diffs = diff_paths(args, paths)
@@ -196,6 +211,10 @@ def run(args: argparse.Namespace) -> int:
     rows = []
     failures = 0
     timings = []
+    print_table_head(args, filtering)
+    pairs = [f"{a} vs {b}" for a, b in itertools.combinations(args.backends, 2)]
+    widths = table_widths([p.stem for p in paths], pairs)
+    print(table_header(widths), flush=True)
     for path in progress(paths, desc="compare"):
         try:
             renders = render_specs(path, args, render_fn)
@@ -207,21 +226,12 @@ def run(args: argparse.Namespace) -> int:
         planned = iter(diffs[path])
         for metrics in compare_renders(renders):
             rows.append((path.stem, metrics))
+            write(table_row(path.stem, metrics, args.tolerance, widths))  # as each finishes
             if args.diff:
                 a = next(r for r in renders if r.backend == metrics.a)
                 b = next(r for r in renders if r.backend == metrics.b)
                 write_png(next(planned), diff_image(a, b))
                 write_png(next(planned), flip_image(a, b))
-    width, height = args.size
-    print(f"{width}x{height}, tolerance {args.tolerance * 255:g}/255 on rgba8")
-    if "numpy" in args.backends:
-        print(
-            "numpy samples textures "
-            + ("with lavapipe's 8-bit filter emulated (--numpy-filter exact for the float64 "
-               "bilinear reference)" if filtering == "unorm8"
-               else "with the exact float64 bilinear filter")
-        )  # fmt: skip
-    print(format_table(rows, args.tolerance))
     if timings:
         print(
             "time for the three renders of each backend (the first backend of a scene also "

@@ -36,11 +36,9 @@ def run(args: argparse.Namespace) -> int:
 
     scene = load(args.scene, args)
     page = export_page(scene, args.output, args.size)
-    folder = page.parent
     size = sum(f.stat().st_size for f in _written(page)) / 1e6
     width, height = args.size
-    print(f"{page}  ({width}x{height}, {size:.1f} MB); open it in a WebGPU browser, or serve "
-          f"it: python3 -m http.server -d {folder}")  # fmt: skip
+    print(f"{page}  ({width}x{height}, {size:.1f} MB); {open_hint(page)}")
     if args.screenshot:
         from ..io.files import write_png
         from ..web.export import read_page_pixels
@@ -48,6 +46,16 @@ def run(args: argparse.Namespace) -> int:
         png = write_png(args.screenshot, read_page_pixels(page))
         print(f"{png}  (the page's first frame, drawn by headless Chromium)")
     return 0
+
+
+def open_hint(page: Path) -> str:
+    """How to open the page: a single file from disk (it needs no server); a folder from disk
+    or served, with the URL to open."""
+    url = page.resolve().as_uri()
+    if page.name != "index.html":
+        return f"open it in a WebGPU browser: {url} (one file: no server needed)"
+    return (f"open it in a WebGPU browser: {url}, or serve the folder: python3 -m http.server "
+            f"-d {page.parent} and open http://localhost:8000/")  # fmt: skip
 
 
 def _written(page: Path) -> list[Path]:

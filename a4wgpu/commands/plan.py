@@ -16,7 +16,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "the textures that will be decoded, and each material's providers and bindings.",
     )  # fmt: skip
     p.add_argument("scene", metavar="SCENE")
-    p.add_argument("--backend", choices=GPU_BACKENDS, default="wgsl")
+    p.add_argument("--backend", choices=GPU_BACKENDS,
+                   help="whose pipelines (default: glsl with --glsl alone, else wgsl)")  # fmt: skip
     p.add_argument("--wgsl", action="store_true", help="print the assembled WGSL of each pipeline")
     p.add_argument(
         "--glsl", action="store_true",
@@ -27,7 +28,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    plan = make_plan(load(args.scene, args), args.backend)
+    backend = args.backend or ("glsl" if args.glsl and not args.wgsl else "wgsl")
+    plan = make_plan(load(args.scene, args), backend)
     print(plan.describe())
     if args.wgsl:
         for variant in plan.pipelines:

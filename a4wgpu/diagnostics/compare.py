@@ -210,20 +210,35 @@ def diff_image(a: Renders, b: Renders, amplify: float = DIFF_AMPLIFY) -> np.ndar
     return out
 
 
-def format_table(rows: Sequence[tuple[str, PairMetrics]], tolerance: float) -> str:
-    """A fixed-width table: one row per (scene, pair)."""
+def table_widths(scenes: Sequence[str], pairs: Sequence[str]) -> tuple[int, int]:
+    """(scene, pair) column widths that fit every name (at least 28 and 16), known before any
+    row is computed so that rows can be printed as they finish."""
+    return max([28, *map(len, scenes)]), max([16, *map(len, pairs)])
+
+
+def table_header(widths: tuple[int, int]) -> str:
+    """The header of :func:`format_table`, and its rule."""
     header = (
-        f"{'scene':<28} {'pair':<16} {'max abs':>9} {'RMSE':>9} {'>1/255':>8} "
+        f"{'scene':<{widths[0]}} {'pair':<{widths[1]}} {'max abs':>9} {'RMSE':>9} {'>1/255':>8} "
         f"{'float32 max':>12} {'FLIP':>8} {'pixels':>8}  result"
     )
-    lines = [header, "-" * len(header)]
-    for scene, m in rows:
-        verdict = "OVER" if m.exceeds(tolerance) else "ok"
-        if m.coverage_mismatch:
-            verdict += f" ({m.coverage_mismatch} px covered by one only)"
-        lines.append(
-            f"{scene:<28} {m.pair:<16} {m.max_abs * 255:>5.0f}/255 {m.rmse:>9.2e} "
-            f"{m.share_off * 100:>7.3f}% {m.float_max:>12.3e} {m.flip:>8.5f} {m.compared:>8}  "
-            f"{verdict}"
-        )
+    return f"{header}\n{'-' * len(header)}"
+
+
+def table_row(scene: str, m: PairMetrics, tolerance: float, widths: tuple[int, int]) -> str:
+    """One (scene, pair) row of :func:`format_table`."""
+    verdict = "OVER" if m.exceeds(tolerance) else "ok"
+    if m.coverage_mismatch:
+        verdict += f" ({m.coverage_mismatch} px covered by one only)"
+    return (
+        f"{scene:<{widths[0]}} {m.pair:<{widths[1]}} {m.max_abs * 255:>5.0f}/255 {m.rmse:>9.2e} "
+        f"{m.share_off * 100:>7.3f}% {m.float_max:>12.3e} {m.flip:>8.5f} {m.compared:>8}  "
+        f"{verdict}"
+    )
+
+
+def format_table(rows: Sequence[tuple[str, PairMetrics]], tolerance: float) -> str:
+    """A fixed-width table: one row per (scene, pair), the columns as wide as the names."""
+    widths = table_widths([s for s, _ in rows], [m.pair for _, m in rows])
+    lines = [table_header(widths)] + [table_row(s, m, tolerance, widths) for s, m in rows]
     return "\n".join(lines)

@@ -142,7 +142,7 @@ class Viewer:
 
         self.canvas = canvas_class(
             size=size,
-            title=self._title_text(0.0),
+            title=self._title_text(None),
             update_mode="manual",  # run() decides when to draw (on demand)
             max_fps=max_fps,
             vsync=vsync,
@@ -165,6 +165,8 @@ class Viewer:
 
         self.frames = 0
         self.fps = 0.0
+        self.frame_seconds: float | None = None  # how long the last frame took to draw
+        self._frame_began = 0.0
         self.last_error: str | None = None
         self.captured: np.ndarray | None = None
         self._capture = False
@@ -416,6 +418,7 @@ class Viewer:
             self._last_draw_failure = None
 
     def _draw_frame(self) -> None:
+        self._frame_began = time.perf_counter()
         now = self.clock()
         if self._next_dt is not None:
             dt, self._next_dt = self._next_dt, None
@@ -473,22 +476,26 @@ class Viewer:
 
     def _count_fps(self) -> None:
         now = time.perf_counter()  # real time even when tests inject dt
+        self.frame_seconds = now - self._frame_began
         self._fps_frames += 1
         if now - self._fps_since >= 0.5:
             self.fps = self._fps_frames / (now - self._fps_since)
             self._fps_since, self._fps_frames = now, 0
         self._update_title()
 
-    def _title_text(self, fps: float) -> str:
+    def _title_text(self, frame_seconds: float | None) -> str:
+        """The window's title.  Frames are drawn on demand, so a rate would read 0 fps when
+        idle: the title shows how long the last frame took to draw instead."""
         e = self.controller.exposure
         lod = "" if self.lod == "auto" else " — declared meshes"
-        return f"{self.scene.name} — {self.backend}{lod} — exposure {e:.2f} — {fps:.0f} fps"
+        took = "" if frame_seconds is None else f" — last frame {frame_seconds * 1e3:.1f} ms"
+        return f"{self.scene.name} — {self.backend}{lod} — exposure {e:.2f}{took}"
 
     def _update_title(self, force: bool = False) -> None:
         now = time.perf_counter()
         if force or now - self._title_at >= 0.5:
             self._title_at = now
-            self.title = self._title_text(self.fps)
+            self.title = self._title_text(self.frame_seconds)
             self.canvas.set_title(self.title)
 
     # -- driving

@@ -215,9 +215,10 @@ def _explain(src: Source, line: int, token: str, message: str) -> tuple[str, str
     m = re.match(r"cannot convert from '(.+?)' to '(.+?)'", message)
     if m:
         have, want = _glsl_type(m.group(1)), _glsl_type(m.group(2))
-        return (f"cannot convert {have} to {want}",
-                f"GLSL 1.20 converts only int to float by itself; write {want}(...) or pick "
-                "the components you mean with a swizzle", "=")  # fmt: skip
+        fix = f"GLSL 1.20 converts only int to float by itself; write {want}(...)"
+        if re.fullmatch(r"[ib]?vec[234]", have):  # a swizzle picks components of a vector only
+            fix += " or pick the components you mean with a swizzle"
+        return f"cannot convert {have} to {want}", fix, "="
     if message.startswith("undeclared identifier"):
         if token == "new":
             made = re.search(r"\bnew\s+(\w+)", text)
