@@ -4,7 +4,8 @@
 #   - with --test also Xvfb (window tests), glslang-tools (glslangValidator), Chromium
 #     (the browser tests: the exported page and the Tint gate) and Node.js with the npm package
 #     naga-wasm in ./node_modules (what `a4wgpu translate` shows of naga's WGSL),
-#   - a .venv with the package (editable) and its test dependencies.
+#   - a .venv with the package (editable): for rendering only what rendering needs (the
+#     package's own dependencies), with --test also its test extra (pytest, ruff, dask, …).
 # As root it installs system packages itself; otherwise it prints the exact command to run.
 set -eu
 cd "$(dirname "$0")/.."
@@ -40,16 +41,25 @@ if [ -n "$missing" ]; then
 fi
 
 PY=${PYTHON:-python3}
-stamp=.venv/.a4wgpu-installed
+# One stamp per set installed; the test set includes the render set.
+render_stamp=.venv/.a4wgpu-installed
+test_stamp=.venv/.a4wgpu-test-installed
+fresh() { [ -f "$1" ] && [ ! pyproject.toml -nt "$1" ]; }
 if [ ! -x .venv/bin/python ]; then
     echo "setup: creating .venv"
     "$PY" -m venv .venv
 fi
-if [ ! -f "$stamp" ] || [ pyproject.toml -nt "$stamp" ]; then
-    echo "setup: installing a4wgpu and its test dependencies into .venv"
-    .venv/bin/python -m pip install -q --upgrade pip >/dev/null
-    .venv/bin/python -m pip install -q -e ".[test]"
-    touch "$stamp"
+pip_install() { .venv/bin/python -m pip install -q --disable-pip-version-check "$@"; }
+if [ "$want_test" = 1 ]; then
+    if ! fresh "$test_stamp"; then
+        echo "setup: installing a4wgpu and its test dependencies into .venv"
+        pip_install -e ".[test]"
+        touch "$render_stamp" "$test_stamp"
+    fi
+elif ! fresh "$render_stamp" && ! fresh "$test_stamp"; then
+    echo "setup: installing a4wgpu and what rendering needs into .venv"
+    pip_install -e .
+    touch "$render_stamp"
 fi
 # naga-wasm declares node >= 24.12 but runs on the 20 of this machine; its engines warning is
 # silenced.
