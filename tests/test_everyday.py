@@ -349,20 +349,20 @@ def test_size_zero_says_positive(capsys):
     with pytest.raises(SystemExit):
         main(["render", "--size", "0x0"])
     err = capsys.readouterr().err
-    assert err.endswith(
+    assert err == (
         "a4wgpu render: error: argument --size: width and height must be at least 1 pixel, "
-        "such as 800x600, got '0x0'\n"
+        "such as 800x600, got '0x0'; see 'a4wgpu render --help'\n"
     )
 
 
-def test_misspelt_option_shows_the_subcommands_usage(capsys):
+def test_misspelt_option_is_reported_by_the_subcommand(capsys):
     with pytest.raises(SystemExit) as info:
         main(["render", str(PHONG), "--szie", "100x100"])
     assert info.value.code == 2
-    err = capsys.readouterr().err
-    assert err.startswith("usage: a4wgpu render ")
-    assert err.endswith(
-        "a4wgpu render: error: unrecognized arguments: --szie 100x100 (did you mean --size?)\n"
+    # One paragraph (issue 27): the subcommand's name and where its usage is, not the usage.
+    assert capsys.readouterr().err == (
+        "a4wgpu render: error: unrecognized arguments: --szie 100x100 (did you mean --size?); "
+        "see 'a4wgpu render --help'\n"
     )
 
 

@@ -49,3 +49,31 @@ def test_wheel_ships_shaders_and_scenes_and_works_elsewhere(tmp_path):
         cwd=elsewhere, env=env, capture_output=True, text=True, check=True,
     )  # fmt: skip
     assert check.stdout.strip().startswith(str(site))
+
+    # The library API takes the bundled names there too, and a material changes validated.
+    api = subprocess.run(
+        [sys.executable, "-c", API_SCRIPT], cwd=elsewhere, env=env, capture_output=True, text=True
+    )
+    assert api.returncode == 0, api.stderr
+    assert api.stdout.splitlines() == [
+        f"{site / 'a4wgpu' / 'scenes' / 'TestSceneCookTorrance.xml'} 0.2",
+        "(48, 64, 4) uint8 True",
+        "0.05",
+        "with_material('CookTorranceMaterial'): <roughness> of material 'CookTorranceMaterial' "
+        "must be ≥ 0, got -1",
+    ]
+
+
+API_SCRIPT = """
+import a4wgpu
+scene = a4wgpu.load_scene("TestSceneCookTorrance")
+print(scene.path, scene.materials["CookTorranceMaterial"].roughness)
+image = a4wgpu.render("TestScenePhong", (64, 48))
+print(image.shape, image.dtype, bool(image[..., :3].any()))
+print(scene.with_material("CookTorranceMaterial", roughness=0.05).materials[
+    "CookTorranceMaterial"].roughness)
+try:
+    scene.with_material("CookTorranceMaterial", roughness=-1)
+except a4wgpu.A4Error as exc:
+    print(exc)
+"""

@@ -311,6 +311,20 @@ def test_presented_frame_matches_the_offscreen_render(open_viewer):
     assert "exposure 2.38" in viewer.title and viewer.backend in viewer.title
 
 
+def test_idle_title_shows_the_last_frames_time_not_zero_fps(open_viewer):
+    """Frames are drawn on demand: after one frame and a pause the title says how long that
+    frame took (a rate would read 0 fps)."""
+    import re
+
+    viewer = open_viewer()
+    viewer.step(0.0)
+    time.sleep(0.6)  # idle, past the title's half-second refresh
+    viewer.step(0.0)
+    took = re.search(r" — last frame (\d+\.\d) ms$", viewer.title)
+    assert took and "fps" not in viewer.title, viewer.title
+    assert float(took.group(1)) == round(viewer.frame_seconds * 1e3, 1) > 0
+
+
 def test_events_move_the_camera_exactly(open_viewer):
     viewer = open_viewer()
     start = viewer.controller.world.copy()
