@@ -12,7 +12,7 @@ import pytest
 from cli_helpers import run_cli
 
 import a4wgpu
-from a4wgpu.errors import A4Error, did_you_mean
+from a4wgpu.errors import A4Error
 from a4wgpu.scene.parser import load_scene as parse_file
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -117,6 +117,8 @@ def test_with_material_names_the_material_it_does_not_have():
 
 
 def test_one_suggestion_helper():
+    from a4wgpu.errors import did_you_mean
+
     assert did_you_mean("Shpere", ["Sphere", "Cube"]) == "Sphere"
     assert did_you_mean("Teapot", ["Sphere", "Cube"]) is None
     assert did_you_mean("Sphere", ["Sphere"]) is None  # the word itself is no suggestion
