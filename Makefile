@@ -17,7 +17,7 @@ setup:
 setup-test:
 	@./scripts/setup.sh --test
 
-format: setup
+format: setup-test
 	.venv/bin/ruff format .
 	.venv/bin/ruff check --fix .
 

@@ -168,6 +168,9 @@ def _phong_with(tmp_path: Path, old: str, new: str) -> Path:
         ("<material>\n", "<materail>\n",
          "unknown element <materail> in <scene> (did you mean <material>?); expected one of "
          "<texture>, <cubemap>, <mesh>, <material>, <object>, <background>"),
+        ("<texture>EarthTexture</texture>", "<texture>EarthTexure</texture>",
+         "material 'EarthMaterial' uses texture 'EarthTexure' as its diffuse input, but no "
+         "texture of that name is declared (did you mean 'EarthTexture'?)"),
         ('<generator type="TexGenPlanetColor"/>', '<generator type="TexGenPlanetColour"/>',
          "unknown texture generator type 'TexGenPlanetColour' (did you mean 'TexGenPlanetColor'?)"),
     ],

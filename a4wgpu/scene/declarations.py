@@ -357,9 +357,11 @@ class ResourceReader(ElementReader):
         for slot, inp in material.inputs().items():
             known = self.textures.keys() | self.missing_textures.keys()
             if inp.texture is not None and inp.texture not in known:
+                close = did_you_mean(inp.texture, known)
                 raise A4Error(
                     f"material {material.name!r} uses texture {inp.texture!r} as its {slot} "
-                    f"input, but no texture of that name is declared; declared: "
+                    f"input, but no texture of that name is declared"
+                    f"{f' (did you mean {close!r}?)' if close else ''}; declared: "
                     f"{', '.join(sorted(self.textures))}",
                     file=material.origin.file,
                     line=material.origin.line,
