@@ -49,6 +49,16 @@ class A4Warning(UserWarning):
 def did_you_mean(word: str, choices: Iterable[str]) -> str | None:
     """The one of ``choices`` closest to a misspelt ``word`` (difflib's ratio ≥ 0.6), or None:
     the suggestion every "did you mean …?" of the package makes (GLSL identifiers, options,
-    scene names, XML tags, shader types, mesh names)."""
-    close = difflib.get_close_matches(word, [c for c in choices if c != word], n=1)
-    return close[0] if close else None
+    scene names, XML tags, shader types, mesh names).  A prefix that all choices and the word
+    share is left out of the comparison: it tells nothing apart (MeshGenTorus is not close to
+    MeshGenTeapot)."""
+    others = [c for c in choices if c != word]
+    shared = 0
+    if len(others) > 1:
+        for letters in zip(word, *others):
+            if len(set(letters)) > 1:
+                break
+            shared += 1
+    by_rest = {c[shared:]: c for c in others}
+    close = difflib.get_close_matches(word[shared:], list(by_rest), n=1)
+    return by_rest[close[0]] if close else None

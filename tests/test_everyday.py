@@ -359,7 +359,7 @@ def test_misspelt_option_is_reported_by_the_subcommand(capsys):
     with pytest.raises(SystemExit) as info:
         main(["render", str(PHONG), "--szie", "100x100"])
     assert info.value.code == 2
-    # One paragraph (issue 27): the subcommand's name and where its usage is, not the usage.
+    # One paragraph: the subcommand's name and where its usage is, not the usage itself.
     assert capsys.readouterr().err == (
         "a4wgpu render: error: unrecognized arguments: --szie 100x100 (did you mean --size?); "
         "see 'a4wgpu render --help'\n"

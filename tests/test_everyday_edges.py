@@ -1,7 +1,7 @@
 """Everyday use, second pass: MSAA floats, texgen's one limit, the messages a new user meets,
 compare's rows as they finish, export's hint, and what `make render` installs.  Each test is a
-user's report that failed before the fix (issue 27, items 4-8; items 1-3 are
-tests/test_scene_api.py, the viewer's title tests/test_view.py)."""
+user's report that failed before the fix (the API by name, did-you-mean and one-scene folders
+are tests/test_scene_api.py, the viewer's title tests/test_view.py)."""
 
 from __future__ import annotations
 

@@ -1,6 +1,6 @@
 """The library API by name, a validated material change, "did you mean" for misspelt names, and
-folders where one scene is expected.  Each test is a user's report that failed before the fix
-(issue 27, items 1-3); the wheel installed outside the repository is tests/test_packaging.py."""
+folders where one scene is expected.  Each test is a user's report that failed before the fix;
+the wheel installed outside the repository is tests/test_packaging.py."""
 
 from __future__ import annotations
 
@@ -122,6 +122,9 @@ def test_one_suggestion_helper():
     assert did_you_mean("Shpere", ["Sphere", "Cube"]) == "Sphere"
     assert did_you_mean("Teapot", ["Sphere", "Cube"]) is None
     assert did_you_mean("Sphere", ["Sphere"]) is None  # the word itself is no suggestion
+    # A prefix shared by all tells nothing apart: Torus is not close to Teapot.
+    assert did_you_mean("MeshGenTorus", ["MeshGenTeapot", "MeshGenSphere"]) is None
+    assert did_you_mean("MeshGenShpere", ["MeshGenTeapot", "MeshGenSphere"]) == "MeshGenSphere"
 
 
 def test_a_misspelt_bundled_scene_name(capsys, tmp_path, monkeypatch):
