@@ -119,19 +119,23 @@ def test_a_glsl_user_shader_on_wgsl_points_compare_at_glsl_dir(capsys, tmp_path)
     ) in err
 
 
-def test_a_float_to_int_conversion_suggests_no_swizzle(capsys, gpu, tmp_path):
-    shutil.copy(ROOT / "glsl_ref" / "Ambient.vert", tmp_path / "Mine.vert")
+def test_a_float_to_int_conversion_suggests_no_swizzle(capsys, tmp_path):
     frag = (ROOT / "glsl_ref" / "Ambient.frag").read_text()
     assert "void main() {\n" in frag
-    frag = frag.replace("void main() {\n", "void main() {\n    int k = 2.5;\n")
-    (tmp_path / "Mine.frag").write_text(frag)
-    scene = tmp_path / "s.xml"
-    scene.write_text(PHONG.read_text().replace("<type>Phong</type>", "<type>Mine</type>"))
-    code, _, err = run_cli(capsys, "render", str(scene), "--backend", "glsl", "--size", "8x8",
-                           "-o", str(tmp_path / "o.png"))  # fmt: skip
+    (tmp_path / "Mine.frag").write_text(
+        frag.replace("void main() {\n", "void main() {\n  int k = 2.5;\n")
+    )
+    code, _, err = run_cli(capsys, "translate", str(tmp_path / "Mine.frag"))
     assert code == 2
     assert re.search(r"Mine\.frag:\d+:\d+: cannot convert float to int; GLSL 1\.20 converts only "
                      r"int to float by itself; write int\(\.\.\.\)\n", err), err  # fmt: skip
+    vec = frag.replace("void main() {\n", "void main() {\n    vec2 q = vec3(1.0);\n")
+    (tmp_path / "Mine.frag").write_text(vec)
+    code, _, err = run_cli(capsys, "translate", str(tmp_path / "Mine.frag"))
+    assert err.endswith(
+        "cannot convert vec3 to vec2; GLSL 1.20 converts only int to float by itself; write "
+        "vec2(...) or pick the components you mean with a swizzle\n"
+    )
 
 
 def test_plan_glsl_plans_the_glsl_backend(capsys):
@@ -152,8 +156,8 @@ def test_plan_glsl_plans_the_glsl_backend(capsys):
          "render?); choose from render, plan, view, compare, translate, stress, texgen, probe, "
          "report, export, check-wgsl, grade, scenes; see 'a4wgpu --help'"),
         (["render", "--backend", "wgls"], "a4wgpu render: error: argument --backend: invalid "
-         "choice 'wgls' (did you mean wgsl?); choose from wgsl, glsl, numpy; see 'a4wgpu render "
-         "--help'"),
+         "choice 'wgls' (did you mean wgsl?); choose from wgsl, glsl, numpy, oracle; see 'a4wgpu "
+         "render --help'"),
         (["plan"], "a4wgpu plan: error: the following arguments are required: SCENE; see "
          "'a4wgpu plan --help'"),
     ],
@@ -197,6 +201,8 @@ def test_compare_prints_each_row_before_the_next_scene_renders(capsys, monkeypat
 def test_compare_columns_fit_long_backend_names(capsys, tmp_path):
     folder = tmp_path / ("a-long-folder-name-of-shaders" * 2)
     folder.mkdir()
+    for suffix in (".vert", ".frag"):  # the package's own Phong, under a long name
+        shutil.copy(ROOT / "glsl_ref" / f"Phong{suffix}", folder)
     spec = f"glsl:{folder}"
     code, out, _ = run_cli(capsys, "compare", "TestScenePhong", "TwoSpheresPhong", "--backends",
                            f"{spec},wgsl", "--size", "8x8", "--tolerance", "1")  # fmt: skip

@@ -161,7 +161,8 @@ def _phong_with(tmp_path: Path, old: str, new: str) -> Path:
         ("<type>Phong</type>", "<type>Phnog</type>",
          "unknown shader type 'Phnog' (did you mean 'Phong'?); built-in shaders: Ambient, Phong, "
          "CookTorrance, ReflectionMap, Environment, NormalMapped, DispMapped; or put Phnog.wgsl "
-         "or Phnog.vert + Phnog.frag in the shader directory (DIR, set with --shader-dir)"),
+         "or Phnog.vert + Phnog.frag in the shader directory (DIR, set with --shader-dir; names "
+         "compare case-insensitively)"),
         ("<mesh>Sphere</mesh>", "<mesh>Shpere</mesh>",
          "object 'Earth' uses mesh 'Shpere', but no mesh of that name is declared (did you mean "
          "'Sphere'?); declared: Cube, Cylinder, Plane, SkyBox, Sphere, Teapot"),
