@@ -6,7 +6,15 @@ import operator
 from dataclasses import dataclass
 from typing import ClassVar
 
-from .lexer import Source, Token, significant, tok_error, tokenize
+from .lexer import (
+    Source,
+    Token,
+    bad_token_error,
+    significant,
+    tok_error,
+    tokenize,
+    unexpected_character,
+)  # fmt: skip
 
 # --- preprocessor: directives and conditionals --------------------------------------------------
 
@@ -90,7 +98,7 @@ def preprocess(src: Source, flags: frozenset[str]) -> Preprocessed:
     macros: dict[str, Macro] = {f: Macro(f, None, []) for f in flags}
     flag_values = {f: 1 for f in flags}
     items: list[Item] = []
-    # stack entries: [this branch active, some branch taken, parent active, directive]
+    # stack entries: [this branch active, some branch taken, parent active, directive, #else seen]
     stack: list[list] = []
     version: Directive | None = None
     seen_code = False
@@ -98,28 +106,44 @@ def preprocess(src: Source, flags: frozenset[str]) -> Preprocessed:
     def active() -> bool:
         return all(entry[0] for entry in stack)
 
-    for item in group_directives(tokenize(src)):
+    for item in group_directives(tokenize(src, lenient=True)):
         if not isinstance(item, Directive):
             if active():
+                if item.kind == "bad":
+                    raise bad_token_error(item)
                 items.append(item)
                 seen_code = seen_code or not item.trivia
             continue
         d, name = item, item.name
+        bad = next((t for t in d.tokens if t.kind == "bad"), None)
+        if bad is not None and active() and name not in ("else", "endif"):
+            if name in ("if", "elif", "ifdef", "ifndef"):  # as glslang: at the directive
+                raise tok_error(d.at, f"#{name}: " + unexpected_character(bad.text)[0])
+            raise bad_token_error(bad)
         if name in ("if", "ifdef", "ifndef"):
+            if len(stack) >= MAX_IF_NESTING:
+                raise tok_error(
+                    d.at, f"#{name} nested {len(stack) + 1} deep: glslang allows "
+                    f"{MAX_IF_NESTING}", "flatten the conditionals (#elif, or && in one #if)",
+                )  # fmt: skip
             parent = active()
             value = parent and _condition(d, macros, flag_values)
-            stack.append([value, value, parent, d])
+            stack.append([value, value, parent, d, False])
         elif name == "elif":
             if not stack:
                 raise tok_error(d.at, "#elif without #if")
             entry = stack[-1]
+            if entry[4]:
+                raise tok_error(d.at, "#elif after #else", "put the #elif before the #else")
             value = entry[2] and not entry[1] and _condition(d, macros, flag_values)
             entry[0], entry[1] = value, entry[1] or value
         elif name == "else":
             if not stack:
                 raise tok_error(d.at, "#else without #if")
             entry = stack[-1]
-            entry[0], entry[1] = entry[2] and not entry[1], True
+            if entry[4]:
+                raise tok_error(d.at, "#else after #else", "one #if has one #else")
+            entry[0], entry[1], entry[4] = entry[2] and not entry[1], True, True
         elif name == "endif":
             if not stack:
                 raise tok_error(d.at, "#endif without #if")
@@ -141,6 +165,9 @@ def preprocess(src: Source, flags: frozenset[str]) -> Preprocessed:
             version = d
         elif name == "define":
             macro = _parse_define(d)
+            if macro.name == "defined" or macro.name.startswith("GL_"):
+                raise tok_error(d.args[0], f"#define {macro.name}: this name is reserved",
+                                "give the macro another name")  # fmt: skip
             if macro.name in macros and macro.name not in flags:
                 raise tok_error(
                     d.args[0],
@@ -209,15 +236,34 @@ def _condition(d: Directive, macros: dict[str, Macro], flags: dict[str, int]) ->
     return _PPExpr(args, macros, d).value() != 0
 
 
+_INT_MIN = -(2**31)
+#: glslang's preprocessor refuses #if nested deeper than this (PpContext.h maxIfNesting)
+MAX_IF_NESTING = 65
+
 _PP_OPS = {
     "||": lambda v, w: int(bool(v) or bool(w)), "&&": lambda v, w: int(bool(v) and bool(w)),
     "|": operator.or_, "^": operator.xor, "&": operator.and_,
     "==": lambda v, w: int(v == w), "!=": lambda v, w: int(v != w),
     "<": lambda v, w: int(v < w), ">": lambda v, w: int(v > w),
     "<=": lambda v, w: int(v <= w), ">=": lambda v, w: int(v >= w),
-    "<<": operator.lshift, ">>": operator.rshift, "+": operator.add, "-": operator.sub,
-    "*": operator.mul, "/": lambda v, w: int(v / w), "%": operator.mod,
+    # glslang's (Pp.cpp): a shift count outside 0..31 gives 0 (or -1 for >> of a negative)
+    "<<": lambda v, w: 0 if not 0 <= w < 32 else v << w,
+    ">>": lambda v, w: (-1 if v < 0 else 0) if not 0 <= w < 32 else v >> w,
+    "+": operator.add, "-": operator.sub,
+    "*": operator.mul, "/": lambda v, w: 0 if (v, w) == (_INT_MIN, -1) else _c_div(v, w),
+    "%": lambda v, w: 0 if (v, w) == (_INT_MIN, -1) else v - _c_div(v, w) * w,
 }  # fmt: skip
+
+
+def _c_div(v: int, w: int) -> int:
+    """C's integer division, truncating toward zero (Python's // floors)."""
+    q = abs(v) // abs(w)
+    return q if (v < 0) == (w < 0) else -q
+
+
+def _int32(v: int) -> int:
+    """``v`` wrapped to a 32-bit signed int, as glslang's preprocessor computes."""
+    return (v + 2**31) % 2**32 - 2**31
 
 
 class _PPExpr:
@@ -283,7 +329,7 @@ class _PPExpr:
             w = self._binary(level + 1)
             if op in ("/", "%") and w == 0:
                 raise tok_error(self.d.at, "division by zero in #if")
-            v = _PP_OPS[op](v, w)
+            v = _int32(_PP_OPS[op](v, w))
         return v
 
     def _unary(self) -> int:
@@ -291,7 +337,7 @@ class _PPExpr:
         if op in ("!", "-", "+", "~"):
             self.i += 1
             v = self._unary()
-            return {"!": int(not v), "-": -v, "+": v, "~": ~v}[op]
+            return _int32({"!": int(not v), "-": -v, "+": v, "~": ~v}[op])
         if op == "(":
             self.i += 1
             v = self._binary(0)
@@ -305,7 +351,7 @@ class _PPExpr:
             value = glsl_int(text)
             if value is None:
                 raise tok_error(self.d.at, f"#if needs integers, got {text}")
-            return value
+            return _int32(value)
         raise tok_error(self.d.at, f"cannot evaluate #if near {op or 'the end of the line'!r}")
 
 
