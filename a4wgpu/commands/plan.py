@@ -20,7 +20,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "kept and dropped, the textures that will be decoded, and each material's providers.",
     )  # fmt: skip
     p.add_argument("scene", metavar="SCENE")
-    p.add_argument("--backend", choices=GPU_BACKENDS, default="wgsl")
+    p.add_argument("--backend", choices=GPU_BACKENDS,
+                   help="whose pipelines (default: glsl with --glsl alone, else wgsl)")  # fmt: skip
     p.add_argument(
         "--size",
         type=parse_size,
@@ -44,11 +45,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    plan = make_plan(load(args.scene, args), args.backend, args.size, args.lod)
+    backend = args.backend or ("glsl" if args.glsl and not args.wgsl else "wgsl")
+    plan = make_plan(load(args.scene, args), backend, args.size, args.lod)
     print(plan.describe())
-    for flag, backend in ((args.wgsl, "wgsl"), (args.glsl, "glsl")):
+    for flag, twin in ((args.wgsl, "wgsl"), (args.glsl, "glsl")):
         if flag:
-            for variant in plan.variants_for(backend):
+            for variant in plan.variants_for(twin):
                 print(f"\n// ===== {variant.key} =====")
-                print(shader_backend(backend).source_text(variant))
+                print(shader_backend(twin).source_text(variant))
     return 0

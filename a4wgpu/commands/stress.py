@@ -69,6 +69,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--size", type=parse_sizes, default=DEFAULT_SIZES, metavar="WxH[,WxH]",
                    help="image sizes, comma-separated (default 64x48,161x121: the bounds "
                    "must hold at an odd size too)")  # fmt: skip
+    p.add_argument("--invariance", action="store_true",
+                   help="instead, run the invariance checks (scale, translation, rotation, "
+                   "split light, exposure, mirror, order, unused declarations) on the "
+                   "named scenes (default: the bundled ones); exit 1 when one is over "
+                   "its bound")  # fmt: skip
     add_scene_options(p)
     p.set_defaults(run=run)
 
@@ -157,6 +162,11 @@ def render_case(scene, size: tuple[int, int], backends: list[str]) -> dict[str, 
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.invariance:
+        from . import stress_invariance
+
+        usable, _ = available_backends([b for b in args.backends.split(",") if b])
+        return stress_invariance.run(args, usable)
     paths = case_paths(args.cases)
     backends, notes = available_backends([b for b in args.backends.split(",") if b])
     if "numpy" not in backends:
