@@ -10,7 +10,6 @@ needs them.  Every cache is a bounded LRU with one slot per variant or file (``S
 
 from __future__ import annotations
 
-import dataclasses
 import hashlib
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -31,17 +30,19 @@ from ..shaders.providers import MATERIAL_UNIFORM_BINDING, SAMPLER_BINDING, TEXTU
 from ..shaders.variants import Variant, derive_variant
 from . import ShaderBackend, shader_backend
 from .device import get_device
-from .layout import ATTRIBUTE_FORMATS, material_bindings, vertex_arrays
+from .in_view import InView
+from .layout import (
+    ATTRIBUTE_FORMATS,
+    DEPTH_FORMAT,
+    TARGET_FORMATS,
+    material_bindings,
+    material_layout_entries,
+    vertex_arrays,
+)
 
 __all__ = ["ATTRIBUTE_FORMATS", "GpuRenderer", "PreparedFrame", "material_bindings", "renderer",
            "vertex_arrays"]  # fmt: skip
 
-DEPTH_FORMAT = "depth32float"
-TARGET_FORMATS = {
-    "rgba8unorm": (4, np.uint8),
-    "rgba16float": (8, np.float16),
-    "rgba32float": (16, np.float32),
-}
 #: ``--lod``: the meshes as declared, or tessellated for their size on screen.
 LOD_MODES = ("declared", "auto")
 #: GPU objects kept per cache (pipelines, meshes, textures): the least recently used beyond go.
@@ -209,7 +210,9 @@ class GpuRenderer:
             self.device, variant
         )
         material_layout = self.device.create_bind_group_layout(
-            entries=self._material_entries(variant)
+            entries=material_layout_entries(
+                variant, self.wgpu.ShaderStage.VERTEX | self.wgpu.ShaderStage.FRAGMENT
+            )
         )
         layout = self.device.create_pipeline_layout(
             bind_group_layouts=[self._uniform_layout, self._uniform_layout, material_layout]
@@ -244,19 +247,6 @@ class GpuRenderer:
             )
 
         return _Pipeline(build(wgpu.FrontFace.ccw), material_layout, build)
-
-    def _material_entries(self, variant: Variant) -> list[dict[str, Any]]:
-        stages = self.wgpu.ShaderStage.VERTEX | self.wgpu.ShaderStage.FRAGMENT
-        layouts = {
-            "uniform": {"buffer": {"type": "uniform"}},
-            "sampler": {"sampler": {"type": "filtering"}},
-            "2d": {"texture": {"sample_type": "float", "view_dimension": "2d"}},
-            "cube": {"texture": {"sample_type": "float", "view_dimension": "cube"}},
-        }
-        return [
-            {"binding": e["binding"], "visibility": stages, **layouts[e["type"]]}
-            for e in material_bindings(variant)
-        ]
 
     def mesh_buffers(
         self, decl: MeshDecl, attributes: tuple[str, ...]
@@ -409,7 +399,7 @@ class GpuRenderer:
         )  # fmt: skip
 
 
-class PreparedFrame:
+class PreparedFrame(InView):
     """A scene ready to draw: call ``render()`` for an image, or ``encode()`` into a target.
 
     Objects outside the view frustum are not drawn, and nothing of theirs is built until a
@@ -435,9 +425,6 @@ class PreparedFrame:
         self.width, self.height = width, height
         self.target_format = target_format
         self.sample_count = sample_count
-        # One slot per drawable, in draw order: its draw, None while it was never in view.
-        self._slots: list[_Draw | None] = []
-        self._pending: list[tuple[SceneObject, MeshDecl]] = []
         # The render origin the objects' mWorld were packed relative to: set_frame's values
         # must use it too (a viewer's moved camera keeps it).
         self.origin = frame.origin
@@ -488,62 +475,11 @@ class PreparedFrame:
         )
         self._index_format = renderer.wgpu.IndexFormat.uint32
 
-    def build(self, objects: list[SceneObject], meshes: list[MeshDecl], shown: list[bool]) -> None:
-        """Build the draws of the ``shown`` objects; the others wait for ``update_lod``."""
-        self._pending = list(zip(objects, meshes, strict=True))
-        self._slots = [None] * len(objects)
-        self._build_shown(shown)
-
-    def _build_shown(self, shown: list[bool]) -> None:
-        todo = [i for i, s in enumerate(shown) if s and self._slots[i] is None]
-        if todo:
-            objs = [self._pending[i][0] for i in todo]
-            meshes = [self._pending[i][1] for i in todo]
-            built = self.renderer.build_draws(
-                self.scene, objs, meshes, self.backend, self.target_format, self.sample_count,
-                self.origin,
-            )  # fmt: skip
-            for i, draw in zip(todo, built, strict=True):
-                self._slots[i] = draw
-        for slot, s in zip(self._slots, shown, strict=True):
-            if slot is not None:
-                slot.visible = s
-
-    @property
-    def draws(self) -> list[_Draw]:
-        """The draws of the objects in view, in draw order."""
-        return [d for d in self._slots if d is not None and d.visible]
-
     def set_frame(self, frame: interface.FrameValues) -> None:
         """Replace the per-frame uniforms (camera, exposure, lights), e.g. from a viewer; they
         must be relative to this frame's ``origin``."""
         assert np.array_equal(frame.origin, self.origin), "frame values of another origin"
         self.device.queue.write_buffer(self.frame_buffer, 0, interface.pack_frame(frame))
-
-    def update_lod(self, camera: Any) -> int:
-        """For ``camera`` (a viewer's moved camera): draw the objects now in its view (building
-        those never seen before) and, with ``lod="auto"``, re-choose each generated mesh's
-        tessellation; the meshes come from the renderer's caches.  Returns how many draws
-        changed mesh."""
-        scene = dataclasses.replace(self.scene, camera=camera)
-        shown = culling.visible(scene, self.width, self.height, self.renderer.resources)
-        if self.lod != "auto":
-            self._build_shown(shown)
-            return 0
-        meshes = scene_meshes(scene, self.width, self.height)
-        fresh = [i for i, d in enumerate(self._slots) if d is None]
-        for i in fresh:  # objects first seen now are built with this camera's meshes
-            self._pending[i] = (self._pending[i][0], meshes[i])
-        self._build_shown(shown)
-        changed = 0
-        for i, mesh in enumerate(meshes):
-            draw = self._slots[i]
-            if i not in fresh and draw is not None and mesh != draw.mesh:
-                buffers, index, count = self.renderer.mesh_buffers(mesh, draw.attributes)
-                draw.buffers, draw.index_buffer, draw.index_count = buffers, index, count
-                draw.mesh = mesh
-                changed += 1
-        return changed
 
     def encode(self, color_view: Any | None = None, *, read_back: bool = False) -> Any:
         """Record the frame into ``color_view`` (default: the offscreen target); with

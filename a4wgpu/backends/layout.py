@@ -1,5 +1,6 @@
-"""What a variant's pipeline streams and binds: the vertex arrays of its attributes and the
-entries of its material group — shared by the GPU renderer and the exported web page."""
+"""What a variant's pipeline streams, binds and draws into: the vertex arrays of its
+attributes, the entries of its material group, the target and depth formats — shared by the
+GPU renderer and the exported web page."""
 
 from __future__ import annotations
 
@@ -12,6 +13,13 @@ from ..resources.uv_frame import uv_derivatives
 from ..shaders.providers import MATERIAL_UNIFORM_BINDING, SAMPLER_BINDING, TEXTURE_BINDINGS
 from ..shaders.variants import Variant
 
+DEPTH_FORMAT = "depth32float"
+#: Render-target formats: bytes per pixel and the numpy type they read back as.
+TARGET_FORMATS = {
+    "rgba8unorm": (4, np.uint8),
+    "rgba16float": (8, np.float16),
+    "rgba32float": (16, np.float32),
+}
 ATTRIBUTE_FORMATS = {
     "vPosition": ("float32x3", 12),
     "vNormal": ("float32x3", 12),
@@ -51,3 +59,18 @@ def material_bindings(variant: Variant) -> list[dict[str, Any]]:
                 {"binding": TEXTURE_BINDINGS[slot], "type": "cube" if kind == "cube" else "2d"}
             )
     return entries
+
+
+def material_layout_entries(variant: Variant, visibility: int) -> list[dict[str, Any]]:
+    """The material group's bind-group-layout entries (``material_bindings`` as wgpu takes
+    them), visible to the stages in ``visibility``."""
+    layouts = {
+        "uniform": {"buffer": {"type": "uniform"}},
+        "sampler": {"sampler": {"type": "filtering"}},
+        "2d": {"texture": {"sample_type": "float", "view_dimension": "2d"}},
+        "cube": {"texture": {"sample_type": "float", "view_dimension": "cube"}},
+    }
+    return [
+        {"binding": e["binding"], "visibility": visibility, **layouts[e["type"]]}
+        for e in material_bindings(variant)
+    ]
