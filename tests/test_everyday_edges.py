@@ -141,10 +141,10 @@ def test_a_float_to_int_conversion_suggests_no_swizzle(capsys, tmp_path):
 def test_plan_glsl_plans_the_glsl_backend(capsys):
     code, out, _ = run_cli(capsys, "plan", "TestScenePhong", "--glsl")
     assert code == 0
-    assert out.startswith(f"scene {PHONG} (backend glsl)\n")
+    assert out.startswith(f"scene {PHONG} (backend glsl, 800x600, --lod declared)\n")
     assert "Phong/glsl [" in out
     code, out, _ = run_cli(capsys, "plan", "TestScenePhong")
-    assert out.startswith(f"scene {PHONG} (backend wgsl)\n")
+    assert out.startswith(f"scene {PHONG} (backend wgsl, 800x600, --lod declared)\n")
 
 
 @pytest.mark.parametrize(
