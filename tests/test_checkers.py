@@ -7,10 +7,12 @@ from __future__ import annotations
 
 import dataclasses
 import shutil
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+from PIL import Image
 
 from a4wgpu import api
 from a4wgpu.errors import A4Error
@@ -59,6 +61,31 @@ def test_compare_fails_when_too_few_pixels_are_compared(gpu, capsys, monkeypatch
     assert ("FAIL: compared 7 of the 83 pixels either covers (8.4%, under the 98% required) "
             "(76 px covered by one only)"
             in row)  # fmt: skip
+
+
+def test_a_replaced_renderer_does_not_outlive_its_test(gpu, capsys, monkeypatch, tmp_path):
+    """The command modules imported for the first time while ``api.render`` is replaced (as
+    ``drawing_only`` does) must not keep the replacement: ``render --backend glsl`` afterwards
+    draws the scene.  Used to leave later tests' renders empty, depending on test order."""
+    import a4wgpu.commands
+
+    for name in [m for m in sys.modules if m.startswith("a4wgpu.commands.")]:
+        monkeypatch.delitem(sys.modules, name)  # imported afresh below, restored afterwards
+        monkeypatch.delattr(a4wgpu.commands, name.rpartition(".")[2], raising=False)
+    with monkeypatch.context() as patch:
+        drawing_only(patch, "glsl", lambda obj: False)
+        code, _, _ = run_cli(capsys, "compare", "TestScenePhong", "--backends", "wgsl,glsl",
+                             "--size", "16x12")  # fmt: skip
+        assert code == 1
+    out = tmp_path / "phong.png"
+    code, _, err = run_cli(capsys, "render", "TestScenePhong", "--backend", "glsl",
+                           "--size", "16x12", "-o", str(out))  # fmt: skip
+    assert code == 0, err
+    drawn = np.asarray(Image.open(out))
+    scene = api.load_scene("TestScenePhong")
+    np.testing.assert_array_equal(drawn, api.render(scene, (16, 12), backend="glsl"))
+    empty = dataclasses.replace(scene, objects=())  # what the replacement drew: no sphere
+    assert not np.array_equal(drawn, api.render(empty, (16, 12), backend="glsl"))
 
 
 def test_a_shader_folder_that_replaces_nothing_is_an_error(capsys, tmp_path):

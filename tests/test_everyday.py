@@ -142,12 +142,12 @@ def test_folders_by_trailing_slash_or_existence(capsys, tmp_path):
 
 def test_unwritable_output_is_found_before_rendering(capsys, tmp_path, monkeypatch):
     """The location is checked first: nothing is rendered, one error, for every scene."""
-    from a4wgpu.commands import render as render_cmd
+    from a4wgpu import api
 
     def must_not_render(*args, **kwargs):
         raise AssertionError("rendered before the output was checked")
 
-    monkeypatch.setattr(render_cmd, "render", must_not_render)
+    monkeypatch.setattr(api, "render", must_not_render)
     blocker = tmp_path / "file"
     blocker.write_text("")
     out = blocker / "sub"

@@ -7,7 +7,7 @@ import sys
 import time
 from pathlib import Path
 
-from ..api import render
+from .. import api  # api.render looked up at each call: the one place a test replaces
 from ..backends import BACKENDS
 from ..errors import A4Error, DeviceError
 from ..io.files import check_writable, output_targets, write_npy, write_png
@@ -70,14 +70,14 @@ def run(args: argparse.Namespace) -> int:
         try:
             start = time.perf_counter()
             scene = load(path, args)
-            image = render(scene, (width, height), backend=args.backend,
+            image = api.render(scene, (width, height), backend=args.backend,
                            sample_count=args.samples, lod=args.lod)  # fmt: skip
             png = write_png(png_path, image)
             message = f"{png}  ({width}x{height}, {args.backend}"
             if args.save_float:
                 # The same samples as the PNG: MSAA resolves only to rgba16float targets.
                 target = "rgba16float" if args.samples > 1 else "rgba32float"
-                floats = render(scene, (width, height), backend=args.backend, lod=args.lod,
+                floats = api.render(scene, (width, height), backend=args.backend, lod=args.lod,
                                 target_format=target, sample_count=args.samples)  # fmt: skip
                 npy = write_npy(npy_path, floats)
                 message += f", {target} in {npy}"

@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..api import render
+from .. import api  # api.render looked up at each call: the one place a test replaces
 from ..diagnostics.stress_bounds import CaseBound, case_bound, reference_filtering
 from ..errors import A4Error
 from ..io.files import (
@@ -157,7 +157,7 @@ def render_case(scene, size: tuple[int, int], backends: list[str]) -> dict[str, 
             images[backend] = render_numpy(scene, *size, target_format="rgba32float",
                                            filtering=reference_filtering(scene))  # fmt: skip
         else:
-            images[backend] = render(scene, size, backend=backend, target_format="rgba32float")
+            images[backend] = api.render(scene, size, backend=backend, target_format="rgba32float")
     return images
 
 

@@ -14,7 +14,7 @@ import sys
 
 import numpy as np
 
-from ..api import render
+from .. import api  # api.render looked up at each call: the one place a test replaces
 from ..diagnostics import invariance
 from ..io.progress import progress, write
 from ..scene.model import Scene
@@ -35,7 +35,7 @@ def run(args: argparse.Namespace, backends: list[str]) -> int:
             for backend in backends:
 
                 def draw(variant: Scene, at: tuple[int, int], backend: str = backend) -> np.ndarray:
-                    return render(variant, at, backend=backend)
+                    return api.render(variant, at, backend=backend)
 
                 for outcome in invariance.run_checks(scene, size, draw):
                     bad += not outcome.ok
