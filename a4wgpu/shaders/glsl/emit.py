@@ -15,7 +15,14 @@ from .around_main import (
     split_varying,
 )  # fmt: skip
 from .interface import LEGACY_TEXTURES, interface_blocks
-from .lexer import Token, next_significant, significant, split_args, tok_error
+from .lexer import (
+    Token,
+    closing_brackets,
+    next_significant,
+    significant,
+    split_args,
+    tok_error,
+)
 from .naga_gaps import indexed_conditional, rewrite_naga_gap, struct_members, while_declaration
 from .names import (
     ALLOWED_BUILTINS,
@@ -406,6 +413,7 @@ class _Rewriter:
         i = 0
         stage = self.st.stage
         columns = self._column_components(toks)
+        closers = closing_brackets(toks)
         while i < len(toks):
             t = toks[i]
             if id(t) in columns:
@@ -413,7 +421,7 @@ class _Rewriter:
                 i += 1
                 continue
             if t.text == "(" and t.kind == "punct":
-                rewritten = indexed_conditional(self, toks, i)
+                rewritten = indexed_conditional(self, toks, i, closers.get(i))
                 if rewritten is not None:
                     pieces, i = rewritten
                     out += pieces

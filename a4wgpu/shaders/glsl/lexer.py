@@ -139,6 +139,20 @@ def next_significant(toks: list[Token], i: int) -> int | None:
     return i if i < len(toks) else None
 
 
+def closing_brackets(toks: list[Token]) -> dict[int, int]:
+    """Index of each bracket's closer, by the opener's index, counted as ``split_args`` counts
+    (any of ``([{`` opens, any of ``)]}`` closes); an opener never closed has no entry.  One
+    pass, so that a walk asking at every bracket stays linear (6000 nested '(' took 40 s)."""
+    closers: dict[int, int] = {}
+    open_at: list[int] = []
+    for j, t in enumerate(toks):
+        if t.text in "([{":
+            open_at.append(j)
+        elif t.text in ")]}" and open_at:
+            closers[open_at.pop()] = j
+    return closers
+
+
 def split_args(toks: list[Token], open_i: int) -> tuple[list[list[Token]], int]:
     """Arguments of the call whose '(' is at ``open_i``; returns them and the ')' index."""
     args: list[list[Token]] = [[]]

@@ -225,9 +225,13 @@ def _column_swizzle_assignment(
     return pieces, end + 1
 
 
-def indexed_conditional(ctx: Any, toks: list[Token], i: int) -> tuple[list[Piece], int] | None:
-    """``(c ? a : b)[i]`` as ``(c ? (a)[i] : (b)[i])`` (naga_gaps.py)."""
-    _, close_i = split_args(toks, i)
+def indexed_conditional(
+    ctx: Any, toks: list[Token], i: int, close_i: int | None = None
+) -> tuple[list[Piece], int] | None:
+    """``(c ? a : b)[i]`` as ``(c ? (a)[i] : (b)[i])`` (naga_gaps.py).  ``close_i``: the index
+    of the ``)`` closing ``toks[i]`` where the caller knows it (``closing_brackets``)."""
+    if close_i is None:
+        _, close_i = split_args(toks, i)  # raises "missing ')'" where there is none
     open_index = next_significant(toks, close_i + 1) if close_i < len(toks) else None
     if open_index is None or toks[open_index].text != "[":
         return None
