@@ -130,15 +130,10 @@ def sample_cube_nearest(faces: np.ndarray, dirs: np.ndarray) -> np.ndarray:
 # ---------------------------------------------------------------------------------------------
 
 
-def load_cubemap_dir(path: Path | str) -> np.ndarray:
-    """Load a folder holding ``posx negx posy negy posz negz`` (.jpg, .jpeg or .png).
-
-    Returns ``uint8 (6, S, S, 4)``, layers +X −X +Y −Y +Z −Z, faces in file order (row 0 =
-    top, not flipped).  File names match case-insensitively.  Every problem is an
-    :class:`A4Error` naming the folder or the face: a missing face (listing what the folder
-    holds), two files for one face, a face that is not square, faces of different sizes,
-    an unreadable face.
-    """
+def face_files(path: Path | str) -> list[Path]:
+    """The six face files of a cube map folder, in layer order +X −X +Y −Y +Z −Z (the names
+    matched case-insensitively); an :class:`A4Error` for a missing folder or face or two files
+    for one face."""
     folder = Path(path)
     expected = "posx negx posy negy posz negz"
     if not folder.exists():
@@ -185,6 +180,20 @@ def load_cubemap_dir(path: Path | str) -> np.ndarray:
             file=folder,
         )
 
+    return files
+
+
+def load_cubemap_dir(path: Path | str) -> np.ndarray:
+    """Load a folder holding ``posx negx posy negy posz negz`` (.jpg, .jpeg or .png).
+
+    Returns ``uint8 (6, S, S, 4)``, layers +X −X +Y −Y +Z −Z, faces in file order (row 0 =
+    top, not flipped).  File names match case-insensitively.  Every problem is an
+    :class:`A4Error` naming the folder or the face: a missing face (listing what the folder
+    holds), two files for one face, a face that is not square, faces of different sizes,
+    an unreadable face.
+    """
+    folder = Path(path)
+    files = face_files(folder)
     faces: list[np.ndarray] = []
     for i, file in enumerate(files):
         try:

@@ -16,20 +16,27 @@ from __future__ import annotations
 
 import base64
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
+from PIL import Image
 
 from .. import limits
+from ..backends import shader_backend
 from ..backends.gpu import ATTRIBUTE_FORMATS, material_bindings, vertex_arrays
-from ..backends.wgsl import WGSL
+from ..errors import A4Error, ShaderError
+from ..io.files import png_bytes
+from ..resources.cubemaps import face_files
 from ..resources.loader import ResourceCache, decl_key, located
 from ..scene.model import Scene
 from ..shaders import interface
 from ..shaders.providers import TEXTURE_BINDINGS
 from ..shaders.variants import Variant, derive_variant
-from ..shaders.wgsl import assemble_wgsl
+from ..shaders.wgsl import assemble_wgsl_mapped
 from ..viewer import camera_control as cc
+from .naga_wasm import glsl_to_wgsl
+from .tint import WgslModule
 
 # WebGPU's default limits: what every browser grants a page that asks for nothing more.
 WEBGPU_MAX_TEXTURE_2D = 8192
@@ -42,7 +49,9 @@ FRAME_FLOATS = {
     for slot in interface.block_layout(interface.FRAME)[0]
     if slot.field.name in ("mView", "mProj", "mViewProjection", "worldCam", "exposure")
 }
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
+_EXIF_ORIENTATION = 0x0112
+GLSL_DIAGNOSTIC = "diagnostic(off, derivative_uniformity);\n"
 
 
 @dataclass
@@ -71,6 +80,7 @@ class Bundle:
 
     description: dict[str, Any]
     data: bytes
+    modules: list[WgslModule] = field(default_factory=list)  # for the Tint gate
 
     @property
     def data_base64(self) -> str:
@@ -93,19 +103,107 @@ def controls() -> dict[str, Any]:
     }
 
 
+def _file_image(path: Path) -> tuple[bytes, str] | None:
+    """The file's own bytes and type when a browser decodes them to the pixels ``read_rgba``
+    gives: 8-bit PNG (grey, palette, RGB, with alpha) or JPEG (grey or RGB, no EXIF turn: a
+    browser applies the EXIF orientation, the renderer does not).  Else None."""
+    try:
+        with Image.open(path) as img:
+            kind, mode = img.format, img.mode
+            turned = kind == "JPEG" and img.getexif().get(_EXIF_ORIENTATION, 1) != 1
+            deep = kind == "PNG" and img.info.get("bits", 8) not in (None, 8)
+    except (OSError, SyntaxError, ValueError):
+        return None
+    if kind == "PNG" and mode in ("L", "LA", "P", "PA", "RGB", "RGBA") and not deep:
+        return path.read_bytes(), "image/png"
+    if kind == "JPEG" and mode in ("L", "RGB") and not turned:
+        return path.read_bytes(), "image/jpeg"
+    return None
+
+
+def _images(files: list[Path | None], layers: np.ndarray) -> list[tuple[bytes, str]]:
+    """One compressed image per layer (file order, row 0 = top): the file's own bytes where
+    a browser decodes them alike, else a PNG of the decoded pixels."""
+    out = []
+    for file, pixels in zip(files, layers):
+        own = _file_image(file) if file is not None else None
+        out.append(own or (png_bytes(pixels), "image/png"))
+    return out
+
+
+def page_key(variant: Variant) -> str:
+    """The variant's key with a user shader named by its file name: no folder of the
+    exporting machine goes into the page."""
+    key = variant.key
+    if variant.shader_file is not None:
+        key = key.replace(f" ({variant.shader_file})", f" ({variant.shader_file.name})")
+    return key
+
+
+def _shown(path: Path | str) -> str:
+    """A path as a person would type it here: relative to the working directory if inside."""
+    path = Path(path)
+    try:
+        return str(path.resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(path)
+
+
+def _wgsl_modules(variant: Variant) -> list[WgslModule]:
+    """The variant's one WGSL module (vs_main + fs_main), lines mapped to the files."""
+    code, origins = assemble_wgsl_mapped(variant)
+    shown = tuple((_shown(file), line) for file, line in origins)
+    return [WgslModule(page_key(variant), code, shown, attributes=variant.attributes)]
+
+
+def _glsl_modules(variants: list[Variant]) -> dict[Variant, list[WgslModule]]:
+    """Per variant, naga's WGSL of its two translated stages (one naga-wasm run for all)."""
+    from ..backends.glsl import translate_variant
+
+    stages = {v: translate_variant(v) for v in variants}
+    if not stages:
+        return {}
+    flat = [(tr.text, tr.stage) for pair in stages.values() for tr in pair]
+    wgsl = iter(glsl_to_wgsl(flat))
+    out = {}
+    for variant, pair in stages.items():
+        modules = []
+        for tr in pair:
+            code = next(wgsl)
+            file = Path(tr.source.path or tr.source.name)
+            name = f"{file.name} as naga's WGSL ({page_key(variant)})"
+            if isinstance(code, A4Error):
+                raise ShaderError(
+                    f"naga could not make WGSL of the {tr.stage} stage of {variant.shader} "
+                    f"(variant {page_key(variant)}): {code.detail}",
+                    file=_shown(file),
+                )
+            # GLSL has no uniformity rule for implicit derivatives (texture() in a branch is
+            # legal GLSL 1.20 and draws on the glsl backend); WGSL's is turned off for it.
+            code = GLSL_DIAGNOSTIC + code
+            lines = code.count("\n") + 1
+            modules.append(WgslModule(name, code, tuple((name, i) for i in range(1, lines + 1))))
+        out[variant] = modules
+    return out
+
+
 def build_bundle(
-    scene: Scene, width: int, height: int, resources: ResourceCache | None = None
+    scene: Scene,
+    width: int,
+    height: int,
+    resources: ResourceCache | None = None,
+    backend: str = "wgsl",
 ) -> Bundle:
-    """The page data of ``scene`` drawn at ``width``×``height`` with the wgsl backend."""
+    """The page data of ``scene`` drawn at ``width``×``height``: built-in shaders from
+    ``backend`` (``wgsl``, or ``glsl``: naga's WGSL of ``glsl_ref/``), a user shader in its
+    own language (``NAME.wgsl`` as it is, ``NAME.vert/.frag`` as naga's WGSL of it)."""
+    if backend not in ("wgsl", "glsl"):
+        raise A4Error(f"unknown backend {backend!r} for a page; choose wgsl or glsl")
     limits.check_render_size(width, height, WEBGPU_MAX_TEXTURE_2D, WEBGPU_MAX_BUFFER, 4)
     resources = resources or ResourceCache()
     blob = _Blob()
-    pipelines: dict[Variant, int] = {}
-    pipeline_list: list[dict[str, Any]] = []
-    meshes: dict[tuple[Any, ...], dict[str, Any]] = {}
     textures: dict[tuple[Any, ...], int] = {}
     texture_list: list[dict[str, Any]] = []
-    draws = []
 
     def texture(slot: str, material: Any) -> int:
         if slot == "environment":
@@ -120,10 +218,13 @@ def build_bundle(
                     pixels = resources.cubemap(decl)
                     what = f"a face of cube map {decl.name!r}"
                     limits.check_texture(pixels.shape[1:], what, WEBGPU_MAX_TEXTURE_2D, cube=True)
+                    files = face_files(decl.directory) if decl.directory else [None] * 6
+                    images = _images(files, pixels)
                 else:
                     pixels = resources.texture(decl)[None]
                     what = f"texture {decl.name!r}"
                     limits.check_texture(pixels.shape[1:], what, WEBGPU_MAX_TEXTURE_2D)
+                    images = _images([decl.file], pixels[:, ::-1])  # back to file order
             layers, h, w, _ = pixels.shape
             textures[key] = len(texture_list)
             texture_list.append(
@@ -133,31 +234,58 @@ def build_bundle(
                     "height": h,
                     "layers": layers,
                     "cube": slot == "environment",
-                    "data": blob.add(np.ascontiguousarray(pixels, dtype=np.uint8).tobytes()),
+                    # 2D textures have row 0 = v 0 (the file's bottom row): flipped at upload.
+                    "flipY": slot != "environment",
+                    "images": [[*blob.add(data), mime] for data, mime in images],
                 }
             )
         return textures[key]
 
-    for obj in scene.drawables():
+    def variant_of(material: Any) -> Variant:
+        user_glsl = material.shader_file is not None and material.shader_file.suffix != ".wgsl"
+        language = "glsl" if user_glsl else backend
+        return derive_variant(scene, material, language, shader_backend(language).scan_source)
+
+    objects = [(obj, variant_of(scene.material_of(obj))) for obj in scene.drawables()]
+    variants = list(dict.fromkeys(v for _, v in objects))
+    glsl = _glsl_modules([v for v in variants if v.backend == "glsl"])
+    modules: list[WgslModule] = []
+    pipelines: dict[Variant, int] = {}
+    pipeline_list: list[dict[str, Any]] = []
+    for variant in variants:
+        if variant.backend == "glsl":
+            vs, fs = glsl[variant]
+            stages = [(vs, "main"), (fs, "main")]
+        else:
+            (module,) = _wgsl_modules(variant)
+            stages = [(module, "vs_main"), (module, "fs_main")]
+        indices = []
+        for module, entry in stages:
+            if module not in modules:
+                modules.append(module)
+            indices.append([modules.index(module), entry])
+        pipelines[variant] = len(pipeline_list)
+        pipeline_list.append(
+            {
+                "key": page_key(variant),
+                "vertex": indices[0],
+                "fragment": indices[1],
+                "attributes": [
+                    {
+                        "name": a,
+                        "format": ATTRIBUTE_FORMATS[a][0],
+                        "stride": ATTRIBUTE_FORMATS[a][1],
+                    }
+                    for a in variant.attributes
+                ],
+                "material": material_bindings(variant),
+            }
+        )
+
+    meshes: dict[tuple[Any, ...], dict[str, Any]] = {}
+    draws = []
+    for obj, variant in objects:
         material = scene.material_of(obj)
-        variant = derive_variant(scene, material, "wgsl", WGSL.scan_source)
-        if variant not in pipelines:
-            pipelines[variant] = len(pipeline_list)
-            pipeline_list.append(
-                {
-                    "key": variant.key,
-                    "code": assemble_wgsl(variant),
-                    "attributes": [
-                        {
-                            "name": a,
-                            "format": ATTRIBUTE_FORMATS[a][0],
-                            "stride": ATTRIBUTE_FORMATS[a][1],
-                        }
-                        for a in variant.attributes
-                    ],
-                    "material": material_bindings(variant),
-                }
-            )
         assert obj.mesh is not None
         decl = scene.meshes[obj.mesh]
         mesh_key = (*decl_key(decl), variant.attributes)
@@ -204,8 +332,9 @@ def build_bundle(
             "exposure": float(camera.exposure),
         },
         "controls": controls(),
+        "modules": [{"name": m.name, "code": m.code} for m in modules],
         "pipelines": pipeline_list,
         "textures": texture_list,
         "draws": draws,
     }
-    return Bundle(description, blob.bytes())
+    return Bundle(description, blob.bytes(), modules)

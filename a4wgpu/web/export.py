@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from ..errors import ShaderError
 from ..io.files import write_text
 from ..scene.model import Scene
 from .bundle import Bundle, build_bundle
@@ -59,15 +60,55 @@ def _inline(script: str) -> str:
     return "<script>\n" + script.replace("</", "<\\/") + "</script>"
 
 
-def export_page(scene: Scene, output: str | Path, size: tuple[int, int] = (800, 600)) -> Path:
+def check_modules(bundle: Bundle, browser: Any) -> str:
+    """Compile every module of the page with the browser's WebGPU (Chromium: Tint) and
+    return a one-line verdict; the first error or warning is an :class:`A4Error` at the file
+    and line a person wrote (the user's shader or the package's chunk)."""
+    from .tint import compile_modules
+
+    reports = compile_modules(bundle.modules, browser)
+    problems = [m for r in reports for m in r.problems]
+    if problems:
+        first = problems[0]
+        others = len({str(m) for m in problems}) - 1
+        more = f" (and {others} more)" if others > 0 else ""
+        module = next(r.module.name for r in reports if first in r.problems)
+        raise ShaderError(
+            f"{first.kind}: {first.text}{more}; a browser would refuse this page's module "
+            f"{module}; nothing was written",
+            file=first.file,
+            line=first.line or None,
+            column=first.column or None,
+        )
+    return f"{len(reports)} module(s) checked by {browser.version} (Tint): no errors, no warnings"
+
+
+def export_page(
+    scene: Scene,
+    output: str | Path,
+    size: tuple[int, int] = (800, 600),
+    *,
+    backend: str = "wgsl",
+    browser: Any | None = None,
+) -> Path:
     """Write the page of ``scene`` at ``size`` (width, height) and return the HTML file.
 
     ``output`` ending in ``.html`` gets one self-contained file; anything else is a folder
     that receives ``index.html``, ``a4wgpu.js`` and ``scene.js`` (each written atomically,
-    the page last, so a reader never finds a page without its scripts).
+    the page last, so a reader never finds a page without its scripts).  ``backend`` picks
+    the built-in shaders (:func:`.bundle.build_bundle`).  With a ``browser``
+    (:class:`.chromium.Browser`) every module is compiled first (:func:`check_modules`) and
+    nothing is written if one fails.
     """
     width, height = size
-    bundle = build_bundle(scene, width, height)
+    bundle = build_bundle(scene, width, height, backend=backend)
+    if browser is not None:
+        check_modules(bundle, browser)
+    return write_page(bundle, scene, output)
+
+
+def write_page(bundle: Bundle, scene: Scene, output: str | Path) -> Path:
+    """Write ``bundle`` as the page of ``scene`` (see :func:`export_page`)."""
     output = Path(output)
     data = scene_script(bundle, scene.path.name)
     renderer = page_file("a4wgpu.js")
@@ -81,7 +122,10 @@ def export_page(scene: Scene, output: str | Path, size: tuple[int, int] = (800, 
         scripts = '<script src="scene.js"></script>\n<script src="a4wgpu.js"></script>'
         page = output / "index.html"
     html = Template(page_file("index.html")).substitute(
-        title=_escape(scene.name), width=width, height=height, scripts=scripts
+        title=_escape(scene.name),
+        width=bundle.description["width"],
+        height=bundle.description["height"],
+        scripts=scripts,
     )
     return write_text(page, html)
 

@@ -29,7 +29,6 @@ from ..shaders.sources import read_source, source_dir
 from ..shaders.variants import Variant, derive_variant
 from ..shaders.wgsl import assemble_wgsl_mapped, scan_wgsl, wgsl_providers, wgsl_shader_path
 from .chromium import Browser, BrowserError
-from .export import page_file
 
 _COMPUTE = re.compile(r"@compute\b[^;{]*?\bfn\s+([A-Za-z_]\w*)")
 _DIRECTIVE = re.compile(r"^\s*#(include|if)\b", re.M)
@@ -217,6 +216,8 @@ def user_modules(path: Path) -> list[WgslModule]:
 
 def compile_modules(modules: list[WgslModule], browser: Browser | None = None) -> list[Report]:
     """Compile ``modules`` in one page of Chromium (a fresh browser unless one is given)."""
+    from .export import page_file  # export imports this module (through bundle)
+
     own = browser is None
     browser = browser or Browser()
     try:

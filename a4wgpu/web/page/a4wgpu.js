@@ -238,14 +238,18 @@
       addressModeU: "clamp-to-edge", addressModeV: "clamp-to-edge", addressModeW: "clamp-to-edge",
     });
 
-    // Pipelines: a compile error or warning is shown, not swallowed.
-    const pipelines = await Promise.all(scene.pipelines.map(async (p) => {
-      const module = device.createShaderModule({ label: p.key, code: p.code });
+    // Modules (one per WGSL variant, two per GLSL one): a compile error or warning is shown,
+    // not swallowed.
+    const modules = await Promise.all(scene.modules.map(async (m) => {
+      const module = device.createShaderModule({ label: m.name, code: m.code });
       const info = await module.getCompilationInfo();
-      const bad = info.messages.filter((m) => m.type !== "info");
+      const bad = info.messages.filter((x) => x.type !== "info");
       if (bad.length) {
-        throw new Error(`WGSL of ${p.key}: ` + bad.map((m) => `${m.type} at ${m.lineNum}:${m.linePos}: ${m.message}`).join("; "));
+        throw new Error(`WGSL of ${m.name}: ` + bad.map((x) => `${x.type} at line ${x.lineNum}:${x.linePos} of the module: ${x.message}`).join("; "));
       }
+      return module;
+    }));
+    const pipelines = await Promise.all(scene.pipelines.map(async (p) => {
       const materialLayout = device.createBindGroupLayout({
         entries: p.material.map((e) => {
           const entry = { binding: e.binding, visibility: S.VERTEX | S.FRAGMENT };
@@ -259,7 +263,7 @@
         label: p.key,
         layout: device.createPipelineLayout({ bindGroupLayouts: [uniformLayout, uniformLayout, materialLayout] }),
         vertex: {
-          module, entryPoint: "vs_main",
+          module: modules[p.vertex[0]], entryPoint: p.vertex[1],
           buffers: p.attributes.map((a, i) => ({
             arrayStride: a.stride, stepMode: "vertex",
             attributes: [{ format: a.format, offset: 0, shaderLocation: i }],
@@ -268,20 +272,31 @@
         primitive: { topology: "triangle-list", frontFace: "ccw", cullMode: "back" },
         depthStencil: { format: "depth32float", depthWriteEnabled: true, depthCompare: "less-equal" },
         multisample: { count: 1 },
-        fragment: { module, entryPoint: "fs_main", targets: [{ format: "rgba8unorm" }] },
+        fragment: { module: modules[p.fragment[0]], entryPoint: p.fragment[1], targets: [{ format: "rgba8unorm" }] },
       });
       return { pipeline, materialLayout };
     }));
 
-    const textures = scene.textures.map((t) => {
+    // Textures travel as PNG/JPEG files, decoded by the browser as stored: no colour-space
+    // conversion and no premultiplication (the texels are linear data, as in the renderer),
+    // 2D images flipped at upload (row 0 = v 0, the file's bottom row).
+    const textures = await Promise.all(scene.textures.map(async (t) => {
       const texture = device.createTexture({
         label: t.name, size: [t.width, t.height, t.layers], format: "rgba8unorm",
-        usage: T.TEXTURE_BINDING | T.COPY_DST,
+        usage: T.TEXTURE_BINDING | T.COPY_DST | T.RENDER_ATTACHMENT,
       });
-      device.queue.writeTexture({ texture }, bytes(t.data),
-        { offset: 0, bytesPerRow: t.width * 4, rowsPerImage: t.height }, [t.width, t.height, t.layers]);
+      await Promise.all(t.images.map(async ([offset, length, type], layer) => {
+        const bitmap = await createImageBitmap(new Blob([bytes([offset, length])], { type }),
+          { colorSpaceConversion: "none", premultiplyAlpha: "none" });
+        if (bitmap.width !== t.width || bitmap.height !== t.height) {
+          throw new Error(`texture ${t.name}: the browser decoded ${bitmap.width}×${bitmap.height}, not ${t.width}×${t.height}`);
+        }
+        device.queue.copyExternalImageToTexture({ source: bitmap, flipY: t.flipY },
+          { texture, origin: [0, 0, layer], premultipliedAlpha: false }, [t.width, t.height]);
+        bitmap.close();
+      }));
       return texture.createView({ dimension: t.cube ? "cube" : "2d" });
-    });
+    }));
 
     const vertexBuffers = new Map();  // shared ranges (a mesh drawn twice) upload once
     const vertexBuffer = (range, usage) => {
