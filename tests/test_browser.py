@@ -164,10 +164,14 @@ def model_renders(scene, monkeypatch):
     return to8(swift), to8(lav), compared
 
 
-def check_against_offscreen(scene, web, monkeypatch) -> dict[str, float]:
-    """Assert the bound of the module docstring; return what was measured."""
-    offscreen = render(scene, (W, H)).astype(int)
-    swift, lav, compared = model_renders(scene, monkeypatch)
+def check_against_offscreen(
+    scene, web, monkeypatch, backend="wgsl", model=None
+) -> dict[str, float]:
+    """Assert the bound of the module docstring against ``backend``'s render; return what was
+    measured.  ``model``: the scene the numpy models draw (the same scene with the built-in
+    shaders where ``scene`` runs a user's, which numpy cannot)."""
+    offscreen = render(scene, (W, H), backend=backend).astype(int)
+    swift, lav, compared = model_renders(model or scene, monkeypatch)
     web = web.astype(int)
     assert web.shape == (H, W, 4) and (web[..., 3] == 255).all()
     diff = np.abs(web - offscreen)[..., :3].max(-1)
@@ -252,14 +256,17 @@ def test_page_from_a_static_server_and_as_one_file(browser, tmp_path):
     assert np.array_equal(pixels, read_page_pixels(folder, browser))
 
 
-def test_export_command(tmp_path, capsys, commands_share_the_browser):
+def test_export_command(tmp_path, capsys, commands_share_the_browser, monkeypatch):
     scene = ROOT / "scenes" / "TestScenePhong.xml"
     shot = tmp_path / "shot.png"
     argv = ["export", str(scene), "-o", str(tmp_path / "web"), "--size", "64x48"]
     assert main([*argv, "--screenshot", str(shot)]) == 0
     out = capsys.readouterr().out.splitlines()
-    assert out[0].startswith(f"{tmp_path / 'web' / 'index.html'}  (64x48, ")
-    assert out[1] == f"{shot}  (the page's first frame, drawn by headless Chromium)"
+    assert out[0].startswith(f"{tmp_path / 'web' / 'index.html'}  (64x48, wgsl, ")
+    assert re.fullmatch(
+        r"  2 module\(s\) checked by Chrome/[\d.]+ \(Tint\): no errors, no warnings", out[1]
+    )
+    assert out[2] == f"{shot}  (the page's first frame, drawn by headless Chromium)"
     png = np.asarray(Image.open(shot))
     assert png.shape == (48, 64, 4)
     assert np.array_equal(png, read_page_pixels(tmp_path / "web" / "index.html"))
@@ -274,6 +281,100 @@ def test_export_command(tmp_path, capsys, commands_share_the_browser):
     assert "render size 9000x10 is outside what the device allows (1..8192 per side)" in (
         capsys.readouterr().err
     )
+    # Without Chromium: the page is written and says it was not checked; --screenshot
+    # refuses before writing anything.
+    monkeypatch.undo()
+    monkeypatch.setenv(chromium.CHROMIUM_ENV, str(tmp_path / "no-such-chromium"))
+    nothing = ["export", str(scene), "-o", str(tmp_path / "none"), "--size", "8x8"]
+    assert main([*nothing, "--screenshot", str(tmp_path / "none.png")]) == 2
+    assert capsys.readouterr().err.startswith(
+        f"a4wgpu: error: --screenshot needs Chromium: {chromium.CHROMIUM_ENV}="
+    )
+    assert not (tmp_path / "none").exists() and not (tmp_path / "none.png").exists()
+    assert main(nothing) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[1].startswith(
+        "  not checked by a browser's WGSL compiler (Tint): "
+        f"{chromium.CHROMIUM_ENV}={tmp_path / 'no-such-chromium'} is not an executable"
+    )
+    assert (tmp_path / "none" / "index.html").is_file()
+
+
+def test_export_refuses_a_shader_browsers_reject(browser, tmp_path, capsys, monkeypatch):
+    """A user Phong.wgsl with dpdx in a branch: naga renders it, Tint refuses it; export says
+    where in the user's file, exits 2 and writes nothing."""
+    shaders = tmp_path / "shaders"
+    shaders.mkdir()
+    phong = (ROOT / "wgsl" / "Phong.wgsl").read_text()
+    line = "    return phong_fragment(v, surface_normal(v));"
+    body = f"    var N = surface_normal(v);\n{BRANCHED_DPDX}\n    return phong_fragment(v, N);"
+    (shaders / "Phong.wgsl").write_text(phong.replace(line, body))
+    row = 1 + (shaders / "Phong.wgsl").read_text().splitlines().index(BRANCHED_DPDX)
+    column = 1 + BRANCHED_DPDX.index("dpdx")
+    monkeypatch.setattr(chromium, "Browser", lambda: browser)
+    monkeypatch.setattr(browser, "close", lambda: None)
+    scene = ROOT / "scenes" / "TestScenePhong.xml"
+    argv = ["export", str(scene), "--shader-dir", str(shaders), "-o", str(tmp_path / "web")]
+    assert main([*argv, "--size", "32x24"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(
+        f"a4wgpu: error: {shaders / 'Phong.wgsl'}:{row}:{column}: error: 'dpdx' must only be "
+        "called from uniform control flow"
+    ), err
+    assert "a browser would refuse this page's module Phong/wgsl (Phong.wgsl) [" in err
+    assert "nothing was written" in err
+    assert not (tmp_path / "web").exists()
+
+
+def _student_pair(folder: Path, slip: bool) -> Path:
+    """A student's CookTorrance.vert/.frag: the classic slip (ambient added once per light)
+    or the same shader with the ambient term after the loop."""
+    folder.mkdir()
+    source = ROOT / "tests" / "students" / "ambient_per_light"
+    (folder / "CookTorrance.vert").write_text((source / "CookTorrance.vert").read_text())
+    frag = (source / "CookTorrance.frag").read_text()
+    ambient = "        total += ambientLightIntensity * kd;\n"
+    assert ambient in frag
+    if not slip:
+        frag = frag.replace(ambient, "").replace(
+            "    gl_FragColor", "    total += ambientLightIntensity * kd;\n    gl_FragColor"
+        )
+    (folder / "CookTorrance.frag").write_text(frag)
+    return folder
+
+
+def test_glsl_student_pages_match_the_glsl_backend(browser, tmp_path, monkeypatch):
+    """A student's GLSL pair exported (naga's WGSL of the glsl backend's Vulkan GLSL): each
+    page matches `render --backend glsl` within the bound, and the slip shows."""
+    path = ROOT / "scenes" / "TestSceneCookTorrance.xml"
+    model = load_scene(path)
+    pages = {}
+    for slip in (False, True):
+        shaders = _student_pair(tmp_path / f"student-{slip}", slip)
+        scene = load_scene(path, shader_dir=shaders)
+        html = export_page(scene, tmp_path / f"page-{slip}", (W, H), browser=browser)
+        text = "".join(f.read_text() for f in html.parent.iterdir())
+        assert "CookTorrance.frag as naga's WGSL" in text
+        assert str(tmp_path) not in text and str(ROOT) not in text  # no folder of this machine
+        page, pages[slip] = page_pixels(browser, html)
+        page.close()
+        stats = check_against_offscreen(scene, pages[slip], monkeypatch, "glsl", model)
+        print(f"student slip={slip}: {stats}")
+    # Four lights: the slip adds the ambient term three times too often, on every pixel of
+    # the Cook-Torrance spheres (716 at 200×150): 25 levels brighter there, darker nowhere.
+    raised = pages[True].astype(int)[..., :3] - pages[False].astype(int)[..., :3]
+    assert (raised.max(-1) >= 20).sum() > 600
+    assert raised.min() >= -1
+
+
+def test_the_glsl_reference_as_a_page(browser, tmp_path, monkeypatch):
+    """--backend glsl: the package's glsl_ref/ through naga-wasm draws as the glsl backend."""
+    scene = load_scene(ROOT / "scenes" / "TestSceneNormalMapped.xml")
+    html = export_page(scene, tmp_path / "page", (W, H), backend="glsl", browser=browser)
+    assert "NormalMapped.frag as naga's WGSL" in (html.parent / "scene.js").read_text()
+    page, web = page_pixels(browser, html)
+    page.close()
+    check_against_offscreen(scene, web, monkeypatch, "glsl")
 
 
 @pytest.mark.parametrize(

@@ -8,8 +8,6 @@ it also prints the WGSL that naga makes of the translated text.
 from __future__ import annotations
 
 import argparse
-import os
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -19,8 +17,8 @@ from ..shaders.glsl import Source, preprocess, scan_markers, translate_program, 
 from ..shaders.providers import TEXTURE_BINDINGS, called_providers
 from ..shaders.sources import read_source
 from ..shaders.variants import Variant
+from ..web.naga_wasm import NAGA_WASM_ENV
 
-NAGA_WASM_ENV = "A4WGPU_NAGA_WASM"
 _STAGE_OF = {".vert": "vertex", ".frag": "fragment"}
 _NODE_SCRIPT = r"""
 const [url, stage] = process.argv.slice(1);
@@ -144,27 +142,10 @@ def run(args: argparse.Namespace) -> int:
 
 def _naga_wasm() -> tuple[str, Path] | None:
     """(node executable, naga-wasm's node entry point), or None when either is missing."""
-    node = shutil.which("node")
-    if node is None:
-        return None
-    candidates = []
-    if os.environ.get(NAGA_WASM_ENV):
-        candidates.append(Path(os.environ[NAGA_WASM_ENV]))
-    candidates += [Path.cwd() / "node_modules" / "naga-wasm"]
-    candidates += [Path(__file__).resolve().parents[2] / "node_modules" / "naga-wasm"]
-    try:
-        root = subprocess.run(
-            ["npm", "root", "-g"], capture_output=True, text=True, timeout=20, check=False
-        ).stdout.strip()
-        if root:
-            candidates.append(Path(root) / "naga-wasm")
-    except (OSError, subprocess.SubprocessError):
-        pass
-    for folder in candidates:
-        entry = folder / "dist" / "node.js"
-        if entry.is_file():
-            return node, entry
-    return None
+    from ..web.naga_wasm import find_naga_wasm
+
+    found = find_naga_wasm()
+    return None if found is None else (found.node, found.entry)
 
 
 def _to_wgsl(naga: tuple[str, Path], glsl: str, stage: str) -> str:
