@@ -230,15 +230,27 @@ def test_page_from_a_static_server_and_as_one_file(browser, tmp_path):
     single = export_page(scene, tmp_path / "one.html", (64, 48))
     assert sorted(p.name for p in tmp_path.iterdir()) == ["folder", "one.html"]
     assert '<script src="' not in single.read_text()
-    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=folder.parent)
+    requested = []
+
+    class Handler(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *args):
+            requested.append(self.path)
+
+    handler = functools.partial(Handler, directory=folder.parent)
     server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
     threading.Thread(target=server.serve_forever, daemon=True).start()
     try:
         served, pixels = page_pixels(browser, f"http://127.0.0.1:{server.server_port}/")
+        # What the canvas is handed (its current texture, read back) is what readPixels()
+        # reads: the copy keeps size, orientation and format.
+        shown = served.evaluate("window.a4wgpu.readCanvas()")["data"]
         served.close()
     finally:
         server.shutdown()
         server.server_close()
+    assert sorted(requested) == ["/", "/a4wgpu.js", "/scene.js"]  # no favicon request
+    canvas = np.frombuffer(base64.b64decode(shown), np.uint8).reshape(pixels.shape)
+    assert np.array_equal(canvas, pixels)
     one, same = page_pixels(browser, single)
     one.close()
     assert np.array_equal(pixels, same)
@@ -388,8 +400,22 @@ def test_the_glsl_reference_as_a_page(browser, tmp_path, monkeypatch):
             "navigator.gpu.requestAdapter = async () => null;",
             "This browser has WebGPU, but it offered no adapter",
         ),
+        (
+            "delete Navigator.prototype.gpu;"
+            "Object.defineProperty(window, 'isSecureContext', { value: false });",
+            "This page came over plain HTTP from",
+        ),
+        (  # headed Chromium under X11 without ANGLE on Vulkan loses the canvas's device
+            "Object.defineProperty(navigator, 'userAgent', { value: 'Mozilla/5.0 (X11; Linux "
+            "x86_64) AppleWebKit/537.36 (KHTML, like Gecko) Chrome/156.0.0.0 Safari/537.36' });"
+            "GPUCanvasContext.prototype.getCurrentTexture = () => { throw new Error("
+            "'A valid external Instance reference no longer exists.'); };",
+            "A valid external Instance reference no longer exists. (Chromium on Linux presents "
+            "a WebGPU canvas through ANGLE on Vulkan: start it with --enable-unsafe-webgpu "
+            "--use-angle=vulkan --enable-features=Vulkan,VulkanFromANGLE.)",
+        ),
     ],
-    ids=["no-navigator-gpu", "no-adapter"],
+    ids=["no-navigator-gpu", "no-adapter", "insecure-origin", "linux-lost-canvas"],
 )
 def test_page_says_clearly_when_there_is_no_webgpu(browser, tmp_path, init, expected):
     scene = load_scene(ROOT / "scenes" / "TestScenePhong.xml")
@@ -403,6 +429,8 @@ def test_page_says_clearly_when_there_is_no_webgpu(browser, tmp_path, init, expe
         shown = page.evaluate("document.getElementById('message').textContent")
         assert shown.startswith(expected)
         assert page.evaluate("document.getElementById('message').className") == "error"
+        status = page.evaluate("document.getElementById('status').textContent")
+        assert status == "stopped: the scene cannot be drawn (see above)"
     finally:
         page.close()
 
@@ -418,12 +446,26 @@ def test_camera_and_exposure_keys_are_the_viewers(browser, tmp_path, monkeypatch
             np.frombuffer(interface.pack_frame(interface.frame_values(scene, W, H)), np.float32)
         )
         viewer = CameraController(scene.camera)
-        # "+" twice and "-" once as real keyboard events.
-        for key in ("+", "+", "-"):
-            for kind in ("keyDown", "keyUp"):
-                browser.call("Input.dispatchKeyEvent", page.session, type=kind, key=key, text=key)
-            viewer.key_down(key)
-            viewer.key_up(key)
+        # "+" twice (Shift held 60 ms, then "=": exposure up, the camera where it was) and "-"
+        # once, as real keyboard events, named by their physical key as the viewer names them.
+        shift = {"key": "Shift", "code": "ShiftLeft", "windowsVirtualKeyCode": 16}
+        plus = {"key": "+", "code": "Equal", "text": "+", "modifiers": 8}
+        minus = {"key": "-", "code": "Minus", "text": "-"}
+        presses = [([shift, plus], ["shift", "="]), ([shift, plus], ["shift", "="]),
+                   ([minus], ["-"])]  # fmt: skip
+        for events, names in presses:
+            for event in events:
+                browser.call("Input.dispatchKeyEvent", page.session, type="keyDown", **event)
+                if event is shift:  # the page moves the camera down meanwhile
+                    page.evaluate("new Promise((done) => setTimeout(done, 60))")
+            for event in reversed(events):
+                up = {k: v for k, v in event.items() if k != "text"}
+                browser.call("Input.dispatchKeyEvent", page.session, type="keyUp", **up)
+            for name in names:
+                viewer.key_down(name)
+            for name in reversed(names):
+                viewer.key_up(name)
+        assert page.evaluate("window.a4wgpu.controller.held.size") == 0
         # Held keys, a drag, the wheel and orbit mode, through the page's controller.
         steps = [
             ("key_down", "w"), ("update", 0.25), ("key_up", "w"),

@@ -177,6 +177,31 @@ def test_keypad_plus_and_minus_change_exposure():
     assert not c.moving and c.key_down("w") is None and c.moving
 
 
+def test_shift_with_plus_raises_exposure_and_does_not_move():
+    """Shift+= ("+" on a US keyboard): the motion Shift began is undone and Shift moves no
+    further while it stays down; Shift alone, or with W, still moves."""
+    c = CameraController(camera_at())
+    home = c.world.copy()
+    c.key_down("shift")
+    c.update(0.2)
+    assert c.position[1] == pytest.approx(home[1, 3] - 1.0)  # down at 5 units/s
+    assert c.key_down("=") == "exposure"
+    np.testing.assert_array_equal(c.world, home)
+    c.update(0.2)
+    np.testing.assert_array_equal(c.world, home)
+    c.key_up("=")
+    c.key_up("shift")
+    assert c.exposure == pytest.approx(2.0 * EXPOSURE_STEP)
+    # Shift held with W moving too: "+" stops Shift, keeps what W did.
+    c.key_down("w")
+    c.key_down("shift")
+    c.update(0.1)
+    moved = c.world.copy()
+    c.key_down("=")
+    np.testing.assert_array_equal(c.world, moved)
+    assert c.held == {"w", "="}
+
+
 # -- no display
 
 

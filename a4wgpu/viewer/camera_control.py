@@ -12,7 +12,10 @@ Q / E              roll (about local +Z: Q tilts the camera's up to the left)
 left drag          yaw and pitch by ``DRAG_DEGREES_PER_PIXEL`` (drag right looks right)
 O / F              orbit mode (rotations pivot about the world origin) / fly mode (about the eye)
 scroll             zoom: move along local −Z by ``ZOOM_STEP`` units per wheel notch
-+ / −              exposure ×/÷ ``EXPOSURE_STEP``
+= or + / −        exposure ×/÷ ``EXPOSURE_STEP`` (the keys, wherever the layout puts + and −;
+                   the keypad's too).  Shift held for ``+`` is a modifier there, not "down":
+                   the press undoes the motion Shift began and Shift moves no further until
+                   it is pressed again
 R                  back to the scene's camera and exposure
 =================  ==========================================================================
 
@@ -96,6 +99,9 @@ class CameraController:
         self.orbit = False
         self.held: set[str] = set()
         self._drag_from: tuple[float, float] | None = None
+        # The pose when Shift went down with nothing else moving: an exposure key pressed
+        # while Shift is held (Shift+= is "+") returns there.
+        self._before_shift: np.ndarray | None = None
 
     # -- state
 
@@ -128,7 +134,12 @@ class CameraController:
     def key_down(self, key: str) -> str | None:
         """Press ``key``; returns the name of a one-shot action it did, else None."""
         key = normalize_key(key)
+        if key in MOVE_KEYS or key in TURN_KEYS:
+            alone = key == "shift" and not self.moving
+            self._before_shift = self.world.copy() if alone else None
         self.held.add(key)
+        if key in EXPOSURE_UP_KEYS or key in EXPOSURE_DOWN_KEYS:
+            self._shift_as_modifier()
         if key == "o":
             self.orbit = True
             return "orbit"
@@ -149,6 +160,14 @@ class CameraController:
     def key_up(self, key: str) -> None:
         self.held.discard(normalize_key(key))
 
+    def _shift_as_modifier(self) -> None:
+        if "shift" not in self.held:
+            return
+        self.held.discard("shift")
+        if self._before_shift is not None:
+            self.world = self._before_shift
+            self._before_shift = None
+
     def pointer_down(self, x: float, y: float, button: int) -> None:
         if button == 1:
             self._drag_from = (x, y)
@@ -161,12 +180,14 @@ class CameraController:
         """A left drag of (dx, dy) pixels yaws by −dx and pitches by −dy times the sensitivity."""
         if self._drag_from is None:
             return
+        self._before_shift = None
         dx, dy = x - self._drag_from[0], y - self._drag_from[1]
         self._drag_from = (x, y)
         self.rotate(np.array([-dy, -dx, 0.0]) * DRAG_DEGREES_PER_PIXEL)
 
     def wheel(self, dy: float) -> None:
         """Scrolling up (rendercanvas dy < 0) moves forward, ``ZOOM_STEP`` per notch."""
+        self._before_shift = None
         notches = -dy / WHEEL_NOTCH
         self.translate(np.array([0.0, 0.0, -ZOOM_STEP * notches]))
 

@@ -8,7 +8,9 @@
 // The camera and exposure keys are those of `a4wgpu view` (a4wgpu/viewer/camera_control.py,
 // whose constants arrive in scene.controls).  For tools: window.a4wgpu.ready (resolved once the
 // first frame is drawn, rejected with the reason when the page cannot draw) and
-// window.a4wgpu.readPixels() -> {width, height, data: base64 RGBA, row 0 at the top}.
+// window.a4wgpu.readPixels() -> {width, height, data: base64 RGBA, row 0 at the top} (the
+// offscreen target), window.a4wgpu.readCanvas() -> the same of a frame drawn now, read from
+// the canvas's current texture (what the page hands the compositor).
 "use strict";
 
 (() => {
@@ -17,8 +19,9 @@
   api.ready = new Promise((resolve, reject) => { resolveReady = resolve; rejectReady = reject; });
   api.ready.catch(() => {});  // the message is on the page; awaiting callers still see it
   // Callable at once: they wait for the first frame (and fail as ready does).
-  let readPixels = null, redraw = null;
+  let readPixels = null, readCanvas = null, redraw = null;
   api.readPixels = async () => { await api.ready; return readPixels(); };
+  api.readCanvas = async () => { await api.ready; return readCanvas(); };
   api.draw = async () => { await api.ready; return redraw(); };
   window.a4wgpu = api;
 
@@ -40,17 +43,30 @@
     box.hidden = !text;
   }
 
-  // Headless Chromium with its default GL compositor cannot present a WebGPU canvas: the
-  // device is lost at the first getCurrentTexture() with this text.
-  const HEADLESS_HINT =
-    " (In headless Chromium a WebGPU canvas needs ANGLE on Vulkan: add " +
-    "--use-angle=vulkan --enable-features=Vulkan,VulkanFromANGLE.)";
+  // Browsers offer WebGPU only to secure contexts: served over plain HTTP from another
+  // machine, navigator.gpu is missing although the browser has WebGPU.
+  const INSECURE = () =>
+    `This page came over plain HTTP from ${location.host}, and browsers offer WebGPU only to ` +
+    "secure origins (https://, http://localhost or a file), so the scene cannot be drawn. " +
+    "Serve it over HTTPS, open it on the serving machine as http://localhost, or open " +
+    "index.html from disk.";
+
+  // Chromium on Linux (headless, or headed under X11/Wayland) with its default GL compositor
+  // cannot present a WebGPU canvas: the device is lost at the first getCurrentTexture() with
+  // this text.
+  const LINUX_HINT =
+    " (Chromium on Linux presents a WebGPU canvas through ANGLE on Vulkan: start it with " +
+    "--enable-unsafe-webgpu --use-angle=vulkan --enable-features=Vulkan,VulkanFromANGLE.)";
 
   function fail(message) {
-    if (/external Instance reference/.test(message) && navigator.userAgent.includes("Headless")) {
-      message += HEADLESS_HINT;
+    const ua = navigator.userAgent;
+    if (/external Instance reference|device was lost/.test(message) && ua.includes("Linux") &&
+        /Chrom(e|ium)\//.test(ua)) {
+      message += LINUX_HINT;
     }
     show(message, true);
+    const status = document.getElementById("status");
+    if (status) status.textContent = "stopped: the scene cannot be drawn (see above)";
     console.error("a4wgpu: " + message);
     if (!settled) { settled = true; rejectReady(new Error(message)); }
   }
@@ -119,6 +135,7 @@
       this.orbit = false;
       this.held = new Set();
       this.dragFrom = null;
+      this.beforeShift = null;
       this.reset();
     }
     reset() { this.world = this.homeWorld.slice(); this.exposure = this.homeExposure; }
@@ -133,7 +150,16 @@
     // Press `key`; returns the one-shot action it did, else null.
     keyDown(key) {
       key = key.toLowerCase();
+      const exposureKey = this.k.exposureUpKeys.includes(key) || this.k.exposureDownKeys.includes(key);
+      if (key in this.k.moveKeys || key in this.k.turnKeys) {
+        this.beforeShift = key === "shift" && !this.moving ? this.world.slice() : null;
+      }
       this.held.add(key);
+      // Shift held for "+" (Shift+=) is a modifier, not "down": back to where Shift began.
+      if (exposureKey && this.held.has("shift")) {
+        this.held.delete("shift");
+        if (this.beforeShift) { this.world = this.beforeShift; this.beforeShift = null; }
+      }
       if (key === "o") { this.orbit = true; return "orbit"; }
       if (key === "f") { this.orbit = false; return "fly"; }
       if (key === "r") { this.reset(); return "reset"; }
@@ -146,6 +172,7 @@
     pointerUp() { this.dragFrom = null; }
     pointerMove(x, y) {
       if (this.dragFrom === null) return;
+      this.beforeShift = null;
       const dx = x - this.dragFrom[0], dy = y - this.dragFrom[1];
       this.dragFrom = [x, y];
       const d = this.k.dragDegreesPerPixel;
@@ -153,6 +180,7 @@
     }
     // dy as the viewer's wheel: negative = scroll up = forward, wheelNotch per notch.
     wheel(dy) {
+      this.beforeShift = null;
       const notches = -dy / this.k.wheelNotch;
       this.translate([0, 0, -this.k.zoomStep * notches]);
     }
@@ -213,7 +241,7 @@
     if (!scene || typeof window.A4WGPU_DATA !== "string") {
       return fail("scene.js did not load: keep index.html, a4wgpu.js and scene.js together.");
     }
-    if (!navigator.gpu) return fail(NO_WEBGPU);
+    if (!navigator.gpu) return fail(window.isSecureContext === false ? INSECURE() : NO_WEBGPU);
     const adapter = await navigator.gpu.requestAdapter();
     if (!adapter) return fail(NO_ADAPTER);
     const device = await adapter.requestDevice();
@@ -328,7 +356,7 @@
     canvas.width = width;
     canvas.height = height;
     const context = canvas.getContext("webgpu");
-    context.configure({ device, format: "rgba8unorm", usage: T.RENDER_ATTACHMENT | T.COPY_DST, alphaMode: "opaque" });
+    context.configure({ device, format: "rgba8unorm", usage: T.RENDER_ATTACHMENT | T.COPY_DST | T.COPY_SRC, alphaMode: "opaque" });
     const controller = new Controller(scene.frame.world, scene.frame.exposure, scene.controls);
 
     // The frame block for the controller's camera: the exported bytes at the scene's own
@@ -351,7 +379,8 @@
     }
 
     const [br, bg, bb] = scene.background;
-    function draw() {
+    // `also(encoder, canvasTexture)`: more commands in the frame's submission (readCanvas).
+    function draw(also) {
       device.queue.writeBuffer(frameBuffer, 0, frameFloats());
       const encoder = device.createCommandEncoder();
       const pass = encoder.beginRenderPass({
@@ -368,7 +397,9 @@
         pass.drawIndexed(d.count);
       }
       pass.end();
-      encoder.copyTextureToTexture({ texture: target }, { texture: context.getCurrentTexture() }, [width, height]);
+      const shown = context.getCurrentTexture();
+      encoder.copyTextureToTexture({ texture: target }, { texture: shown }, [width, height]);
+      if (also) also(encoder, shown);
       device.queue.submit([encoder.finish()]);
       status();
     }
@@ -397,8 +428,18 @@
     const handled = (key) => key in scene.controls.moveKeys || key in scene.controls.turnKeys ||
       ["o", "f", "r", "h"].includes(key) || scene.controls.exposureUpKeys.includes(key) ||
       scene.controls.exposureDownKeys.includes(key);
+    // Keys by physical key (KeyboardEvent.code), as the window viewer's: "=" is the key that
+    // Shift turns into "+", whatever the layout prints on it.
+    const keyName = (e) => {
+      const c = e.code;
+      if (/^Key[A-Z]$/.test(c)) return c.slice(3).toLowerCase();
+      if (c === "ShiftLeft" || c === "ShiftRight") return "shift";
+      return { Space: " ", Equal: "=", NumpadAdd: "+", Minus: "-", NumpadSubtract: "-",
+        ArrowUp: "arrowup", ArrowDown: "arrowdown", ArrowLeft: "arrowleft",
+        ArrowRight: "arrowright" }[c] ?? e.key.toLowerCase();
+    };
     window.addEventListener("keydown", (e) => {
-      const key = e.key.toLowerCase();
+      const key = keyName(e);
       if (!handled(key) || e.ctrlKey || e.metaKey || e.altKey) return;
       e.preventDefault();
       if (e.repeat) return;
@@ -406,7 +447,7 @@
       if (controller.keyDown(key)) draw();
       animate();
     });
-    window.addEventListener("keyup", (e) => controller.keyUp(e.key));
+    window.addEventListener("keyup", (e) => controller.keyUp(keyName(e)));
     window.addEventListener("blur", () => controller.held.clear());
     canvas.addEventListener("pointerdown", (e) => {
       if (e.button !== 0) return;
@@ -433,12 +474,11 @@
     api.frameUniforms = () => Array.from(frameFloats());
     // Draw now (after changing api.controller) and wait until the GPU has finished.
     redraw = async () => { draw(); await device.queue.onSubmittedWorkDone(); };
-    readPixels = async () => {
+    // RGBA rows of `texture` (row 0 at the top) copied by `copy(encoder, staging, bytesPerRow)`.
+    async function readBack(copy) {
       const bytesPerRow = Math.ceil(width * 4 / 256) * 256;
       const staging = device.createBuffer({ size: bytesPerRow * height, usage: U.COPY_DST | U.MAP_READ });
-      const encoder = device.createCommandEncoder();
-      encoder.copyTextureToBuffer({ texture: target }, { buffer: staging, bytesPerRow }, [width, height]);
-      device.queue.submit([encoder.finish()]);
+      copy(staging, bytesPerRow);
       await staging.mapAsync(GPUMapMode.READ);
       const padded = new Uint8Array(staging.getMappedRange());
       const rgba = new Uint8Array(width * height * 4);
@@ -447,7 +487,16 @@
       }
       staging.destroy();
       return { width, height, data: toBase64(rgba) };
-    };
+    }
+    readPixels = () => readBack((staging, bytesPerRow) => {
+      const encoder = device.createCommandEncoder();
+      encoder.copyTextureToBuffer({ texture: target }, { buffer: staging, bytesPerRow }, [width, height]);
+      device.queue.submit([encoder.finish()]);
+    });
+    // A frame drawn now, read from the canvas's own texture as handed to the compositor.
+    readCanvas = () => readBack((staging, bytesPerRow) => draw((encoder, shown) => {
+      encoder.copyTextureToBuffer({ texture: shown }, { buffer: staging, bytesPerRow }, [width, height]);
+    }));
 
     draw();
     await device.queue.onSubmittedWorkDone();
