@@ -121,13 +121,15 @@ def _file_image(path: Path) -> tuple[bytes, str] | None:
     return None
 
 
-def _images(files: list[Path | None], layers: np.ndarray) -> list[tuple[bytes, str]]:
-    """One compressed image per layer (file order, row 0 = top): the file's own bytes where
-    a browser decodes them alike, else a PNG of the decoded pixels."""
+def _images(files: list[Path | None], layers: np.ndarray) -> list[list[Any]]:
+    """Per layer (file order, row 0 = top): [offset, length] in the blob to come, the MIME
+    type and whether every texel is opaque — the file's own bytes where a browser decodes
+    them alike, else a PNG of the decoded pixels."""
     out = []
     for file, pixels in zip(files, layers):
         own = _file_image(file) if file is not None else None
-        out.append(own or (png_bytes(pixels), "image/png"))
+        data, mime = own or (png_bytes(pixels), "image/png")
+        out.append([data, mime, bool((pixels[..., 3] == 255).all())])
     return out
 
 
@@ -236,7 +238,7 @@ def build_bundle(
                     "cube": slot == "environment",
                     # 2D textures have row 0 = v 0 (the file's bottom row): flipped at upload.
                     "flipY": slot != "environment",
-                    "images": [[*blob.add(data), mime] for data, mime in images],
+                    "images": [[*blob.add(data), mime, opaque] for data, mime, opaque in images],
                 }
             )
         return textures[key]

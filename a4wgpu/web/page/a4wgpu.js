@@ -307,22 +307,46 @@
 
     // Textures travel as PNG/JPEG files, decoded by the browser as stored: no colour-space
     // conversion and no premultiplication (the texels are linear data, as in the renderer),
-    // 2D images flipped at upload (row 0 = v 0, the file's bottom row).
+    // 2D images flipped at upload (row 0 = v 0, the file's bottom row).  An opaque image goes
+    // through a 2-D canvas (exact: premultiplying alpha 255 changes nothing) and writeTexture;
+    // one with alpha through copyExternalImageToTexture, exact too but, on a software
+    // adapter, about ten times slower.
+    const scratch = new OffscreenCanvas(1, 1).getContext("2d", { willReadFrequently: true });
     const textures = await Promise.all(scene.textures.map(async (t) => {
       const texture = device.createTexture({
         label: t.name, size: [t.width, t.height, t.layers], format: "rgba8unorm",
         usage: T.TEXTURE_BINDING | T.COPY_DST | T.RENDER_ATTACHMENT,
       });
-      await Promise.all(t.images.map(async ([offset, length, type], layer) => {
-        const bitmap = await createImageBitmap(new Blob([bytes([offset, length])], { type }),
-          { colorSpaceConversion: "none", premultiplyAlpha: "none" });
+      const bitmaps = await Promise.all(t.images.map(([offset, length, type]) =>
+        createImageBitmap(new Blob([bytes([offset, length])], { type }),
+          { colorSpaceConversion: "none", premultiplyAlpha: "none" })));
+      bitmaps.forEach((bitmap, layer) => {
         if (bitmap.width !== t.width || bitmap.height !== t.height) {
           throw new Error(`texture ${t.name}: the browser decoded ${bitmap.width}×${bitmap.height}, not ${t.width}×${t.height}`);
         }
-        device.queue.copyExternalImageToTexture({ source: bitmap, flipY: t.flipY },
-          { texture, origin: [0, 0, layer], premultipliedAlpha: false }, [t.width, t.height]);
+        const origin = [0, 0, layer], size = [t.width, t.height];
+        if (!t.images[layer][3]) {
+          device.queue.copyExternalImageToTexture({ source: bitmap, flipY: t.flipY },
+            { texture, origin, premultipliedAlpha: false }, size);
+        } else {
+          const canvas = scratch.canvas;
+          if (canvas.width !== t.width || canvas.height !== t.height) {
+            canvas.width = t.width;
+            canvas.height = t.height;
+          }
+          scratch.drawImage(bitmap, 0, 0);
+          let rgba = scratch.getImageData(0, 0, t.width, t.height).data;
+          if (t.flipY) {
+            const row = t.width * 4, flipped = new Uint8Array(rgba.length);
+            for (let y = 0; y < t.height; y++) {
+              flipped.set(rgba.subarray(y * row, (y + 1) * row), (t.height - 1 - y) * row);
+            }
+            rgba = flipped;
+          }
+          device.queue.writeTexture({ texture, origin }, rgba, { bytesPerRow: t.width * 4 }, size);
+        }
         bitmap.close();
-      }));
+      });
       return texture.createView({ dimension: t.cube ? "cube" : "2d" });
     }));
 
