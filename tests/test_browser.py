@@ -40,6 +40,8 @@ import base64
 import dataclasses
 import functools
 import http.server
+import json
+import os
 import re
 import threading
 import time
@@ -65,6 +67,7 @@ SCENES = sorted((ROOT / "scenes").glob("*.xml"))
 W, H = 200, 150
 SLACK = 2  # levels beyond the model's prediction (see the module docstring)
 CREASE_DEGREES = 25.0
+DEPTH_STEP = 4.0  # a depth difference this many times both neighbours' is a step
 SWIFTSHADER_SUBPIXEL = 16  # 4 sub-pixel bits
 
 
@@ -122,9 +125,34 @@ def read_pixels(page) -> np.ndarray:
 # -- the two GPUs' rules, in the numpy float64 backend -----------------------------------------
 
 
-def model_renders(scene, monkeypatch):
+def depth_steps(depth: np.ndarray, ids: np.ndarray) -> np.ndarray:
+    """Pixels beside a step in depth inside one draw: where a surface hides another part of
+    itself (the terrain's ridges).  Depth (z/w) is affine in screen space on a triangle, so
+    along a row or column of one surface its differences change slowly; a difference more
+    than ``DEPTH_STEP`` times both of its neighbours is a step, and the pixels on either side
+    of it border two surfaces, as a silhouette does."""
+    step = np.zeros(depth.shape, bool)
+    for axis in (0, 1):
+        d = np.moveaxis(depth, axis, 0)
+        same = np.moveaxis(ids, axis, 0)
+        diff = np.abs(np.diff(d, axis=0))
+        both = (same[1:] == same[:-1]) & (same[1:] >= 0)
+        around = np.maximum(
+            np.pad(diff[:-1], [(1, 0), (0, 0)], mode="edge"),
+            np.pad(diff[1:], [(0, 1), (0, 0)], mode="edge"),
+        )
+        jump = both & (diff > DEPTH_STEP * around) & (diff > 1e-7)
+        mark = np.zeros(d.shape, bool)
+        mark[1:] |= jump
+        mark[:-1] |= jump
+        step |= np.moveaxis(mark, 0, axis)
+    return step
+
+
+def model_renders(scene, monkeypatch, size):
     """(S, L, compared): the SwiftShader and lavapipe models as rgba8 (int) and the pixels away
     from silhouettes (module docstring)."""
+    W, H = size
     plain = raster.to_screen
 
     def snapped(*args, **kwargs):
@@ -154,11 +182,12 @@ def model_renders(scene, monkeypatch):
     crease = np.zeros((H, W), bool)
     cos_limit = np.cos(np.radians(CREASE_DEGREES))
     pad = lambda a: np.pad(a, [(1, 1), (1, 1)] + [(0, 0)] * (a.ndim - 2), mode="edge")  # noqa: E731
-    p_ids, p_swift, p_n = pad(ids), pad(ids_swift), pad(normals)
+    steps = depth_steps(fragments.depth.reshape(H, W), ids)
+    p_ids, p_swift, p_n, p_steps = pad(ids), pad(ids_swift), pad(normals), pad(steps)
     for dy in range(3):
         for dx in range(3):
             win = np.s_[dy : dy + H, dx : dx + W]
-            edge |= (p_ids[win] != ids) | (p_swift[win] != ids)
+            edge |= (p_ids[win] != ids) | (p_swift[win] != ids) | p_steps[win]
             crease |= np.sum(p_n[win] * normals, axis=-1) < cos_limit
     compared = ~edge & ~(crease & (ids >= 0))
     return to8(swift), to8(lav), compared
@@ -170,8 +199,9 @@ def check_against_offscreen(
     """Assert the bound of the module docstring against ``backend``'s render; return what was
     measured.  ``model``: the scene the numpy models draw (the same scene with the built-in
     shaders where ``scene`` runs a user's, which numpy cannot)."""
+    H, W = web.shape[:2]
     offscreen = render(scene, (W, H), backend=backend).astype(int)
-    swift, lav, compared = model_renders(model or scene, monkeypatch)
+    swift, lav, compared = model_renders(model or scene, monkeypatch, (W, H))
     web = web.astype(int)
     assert web.shape == (H, W, 4) and (web[..., 3] == 255).all()
     diff = np.abs(web - offscreen)[..., :3].max(-1)
@@ -197,10 +227,49 @@ def check_against_offscreen(
 # -- the export -----------------------------------------------------------------------------------
 
 
+# The bound's cases: (width, height, textures) where textures is "generated" (the scenes'
+# stand-ins) or "files" (course-size files, tests/course_assets.py).  The suite runs the first;
+# benchmarks/browser_bound.py runs all four and writes the README's table.
+BOUND_CASES = [(200, 150, "generated"), (200, 150, "files"), (400, 300, "generated"),
+               (400, 300, "files")]  # fmt: skip
+CASES = [
+    c
+    for c in BOUND_CASES
+    if os.environ.get("A4WGPU_BOUND_CASES", "suite") == "all" or c == (W, H, "generated")
+]
+README = ROOT / "README.md"
+TABLE = re.compile(r"<!-- browser-bound.*?-->\n(.*?)<!-- /browser-bound -->", re.S)
+
+
+def readme_bound(scene: str, case_index: int) -> tuple[int, int] | None:
+    """(measured, predicted) of the README's table for ``scene`` and case ``case_index``."""
+    table = TABLE.search(README.read_text())
+    if table is None:
+        return None
+    for row in table.group(1).splitlines():
+        cells = [c.strip() for c in row.strip("|").split("|")]
+        if cells[0] == scene:
+            found = re.fullmatch(r"(\d+) \((\d+)\)", cells[1 + case_index])
+            return (int(found.group(1)), int(found.group(2))) if found else None
+    return None
+
+
+@pytest.fixture(scope="module")
+def course_assets(tmp_path_factory):
+    import course_assets
+
+    return course_assets.make_course_assets(tmp_path_factory.mktemp("course-assets"))
+
+
+@pytest.mark.parametrize("case", CASES, ids=[f"{w}x{h}-{t}" for w, h, t in CASES])
 @pytest.mark.parametrize("path", SCENES, ids=[p.stem for p in SCENES])
-def test_exported_page_matches_the_offscreen_render(browser, tmp_path, path, monkeypatch):
-    scene = load_scene(path)
-    html = export_page(scene, tmp_path / "page", (W, H))
+def test_exported_page_matches_the_offscreen_render(
+    browser, tmp_path, path, case, monkeypatch, request
+):
+    width, height, textures = case
+    assets = [request.getfixturevalue("course_assets")] if textures == "files" else []
+    scene = load_scene(path, asset_path=assets)
+    html = export_page(scene, tmp_path / "page", (width, height))
     assert sorted(p.name for p in html.parent.iterdir()) == ["a4wgpu.js", "index.html", "scene.js"]
     page, web = page_pixels(browser, html)
     try:
@@ -210,7 +279,19 @@ def test_exported_page_matches_the_offscreen_render(browser, tmp_path, path, mon
     finally:
         page.close()
     stats = check_against_offscreen(scene, web, monkeypatch)
-    print(f"{scene.name}: {stats}")
+    print(f"{scene.name} {width}x{height} {textures}: {stats}")
+    out = os.environ.get("A4WGPU_BOUND_OUT")
+    if out:  # benchmarks/browser_bound.py collects the figures
+        with open(out, "a") as f:
+            f.write(json.dumps({"scene": scene.name, "case": list(case), **stats}) + "\n")
+    # The README's table is this test's output: stale figures fail here.
+    index = BOUND_CASES.index(case)
+    measured = (stats["max_abs_away"], stats["model_max"])
+    assert readme_bound(scene.name, index) == measured, (
+        f"README.md's browser bound table is stale for {scene.name} at {width}x{height} "
+        f"({textures} textures): this test measures {measured[0]} ({measured[1]}); "
+        "regenerate it with .venv/bin/python benchmarks/browser_bound.py"
+    )
 
 
 def test_flag_variants_in_the_page(browser, tmp_path, flag_scene, monkeypatch):
@@ -341,7 +422,7 @@ def test_export_refuses_a_shader_browsers_reject(browser, tmp_path, capsys, monk
 def _student_pair(folder: Path, slip: bool) -> Path:
     """A student's CookTorrance.vert/.frag: the classic slip (ambient added once per light)
     or the same shader with the ambient term after the loop."""
-    folder.mkdir()
+    folder.mkdir(parents=True)
     source = ROOT / "tests" / "students" / "ambient_per_light"
     (folder / "CookTorrance.vert").write_text((source / "CookTorrance.vert").read_text())
     frag = (source / "CookTorrance.frag").read_text()
@@ -572,7 +653,7 @@ def test_tint_gate_every_package_module_and_the_controls(browser, tmp_path, gpu)
     row = 1 + (tmp_path / "MyPhong.wgsl").read_text().splitlines().index(BRANCHED_DPDX)
     for report in mine:
         assert [(m.kind, m.file, m.line) for m in report.problems] == [
-            ("error", str((tmp_path / "MyPhong.wgsl").resolve()), row)
+            ("error", str(tmp_path / "MyPhong.wgsl"), row)
         ]
         assert "'dpdx' must only be called from uniform control flow" in report.problems[0].text
     for report in (by_module[m.name] for m in controls["extra"]):
@@ -598,6 +679,16 @@ def test_check_wgsl_command(browser, tmp_path, capsys, monkeypatch, commands_sha
     lines = capsys.readouterr().out.splitlines()
     assert lines[1] == f"{bad}:7:16: error: {UNIFORMITY_ERROR}"
     assert lines[2] == f"    {bad}:6:5: info: control flow depends on possibly non-uniform value"
+    # A shader written for a4wgpu is named as given too (relative here), like a plain file.
+    phong = (ROOT / "wgsl" / "Phong.wgsl").read_text()
+    line = "    return phong_fragment(v, surface_normal(v));"
+    body = f"    var N = surface_normal(v);\n{BRANCHED_DPDX}\n    return phong_fragment(v, N);"
+    (tmp_path / "Toon.wgsl").write_text(phong.replace(line, body))
+    row = 1 + (tmp_path / "Toon.wgsl").read_text().splitlines().index(BRANCHED_DPDX)
+    monkeypatch.chdir(tmp_path)
+    assert main(["check-wgsl", "Toon.wgsl"]) == 1
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[1].startswith(f"Toon.wgsl:{row}:{1 + BRANCHED_DPDX.index('dpdx')}: error: ")
 
     monkeypatch.undo()  # the real Browser again, which must find no binary
     monkeypatch.setenv(chromium.CHROMIUM_ENV, str(tmp_path / "no-such-chromium"))
@@ -652,3 +743,20 @@ def test_mouse_drag_and_wheel_in_the_page(browser, tmp_path):
             assert hidden is (_ == 0)
     finally:
         page.close()
+
+
+def test_grade_writes_each_submissions_page(browser, tmp_path, capsys):
+    """grade --pages: each submission's page draws its own shader (the slip shows)."""
+    klass = tmp_path / "class"
+    for name, slip in (("alice", False), ("bob", True)):
+        _student_pair(klass / name, slip)
+    scene = ROOT / "scenes" / "TestSceneCookTorrance.xml"
+    argv = ["grade", str(klass), "-o", str(tmp_path / "report"), "--scenes", str(scene),
+            "--size", "40x30", "--workers", "1", "-q", "--pages"]  # fmt: skip
+    assert main(argv) == 0
+    assert "pages: 2 written under" in capsys.readouterr().out
+    pages = sorted((tmp_path / "report" / "pages").glob("*/TestSceneCookTorrance.html"))
+    assert [p.parent.name.split("-")[0] for p in pages] == ["alice", "bob"]
+    alice, bob = (read_page_pixels(p, browser).astype(int) for p in pages)
+    assert alice.shape == (30, 40, 4)
+    assert (bob[..., :3] - alice[..., :3]).max() >= 20 and (bob - alice).min() >= -1

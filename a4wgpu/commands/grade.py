@@ -58,6 +58,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--tolerance", type=parse_tolerance, default=4 / 255, metavar="T",
                    help="largest max abs difference graded 'ok' (default 4/255)")  # fmt: skip
     p.add_argument("-q", "--quiet", action="store_true", help="no line per result")
+    p.add_argument(
+        "--pages", action="store_true",
+        help="also write REPORT/pages/SUBMISSION/SCENE.html: each scene drawn with the "
+        "submission's shaders as a one-file WebGPU page (as 'export --backend glsl')",
+    )  # fmt: skip
     p.set_defaults(run=run)
 
 
@@ -84,9 +89,46 @@ def run(args: argparse.Namespace) -> int:
         return 130
     finally:
         signal.signal(signal.SIGTERM, previous)
+    if args.pages:
+        pages = _write_pages(args)
+        print(f"pages: {len(pages)} written under {os.path.join(args.output, 'pages')}")
     counts = ", ".join(f"{n} {v}" for v, n in sorted(summary["verdicts"].items()))
     rate = summary["ran"] / summary["seconds"] if summary["seconds"] > 0 else 0.0
     print(f"graded: {counts}; {summary['ran']} renders in {summary['seconds']:.1f} s "
           f"({rate:.2f}/s); report: {os.path.join(args.output, 'index.html')}")  # fmt: skip
     sys.stdout.flush()
     return 0
+
+
+def _write_pages(args: argparse.Namespace) -> list[str]:
+    """The web page of every scene a submission's shaders draw (pairs that were refused, or
+    pages naga cannot make, are left out: the report says why)."""
+    import tempfile
+    from pathlib import Path
+
+    from ..errors import A4Error
+    from ..grading import scene_table
+    from ..grading.report import slug
+    from ..grading.submissions import find_submissions
+    from ..grading.tasks import scene_path
+    from ..scene.parser import load_scene
+    from ..web.export import export_page
+
+    written = []
+    table = scene_table(args.scenes)
+    for sub in find_submissions(Path(args.submissions)):
+        pairs = [p for p in sub.pairs if not p.error and not p.missing]
+        with tempfile.TemporaryDirectory(prefix="a4pages-") as tmp:
+            for pair in pairs:
+                (Path(tmp) / f"{pair.shader}.vert").write_text(pair.vert, encoding="utf-8")
+                (Path(tmp) / f"{pair.shader}.frag").write_text(pair.frag, encoding="utf-8")
+            for name, ref, types in table:
+                if not types & {p.shader for p in pairs}:
+                    continue
+                out = Path(args.output) / "pages" / slug(sub.name) / f"{name}.html"
+                try:
+                    scene = load_scene(scene_path(ref), shader_dir=tmp)
+                    written.append(str(export_page(scene, out, args.size, backend="glsl")))
+                except A4Error as exc:
+                    print(f"a4wgpu: note: no page of {name} for {sub.name}: {exc.detail}")
+    return written

@@ -13,6 +13,7 @@ warning of ``getCompilationInfo()`` and of validation, at the file and line a pe
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import json
 import re
@@ -209,7 +210,14 @@ def user_modules(path: Path) -> list[WgslModule]:
     from ..shaders.providers import called_providers
 
     if _DIRECTIVE.search(text) or called_providers(text):
-        return [_variant_module(v) for v in shader_variants(path.stem, path.resolve())]
+        # Lines of the file are named as the user named it, as for a plain file.
+        resolved, given = str(path.resolve()), str(path)
+        return [
+            dataclasses.replace(
+                m, origins=tuple((given if f == resolved else f, n) for f, n in m.origins)
+            )
+            for m in (_variant_module(v) for v in shader_variants(path.stem, path.resolve()))
+        ]
     origins = tuple((str(path), i) for i in range(1, text.count("\n") + 2))
     return [WgslModule(str(path), text, origins, compute=tuple(_COMPUTE.findall(text)))]
 

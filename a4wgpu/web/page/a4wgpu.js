@@ -247,7 +247,9 @@
     const device = await adapter.requestDevice();
     device.addEventListener("uncapturederror", (e) => fail("WebGPU error: " + e.error.message));
     device.lost.then((info) => { if (info.reason !== "destroyed") fail("the WebGPU device was lost: " + info.message); });
+    const timings = api.timings = { start: performance.now() };  // ms since navigation
     const data = await decodeData(window.A4WGPU_DATA);
+    timings.data = performance.now();
     const bytes = ([offset, length]) => data.subarray(offset, offset + length);
     const { width, height } = scene;
     const U = GPUBufferUsage, T = GPUTextureUsage, S = GPUShaderStage;
@@ -277,6 +279,7 @@
       }
       return module;
     }));
+    timings.modules = performance.now();
     const pipelines = await Promise.all(scene.pipelines.map(async (p) => {
       const materialLayout = device.createBindGroupLayout({
         entries: p.material.map((e) => {
@@ -311,6 +314,7 @@
     // through a 2-D canvas (exact: premultiplying alpha 255 changes nothing) and writeTexture;
     // one with alpha through copyExternalImageToTexture, exact too but, on a software
     // adapter, about ten times slower.
+    timings.pipelines = performance.now();
     const scratch = new OffscreenCanvas(1, 1).getContext("2d", { willReadFrequently: true });
     const textures = await Promise.all(scene.textures.map(async (t) => {
       const texture = device.createTexture({
@@ -350,6 +354,7 @@
       return texture.createView({ dimension: t.cube ? "cube" : "2d" });
     }));
 
+    timings.textures = performance.now();
     const vertexBuffers = new Map();  // shared ranges (a mesh drawn twice) upload once
     const vertexBuffer = (range, usage) => {
       const key = range.join(":");
@@ -524,6 +529,7 @@
 
     draw();
     await device.queue.onSubmittedWorkDone();
+    timings.firstFrame = performance.now();
     if (!settled) { settled = true; show("", false); resolveReady(); }
   }
 
