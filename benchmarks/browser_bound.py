@@ -6,7 +6,8 @@ Runs the test that draws every bundled scene's page in headless Chromium and hol
 offscreen render (``test_exported_page_matches_the_offscreen_render``) at 200×150 and 400×300,
 with the scenes' generated textures and with course-size texture files
 (``tests/course_assets.py``), collects what each case measured — the largest difference away
-from silhouettes and the models' prediction there — and writes the table between the
+from silhouettes, the models' prediction there and, where the bound does not hold, how many
+pixels exceed it and by how much — and writes the table between the
 ``browser-bound`` markers of README.md.  The suite runs the 200×150 generated case and fails
 when the README's figures are not what it measures.  ``--check`` only prints the table.
 """
@@ -44,17 +45,14 @@ def main() -> None:
             cwd=ROOT, env=env, capture_output=True, text=True,
         )  # fmt: skip
         rows = [json.loads(line) for line in out.read_text().splitlines()] if out.exists() else []
-    failed = [
-        ln for ln in done.stdout.splitlines() if ln.startswith("FAILED") and "stale" not in ln
-    ]
-    bound_failures = [ln for ln in failed if "differ from the offscreen render" in ln]
-    if done.returncode != 0 and (bound_failures or not rows):
-        sys.exit(f"the browser test failed:\n{done.stdout[-4000:]}{done.stderr[-2000:]}")
+    if not rows:
+        sys.exit(f"the browser test measured nothing:\n{done.stdout[-4000:]}{done.stderr[-2000:]}")
     cells: dict[str, dict[str, str]] = {}
     for r in rows:
         w, h, textures = r["case"]
+        over = f", {r['over']} px over by ≤ {r['most_over']}" if r["over"] else ""
         cells.setdefault(r["scene"], {})[f"{w}x{h} {textures}"] = (
-            f"{r['max_abs_away']} ({r['model_max']})"
+            f"{r['max_abs_away']} ({r['model_max']}){over}"
         )
     lines = [
         f"| {scene} | " + " | ".join(cells[scene].get(c, "—") for c in CASES) + " |"

@@ -28,8 +28,11 @@ CUBE_SIZE = 2048
 FACES = ("posx", "negx", "posy", "negy", "posz", "negz")
 
 
-def _image(width: int, height: int, seed: int, normal_map: bool = False) -> np.ndarray:
-    """(H, W, 3) uint8: random waves drawn at 1/8 size, enlarged, and 12 levels of grain."""
+def _image(
+    width: int, height: int, seed: int, normal_map: bool = False, grain: int = 12
+) -> np.ndarray:
+    """(H, W, 3) uint8: random waves drawn at 1/8 size, enlarged, and ±``grain`` levels of
+    per-pixel grain (photographs; a height map is smooth, as terrain is)."""
     rng = np.random.default_rng(seed)
     y, x = np.mgrid[0 : height // 8, 0 : width // 8].astype(np.float32)
     low = np.zeros((height // 8, width // 8, 3), np.float32)
@@ -39,7 +42,7 @@ def _image(width: int, height: int, seed: int, normal_map: bool = False) -> np.n
         low += np.sin(x * k[0] + y * k[1] + phase)[..., None] * weight
     low = np.clip(128 + 40 * low / np.abs(low).max(), 0, 255).astype(np.uint8)
     smooth = np.asarray(Image.fromarray(low).resize((width, height), Image.BICUBIC), np.int16)
-    out = smooth + rng.integers(-12, 13, smooth.shape, dtype=np.int16)
+    out = smooth + rng.integers(-grain, grain + 1, smooth.shape, dtype=np.int16)
     if normal_map:  # mostly +Z: a plausible tangent-space normal map
         out[..., 2] = 230 + rng.integers(-6, 7, out.shape[:2], dtype=np.int16)
     return np.clip(out, 0, 255).astype(np.uint8)
@@ -54,7 +57,8 @@ def make_course_assets(folder: Path) -> Path:
     for seed, (name, (w, h)) in enumerate(TEXTURES.items()):
         path = folder / name
         path.parent.mkdir(parents=True, exist_ok=True)
-        pixels = _image(w, h, seed, normal_map="normalmaps" in name)
+        grain = 2 if "heightmap" in name or "bump" in name else 12
+        pixels = _image(w, h, seed, normal_map="normalmaps" in name, grain=grain)
         if path.suffix == ".png":
             Image.fromarray(pixels).save(path)
         else:

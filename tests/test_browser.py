@@ -193,12 +193,10 @@ def model_renders(scene, monkeypatch, size):
     return to8(swift), to8(lav), compared
 
 
-def check_against_offscreen(
-    scene, web, monkeypatch, backend="wgsl", model=None
-) -> dict[str, float]:
-    """Assert the bound of the module docstring against ``backend``'s render; return what was
-    measured.  ``model``: the scene the numpy models draw (the same scene with the built-in
-    shaders where ``scene`` runs a user's, which numpy cannot)."""
+def measure_against_offscreen(scene, web, monkeypatch, backend="wgsl", model=None) -> dict:
+    """What the bound of the module docstring compares, against ``backend``'s render.
+    ``model``: the scene the numpy models draw (the same scene with the built-in shaders where
+    ``scene`` runs a user's, which numpy cannot)."""
     H, W = web.shape[:2]
     offscreen = render(scene, (W, H), backend=backend).astype(int)
     swift, lav, compared = model_renders(model or scene, monkeypatch, (W, H))
@@ -208,20 +206,36 @@ def check_against_offscreen(
     predicted = np.abs(swift - lav)[..., :3].max(-1)
     over = compared & (diff > predicted + SLACK)
     worst = np.unravel_index(np.argmax(np.where(compared, diff - predicted, -999)), diff.shape)
-    assert not over.any(), (
-        f"{scene.name}: {over.sum()} pixels away from silhouettes differ from the offscreen "
-        f"render by more than the model predicts + {SLACK}; worst at (row, col) {worst}: page "
-        f"{web[worst][:3]}, offscreen {offscreen[worst][:3]}, SwiftShader model "
-        f"{swift[worst][:3]}, lavapipe model {lav[worst][:3]}"
-    )
-    # The mask leaves most of the picture compared: silhouettes are thin.
-    assert compared.mean() > 0.85, f"{scene.name}: only {compared.mean():.0%} of pixels compared"
     return {
         "max_abs_away": int(diff[compared].max()),
         "max_abs_all": int(diff.max()),
         "model_max": int(predicted[compared].max()),
         "compared": float(compared.mean()),
+        "over": int(over.sum()),
+        "most_over": int(np.max(np.where(compared, diff - predicted, 0))),
+        "worst": (
+            f"worst at (row, col) {tuple(int(i) for i in worst)}: page {web[worst][:3]}, "
+            f"offscreen {offscreen[worst][:3]}, SwiftShader model {swift[worst][:3]}, "
+            f"lavapipe model {lav[worst][:3]}"
+        ),
     }
+
+
+def assert_bound(scene, stats: dict) -> None:
+    assert stats["over"] == 0, (
+        f"{scene.name}: {stats['over']} pixels away from silhouettes differ from the offscreen "
+        f"render by more than the model predicts + {SLACK}; {stats['worst']}"
+    )
+    # The mask leaves most of the picture compared: silhouettes are thin.
+    share = stats["compared"]
+    assert share > 0.85, f"{scene.name}: only {share:.0%} of pixels compared"
+
+
+def check_against_offscreen(scene, web, monkeypatch, backend="wgsl", model=None) -> dict:
+    """Assert the bound of the module docstring; return what was measured."""
+    stats = measure_against_offscreen(scene, web, monkeypatch, backend, model)
+    assert_bound(scene, stats)
+    return stats
 
 
 # -- the export -----------------------------------------------------------------------------------
@@ -249,7 +263,7 @@ def readme_bound(scene: str, case_index: int) -> tuple[int, int] | None:
     for row in table.group(1).splitlines():
         cells = [c.strip() for c in row.strip("|").split("|")]
         if cells[0] == scene:
-            found = re.fullmatch(r"(\d+) \((\d+)\)", cells[1 + case_index])
+            found = re.match(r"(\d+) \((\d+)\)", cells[1 + case_index])
             return (int(found.group(1)), int(found.group(2))) if found else None
     return None
 
@@ -278,12 +292,13 @@ def test_exported_page_matches_the_offscreen_render(
         assert page.console() == []  # no WebGPU error or warning
     finally:
         page.close()
-    stats = check_against_offscreen(scene, web, monkeypatch)
+    stats = measure_against_offscreen(scene, web, monkeypatch)
     print(f"{scene.name} {width}x{height} {textures}: {stats}")
     out = os.environ.get("A4WGPU_BOUND_OUT")
     if out:  # benchmarks/browser_bound.py collects the figures
         with open(out, "a") as f:
             f.write(json.dumps({"scene": scene.name, "case": list(case), **stats}) + "\n")
+    assert_bound(scene, stats)
     # The README's table is this test's output: stale figures fail here.
     index = BOUND_CASES.index(case)
     measured = (stats["max_abs_away"], stats["model_max"])
