@@ -31,7 +31,12 @@ silhouettes means: the pixel's 3×3 neighbourhood shows one draw in both models,
 in it are within 25° of the pixel's own — where the surface turns faster than that within a
 pixel (the sky box's cube edges, the teapot's spout and rim in front of its body) a 1/32-pixel
 shift changes which surface is seen, and both models place that edge only to the sub-pixel
-grid.  Measured: page vs S and lavapipe vs L agree to 1 level almost everywhere.
+grid.  A step in depth inside one draw (``depth_steps``: the terrain's ridges hiding the slope
+behind them) is such an edge too.  Measured: page vs S and lavapipe vs L agree to 1 level
+almost everywhere.  The README's table of these figures, at 200×150 and 400×300, with the
+generated and with course-size file textures, is written by benchmarks/browser_bound.py from
+``test_exported_page_matches_the_offscreen_render``; the suite runs its 200×150 column and
+fails when the table is stale.
 """
 
 from __future__ import annotations
@@ -226,9 +231,10 @@ def assert_bound(scene, stats: dict) -> None:
         f"{scene.name}: {stats['over']} pixels away from silhouettes differ from the offscreen "
         f"render by more than the model predicts + {SLACK}; {stats['worst']}"
     )
-    # The mask leaves most of the picture compared: silhouettes are thin.
+    # The mask leaves most of the picture compared: silhouettes are thin.  The most folded
+    # surface, the displaced terrain with DISPLACED_NORMALS (creases and ridges), keeps 80 %.
     share = stats["compared"]
-    assert share > 0.85, f"{scene.name}: only {share:.0%} of pixels compared"
+    assert share > 0.78, f"{scene.name}: only {share:.0%} of pixels compared"
 
 
 def check_against_offscreen(scene, web, monkeypatch, backend="wgsl", model=None) -> dict:
@@ -307,6 +313,23 @@ def test_exported_page_matches_the_offscreen_render(
         f"({textures} textures): this test measures {measured[0]} ({measured[1]}); "
         "regenerate it with .venv/bin/python benchmarks/browser_bound.py"
     )
+
+
+def test_texture_with_alpha_keeps_its_colours(browser, tmp_path, monkeypatch):
+    """A PNG whose alpha runs down to 0 (as a course texture with a transparent region may):
+    its colour channels reach the shader unpremultiplied, as the renderer uploads them."""
+    rng = np.random.default_rng(7)
+    rgba = rng.integers(0, 256, (32, 64, 4), dtype=np.uint8)
+    rgba[..., 3] = np.linspace(0, 255, 64, dtype=np.uint8)[None, :]
+    earth = tmp_path / "assets" / "data" / "textures" / "Earth.png"
+    earth.parent.mkdir(parents=True)
+    Image.fromarray(rgba, "RGBA").save(earth)
+    scene = load_scene(ROOT / "scenes" / "TestScenePhong.xml", asset_path=[tmp_path / "assets"])
+    assert scene.textures["EarthTexture"].file == earth
+    html = export_page(scene, tmp_path / "page", (W, H))
+    page, web = page_pixels(browser, html)
+    page.close()
+    check_against_offscreen(scene, web, monkeypatch)
 
 
 def test_flag_variants_in_the_page(browser, tmp_path, flag_scene, monkeypatch):
@@ -524,6 +547,7 @@ def test_page_says_clearly_when_there_is_no_webgpu(browser, tmp_path, init, expe
             page.evaluate("window.a4wgpu.ready")
         shown = page.evaluate("document.getElementById('message').textContent")
         assert shown.startswith(expected)
+        assert page.evaluate("window.a4wgpu.ready.catch((e) => e.message)") == shown
         assert page.evaluate("document.getElementById('message').className") == "error"
         status = page.evaluate("document.getElementById('status').textContent")
         assert status == "stopped: the scene cannot be drawn (see above)"
