@@ -198,13 +198,15 @@ def model_renders(scene, monkeypatch, size):
     return to8(swift), to8(lav), compared
 
 
-def measure_against_offscreen(scene, web, monkeypatch, backend="wgsl", model=None) -> dict:
+def measure_against_offscreen(
+    scene, web, monkeypatch, backend="wgsl", model=None, models=None
+) -> dict:
     """What the bound of the module docstring compares, against ``backend``'s render.
     ``model``: the scene the numpy models draw (the same scene with the built-in shaders where
-    ``scene`` runs a user's, which numpy cannot)."""
+    ``scene`` runs a user's, which numpy cannot); ``models``: its ``model_renders``, if made."""
     H, W = web.shape[:2]
     offscreen = render(scene, (W, H), backend=backend).astype(int)
-    swift, lav, compared = model_renders(model or scene, monkeypatch, (W, H))
+    swift, lav, compared = models or model_renders(model or scene, monkeypatch, (W, H))
     web = web.astype(int)
     assert web.shape == (H, W, 4) and (web[..., 3] == 255).all()
     diff = np.abs(web - offscreen)[..., :3].max(-1)
@@ -237,9 +239,11 @@ def assert_bound(scene, stats: dict) -> None:
     assert share > 0.78, f"{scene.name}: only {share:.0%} of pixels compared"
 
 
-def check_against_offscreen(scene, web, monkeypatch, backend="wgsl", model=None) -> dict:
+def check_against_offscreen(
+    scene, web, monkeypatch, backend="wgsl", model=None, models=None
+) -> dict:
     """Assert the bound of the module docstring; return what was measured."""
-    stats = measure_against_offscreen(scene, web, monkeypatch, backend, model)
+    stats = measure_against_offscreen(scene, web, monkeypatch, backend, model, models)
     assert_bound(scene, stats)
     return stats
 
@@ -478,30 +482,31 @@ def test_glsl_student_pages_match_the_glsl_backend(browser, tmp_path, monkeypatc
     """A student's GLSL pair exported (naga's WGSL of the glsl backend's Vulkan GLSL): each
     page matches `render --backend glsl` within the bound, and the slip shows."""
     path = ROOT / "scenes" / "TestSceneCookTorrance.xml"
-    model = load_scene(path)
+    size = (W // 2, H // 2)
+    models = model_renders(load_scene(path), monkeypatch, size)  # the same for both
     pages = {}
     for slip in (False, True):
         shaders = _student_pair(tmp_path / f"student-{slip}", slip)
         scene = load_scene(path, shader_dir=shaders)
-        html = export_page(scene, tmp_path / f"page-{slip}", (W, H), browser=browser)
+        html = export_page(scene, tmp_path / f"page-{slip}", size, browser=browser)
         text = "".join(f.read_text() for f in html.parent.iterdir())
         assert "CookTorrance.frag as naga's WGSL" in text
         assert str(tmp_path) not in text and str(ROOT) not in text  # no folder of this machine
         page, pages[slip] = page_pixels(browser, html)
         page.close()
-        stats = check_against_offscreen(scene, pages[slip], monkeypatch, "glsl", model)
+        stats = check_against_offscreen(scene, pages[slip], monkeypatch, "glsl", models=models)
         print(f"student slip={slip}: {stats}")
     # Four lights: the slip adds the ambient term three times too often, on every pixel of
-    # the Cook-Torrance spheres (716 at 200×150): 25 levels brighter there, darker nowhere.
+    # the Cook-Torrance spheres (179 at 100×75): 25 levels brighter there, darker nowhere.
     raised = pages[True].astype(int)[..., :3] - pages[False].astype(int)[..., :3]
-    assert (raised.max(-1) >= 20).sum() > 600
+    assert (raised.max(-1) >= 20).sum() > 150
     assert raised.min() >= -1
 
 
 def test_the_glsl_reference_as_a_page(browser, tmp_path, monkeypatch):
     """--backend glsl: the package's glsl_ref/ through naga-wasm draws as the glsl backend."""
     scene = load_scene(ROOT / "scenes" / "TestSceneNormalMapped.xml")
-    html = export_page(scene, tmp_path / "page", (W, H), backend="glsl", browser=browser)
+    html = export_page(scene, tmp_path / "page", (W // 2, H // 2), backend="glsl", browser=browser)
     assert "NormalMapped.frag as naga's WGSL" in (html.parent / "scene.js").read_text()
     page, web = page_pixels(browser, html)
     page.close()
@@ -784,18 +789,18 @@ def test_mouse_drag_and_wheel_in_the_page(browser, tmp_path):
         page.close()
 
 
-def test_grade_writes_each_submissions_page(browser, tmp_path, capsys):
-    """grade --pages: each submission's page draws its own shader (the slip shows)."""
-    klass = tmp_path / "class"
-    for name, slip in (("alice", False), ("bob", True)):
-        _student_pair(klass / name, slip)
-    scene = ROOT / "scenes" / "TestSceneCookTorrance.xml"
-    argv = ["grade", str(klass), "-o", str(tmp_path / "report"), "--scenes", str(scene),
-            "--size", "40x30", "--workers", "1", "-q", "--pages"]  # fmt: skip
+def test_grade_writes_each_submissions_page(browser, tmp_path, capsys, monkeypatch):
+    """grade --pages: a submission's page draws its own shader (the slip), as the glsl
+    backend renders it."""
+    _student_pair(tmp_path / "class" / "bob", slip=True)
+    path = ROOT / "scenes" / "TestSceneCookTorrance.xml"
+    argv = ["grade", str(tmp_path / "class"), "-o", str(tmp_path / "report"), "--scenes",
+            str(path), "--size", "40x30", "--workers", "1", "-q", "--pages"]  # fmt: skip
     assert main(argv) == 0
-    assert "pages: 2 written under" in capsys.readouterr().out
-    pages = sorted((tmp_path / "report" / "pages").glob("*/TestSceneCookTorrance.html"))
-    assert [p.parent.name.split("-")[0] for p in pages] == ["alice", "bob"]
-    alice, bob = (read_page_pixels(p, browser).astype(int) for p in pages)
-    assert alice.shape == (30, 40, 4)
-    assert (bob[..., :3] - alice[..., :3]).max() >= 20 and (bob - alice).min() >= -1
+    assert f"pages: 1 written under {tmp_path / 'report' / 'pages'}" in capsys.readouterr().out
+    (page,) = (tmp_path / "report" / "pages").glob("bob-*/TestSceneCookTorrance.html")
+    web = read_page_pixels(page, browser)
+    scene = load_scene(path, shader_dir=tmp_path / "class" / "bob")
+    check_against_offscreen(scene, web, monkeypatch, "glsl", load_scene(path))
+    correct = render(load_scene(path), (40, 30), backend="glsl").astype(int)
+    assert (web[..., :3].astype(int) - correct[..., :3]).max() >= 20  # the slip shows

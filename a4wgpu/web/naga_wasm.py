@@ -9,6 +9,7 @@ folder; ``make setup-test`` installs it.
 
 from __future__ import annotations
 
+import functools
 import json
 import os
 import shutil
@@ -49,8 +50,9 @@ class NagaWasm:
     entry: Path
 
 
+@functools.cache
 def find_naga_wasm() -> NagaWasm | None:
-    """Node.js and naga-wasm, or None when either is missing."""
+    """Node.js and naga-wasm, or None when either is missing (looked up once a process)."""
     node = shutil.which("node")
     if node is None:
         return None
@@ -59,19 +61,21 @@ def find_naga_wasm() -> NagaWasm | None:
         candidates.append(Path(os.environ[NAGA_WASM_ENV]))
     candidates += [Path.cwd() / "node_modules" / "naga-wasm"]
     candidates += [Path(__file__).resolve().parents[2] / "node_modules" / "naga-wasm"]
-    try:
+    for folder in candidates:
+        if (folder / "dist" / "node.js").is_file():
+            return NagaWasm(node, folder / "dist" / "node.js")
+    try:  # npm's global folder last: asking npm takes a second or two
         root = subprocess.run(
             ["npm", "root", "-g"], capture_output=True, text=True, timeout=20, check=False
         ).stdout.strip()
-        if root:
-            candidates.append(Path(root) / "naga-wasm")
     except (OSError, subprocess.SubprocessError):
-        pass
-    for folder in candidates:
-        entry = folder / "dist" / "node.js"
-        if entry.is_file():
-            return NagaWasm(node, entry)
-    return None
+        return None
+    entry = Path(root) / "naga-wasm" / "dist" / "node.js"
+    return NagaWasm(node, entry) if root and entry.is_file() else None
+
+
+# (450 text, stage) → WGSL: a page of many variants, or many pages, runs Node once per text.
+_MADE: dict[tuple[str, str], str] = {}
 
 
 def glsl_to_wgsl(
@@ -79,6 +83,13 @@ def glsl_to_wgsl(
 ) -> list[str | A4Error]:
     """naga's WGSL of each ``(glsl 450 text, "vertex" | "fragment")``, or the error naga gave
     for it (an :class:`A4Error` without a file: the caller knows which shader it was)."""
+    todo = list(dict.fromkeys(s for s in stages if s not in _MADE))
+    made = dict(zip(todo, _run(todo, naga))) if todo else {}
+    _MADE.update((k, v) for k, v in made.items() if isinstance(v, str))
+    return [_MADE.get(s) or made[s] for s in stages]
+
+
+def _run(stages: list[tuple[str, str]], naga: NagaWasm | None) -> list[str | A4Error]:
     naga = naga or find_naga_wasm()
     if naga is None:
         raise A4Error(
