@@ -320,11 +320,10 @@ def test_exported_page_matches_the_offscreen_render(
 
 
 def test_texture_with_alpha_keeps_its_colours(browser, tmp_path, monkeypatch):
-    """A PNG whose alpha runs down to 0 (as a course texture with a transparent region may):
-    its colour channels reach the shader unpremultiplied, as the renderer uploads them."""
-    rng = np.random.default_rng(7)
-    rgba = rng.integers(0, 256, (32, 64, 4), dtype=np.uint8)
-    rgba[..., 3] = np.linspace(0, 255, 64, dtype=np.uint8)[None, :]
+    """A PNG with alpha below 255 (random, down to 0, on every texel): its colour channels
+    reach the shader unpremultiplied, as the renderer uploads them (through a 2-D canvas they
+    would be premultiplied: RGB lost where alpha is small)."""
+    rgba = np.random.default_rng(7).integers(0, 256, (32, 64, 4), dtype=np.uint8)
     earth = tmp_path / "assets" / "data" / "textures" / "Earth.png"
     earth.parent.mkdir(parents=True)
     Image.fromarray(rgba, "RGBA").save(earth)
