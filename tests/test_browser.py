@@ -803,3 +803,20 @@ def test_grade_writes_each_submissions_page(browser, tmp_path, capsys, monkeypat
     check_against_offscreen(scene, web, monkeypatch, "glsl", load_scene(path))
     correct = render(load_scene(path), (40, 30), backend="glsl").astype(int)
     assert (web[..., :3].astype(int) - correct[..., :3]).max() >= 20  # the slip shows
+
+
+def test_glsl_page_without_naga_wasm_says_how_to_get_it(tmp_path, capsys, monkeypatch):
+    from a4wgpu.web import naga_wasm
+
+    monkeypatch.setattr(naga_wasm, "find_naga_wasm", lambda: None)
+    monkeypatch.setattr(naga_wasm, "_MADE", {})
+    monkeypatch.setenv(chromium.CHROMIUM_ENV, str(tmp_path / "no-such-chromium"))
+    scene = ROOT / "scenes" / "TestScenePhong.xml"
+    argv = ["export", str(scene), "--backend", "glsl", "-o", str(tmp_path / "web")]
+    assert main(argv) == 2
+    assert capsys.readouterr().err == (
+        "a4wgpu: error: a GLSL material needs naga-wasm to become WGSL for the page; install "
+        "Node.js and run 'npm install naga-wasm@30.1.0' in the working directory (or point "
+        "A4WGPU_NAGA_WASM at its folder)\n"
+    )
+    assert not (tmp_path / "web").exists()
