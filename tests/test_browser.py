@@ -590,6 +590,15 @@ def test_camera_and_exposure_keys_are_the_viewers(browser, tmp_path, monkeypatch
             for name in reversed(names):
                 viewer.key_up(name)
         assert page.evaluate("window.a4wgpu.controller.held.size") == 0
+        # Shift started the page's animation loop; it ends at its next frame (nothing held),
+        # before the scripted steps below, which must not meet a tick of real time.
+        page.evaluate(
+            "new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)))"
+        )
+        # Exposure up twice, down once, and the camera where it was.
+        assert page.evaluate("window.a4wgpu.controller.world") == list(
+            scene.camera.world.astype(np.float64).ravel()
+        )
         # Held keys, a drag, the wheel and orbit mode, through the page's controller.
         steps = [
             ("key_down", "w"), ("update", 0.25), ("key_up", "w"),
