@@ -64,10 +64,8 @@ def run(args: argparse.Namespace) -> int:
         if browser is not None:
             verdict = check_modules(bundle, browser)
         page = write_page(bundle, scene, args.output)
-        folder = page.parent
         size = sum(f.stat().st_size for f in _written(page)) / 1e6
-        print(f"{page}  ({width}x{height}, {args.backend}, {size:.1f} MB); open it in a WebGPU "
-              f"browser, or serve it: python3 -m http.server -d {folder}")  # fmt: skip
+        print(f"{page}  ({width}x{height}, {args.backend}, {size:.1f} MB); {open_hint(page)}")
         print(f"  {verdict}")
         if args.screenshot:
             from ..io.files import write_png
@@ -79,6 +77,16 @@ def run(args: argparse.Namespace) -> int:
         if browser is not None:
             browser.close()
     return 0
+
+
+def open_hint(page: Path) -> str:
+    """How to open the page: a single file from disk (it needs no server); a folder from disk
+    or served, with the URL to open."""
+    url = page.resolve().as_uri()
+    if page.name != "index.html":
+        return f"open it in a WebGPU browser: {url} (one file: no server needed)"
+    return (f"open it in a WebGPU browser: {url}, or serve the folder: python3 -m http.server "
+            f"-d {page.parent} and open http://localhost:8000/")  # fmt: skip
 
 
 def _written(page: Path) -> list[Path]:

@@ -29,6 +29,7 @@ from ..errors import A4Error, ShaderError
 from ..io.files import png_bytes
 from ..resources.cubemaps import face_files
 from ..resources.loader import ResourceCache, decl_key, located
+from ..scene import transforms
 from ..scene.model import Scene
 from ..shaders import interface
 from ..shaders.providers import TEXTURE_BINDINGS
@@ -248,30 +249,40 @@ def build_bundle(
         language = "glsl" if user_glsl else backend
         return derive_variant(scene, material, language, shader_backend(language).scan_source)
 
-    objects = [(obj, variant_of(scene.material_of(obj))) for obj in scene.drawables()]
-    variants = list(dict.fromkeys(v for _, v in objects))
+    # Per object: its variant and whether its world matrix mirrors (clockwise front faces,
+    # as the GPU renderer draws it).
+    objects = [
+        (obj, variant_of(scene.material_of(obj)), transforms.mirrors(obj.world))
+        for obj in scene.drawables()
+    ]
+    variants = list(dict.fromkeys(v for _, v, _ in objects))
     glsl = _glsl_modules([v for v in variants if v.backend == "glsl"])
     modules: list[WgslModule] = []
-    pipelines: dict[Variant, int] = {}
-    pipeline_list: list[dict[str, Any]] = []
+    stages: dict[Variant, list[list[Any]]] = {}
     for variant in variants:
         if variant.backend == "glsl":
             vs, fs = glsl[variant]
-            stages = [(vs, "main"), (fs, "main")]
+            entries = [(vs, "main"), (fs, "main")]
         else:
             (module,) = _wgsl_modules(variant)
-            stages = [(module, "vs_main"), (module, "fs_main")]
-        indices = []
-        for module, entry in stages:
+            entries = [(module, "vs_main"), (module, "fs_main")]
+        stages[variant] = []
+        for module, entry in entries:
             if module not in modules:
                 modules.append(module)
-            indices.append([modules.index(module), entry])
-        pipelines[variant] = len(pipeline_list)
+            stages[variant].append([modules.index(module), entry])
+    pipelines: dict[tuple[Variant, bool], int] = {}
+    pipeline_list: list[dict[str, Any]] = []
+    for _, variant, mirrored in objects:
+        if (variant, mirrored) in pipelines:
+            continue
+        pipelines[variant, mirrored] = len(pipeline_list)
         pipeline_list.append(
             {
                 "key": page_key(variant),
-                "vertex": indices[0],
-                "fragment": indices[1],
+                "frontFace": "cw" if mirrored else "ccw",
+                "vertex": stages[variant][0],
+                "fragment": stages[variant][1],
                 "attributes": [
                     {
                         "name": a,
@@ -284,9 +295,11 @@ def build_bundle(
             }
         )
 
+    values = interface.frame_values(scene, width, height)
+    origin = values.origin  # objects are packed relative to it, as GpuRenderer.prepare does
     meshes: dict[tuple[Any, ...], dict[str, Any]] = {}
     draws = []
-    for obj, variant in objects:
+    for obj, variant, mirrored in objects:
         material = scene.material_of(obj)
         assert obj.mesh is not None
         decl = scene.meshes[obj.mesh]
@@ -307,9 +320,9 @@ def build_bundle(
         draws.append(
             {
                 "name": obj.name,
-                "pipeline": pipelines[variant],
+                "pipeline": pipelines[variant, mirrored],
                 **meshes[mesh_key],
-                "object": blob.add(interface.pack_object(obj)),
+                "object": blob.add(interface.pack_object(obj, origin)),
                 "material": blob.add(interface.pack_material(material)),
                 "textures": [
                     [TEXTURE_BINDINGS[slot], texture(slot, material)]
@@ -318,7 +331,6 @@ def build_bundle(
             }
         )
 
-    values = interface.frame_values(scene, width, height)
     camera = scene.camera
     description = {
         "format": FORMAT_VERSION,
@@ -331,6 +343,7 @@ def build_bundle(
             "floats": FRAME_FLOATS,
             "proj": values.proj.ravel().tolist(),  # row-major float64
             "world": camera.world.astype(np.float64).ravel().tolist(),
+            "origin": [float(c) for c in origin],  # the render origin positions are relative to
             "exposure": float(camera.exposure),
         },
         "controls": controls(),
