@@ -396,10 +396,10 @@ def test_export_command(tmp_path, capsys, commands_share_the_browser, monkeypatc
     argv = ["export", str(scene), "-o", str(tmp_path / "web"), "--size", "64x48"]
     assert main([*argv, "--screenshot", str(shot)]) == 0
     out = capsys.readouterr().out.splitlines()
-    assert out[0].startswith(f"{tmp_path / 'web' / 'index.html'}  (64x48, wgsl, ")
     assert re.fullmatch(
-        r"  2 module\(s\) checked by Chrome/[\d.]+ \(Tint\): no errors, no warnings", out[1]
+        r"WGSL: 2 module\(s\) checked by Chrome/[\d.]+ \(Tint\): no errors, no warnings", out[0]
     )
+    assert out[1].startswith(f"{tmp_path / 'web' / 'index.html'}  (64x48, wgsl, ")
     assert out[2] == f"{shot}  (the page's first frame, drawn by headless Chromium)"
     png = np.asarray(Image.open(shot))
     assert png.shape == (48, 64, 4)
@@ -427,8 +427,8 @@ def test_export_command(tmp_path, capsys, commands_share_the_browser, monkeypatc
     assert not (tmp_path / "none").exists() and not (tmp_path / "none.png").exists()
     assert main(nothing) == 0
     out = capsys.readouterr().out.splitlines()
-    assert out[1].startswith(
-        "  not checked by a browser's WGSL compiler (Tint): "
+    assert out[0].startswith(
+        "WGSL: not checked by a browser's WGSL compiler (Tint): "
         f"{chromium.CHROMIUM_ENV}={tmp_path / 'no-such-chromium'} is not an executable"
     )
     assert (tmp_path / "none" / "index.html").is_file()

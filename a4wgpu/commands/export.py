@@ -65,8 +65,8 @@ def run(args: argparse.Namespace) -> int:
             verdict = check_modules(bundle, browser)
         page = write_page(bundle, scene, args.output)
         size = sum(f.stat().st_size for f in _written(page)) / 1e6
+        print(f"WGSL: {verdict}")
         print(f"{page}  ({width}x{height}, {args.backend}, {size:.1f} MB); {open_hint(page)}")
-        print(f"  {verdict}")
         if args.screenshot:
             from ..io.files import write_png
             from ..web.export import read_page_pixels
