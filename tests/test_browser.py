@@ -31,7 +31,12 @@ silhouettes means: the pixel's 3×3 neighbourhood shows one draw in both models,
 in it are within 25° of the pixel's own — where the surface turns faster than that within a
 pixel (the sky box's cube edges, the teapot's spout and rim in front of its body) a 1/32-pixel
 shift changes which surface is seen, and both models place that edge only to the sub-pixel
-grid.  Measured: page vs S and lavapipe vs L agree to 1 level almost everywhere.
+grid.  A step in depth inside one draw (``depth_steps``: the terrain's ridges hiding the slope
+behind them) is such an edge too.  Measured: page vs S and lavapipe vs L agree to 1 level
+almost everywhere.  The README's table of these figures, at 200×150 and 400×300, with the
+generated and with course-size file textures, is written by benchmarks/browser_bound.py from
+``test_exported_page_matches_the_offscreen_render``; the suite runs its 200×150 column and
+fails when the table is stale.
 """
 
 from __future__ import annotations
@@ -40,6 +45,8 @@ import base64
 import dataclasses
 import functools
 import http.server
+import json
+import os
 import re
 import threading
 import time
@@ -65,6 +72,7 @@ SCENES = sorted((ROOT / "scenes").glob("*.xml"))
 W, H = 200, 150
 SLACK = 2  # levels beyond the model's prediction (see the module docstring)
 CREASE_DEGREES = 25.0
+DEPTH_STEP = 4.0  # a depth difference this many times both neighbours' is a step
 SWIFTSHADER_SUBPIXEL = 16  # 4 sub-pixel bits
 
 
@@ -122,9 +130,34 @@ def read_pixels(page) -> np.ndarray:
 # -- the two GPUs' rules, in the numpy float64 backend -----------------------------------------
 
 
-def model_renders(scene, monkeypatch):
+def depth_steps(depth: np.ndarray, ids: np.ndarray) -> np.ndarray:
+    """Pixels beside a step in depth inside one draw: where a surface hides another part of
+    itself (the terrain's ridges).  Depth (z/w) is affine in screen space on a triangle, so
+    along a row or column of one surface its differences change slowly; a difference more
+    than ``DEPTH_STEP`` times both of its neighbours is a step, and the pixels on either side
+    of it border two surfaces, as a silhouette does."""
+    step = np.zeros(depth.shape, bool)
+    for axis in (0, 1):
+        d = np.moveaxis(depth, axis, 0)
+        same = np.moveaxis(ids, axis, 0)
+        diff = np.abs(np.diff(d, axis=0))
+        both = (same[1:] == same[:-1]) & (same[1:] >= 0)
+        around = np.maximum(
+            np.pad(diff[:-1], [(1, 0), (0, 0)], mode="edge"),
+            np.pad(diff[1:], [(0, 1), (0, 0)], mode="edge"),
+        )
+        jump = both & (diff > DEPTH_STEP * around) & (diff > 1e-7)
+        mark = np.zeros(d.shape, bool)
+        mark[1:] |= jump
+        mark[:-1] |= jump
+        step |= np.moveaxis(mark, 0, axis)
+    return step
+
+
+def model_renders(scene, monkeypatch, size):
     """(S, L, compared): the SwiftShader and lavapipe models as rgba8 (int) and the pixels away
     from silhouettes (module docstring)."""
+    W, H = size
     plain = raster.to_screen
 
     def snapped(*args, **kwargs):
@@ -154,49 +187,113 @@ def model_renders(scene, monkeypatch):
     crease = np.zeros((H, W), bool)
     cos_limit = np.cos(np.radians(CREASE_DEGREES))
     pad = lambda a: np.pad(a, [(1, 1), (1, 1)] + [(0, 0)] * (a.ndim - 2), mode="edge")  # noqa: E731
-    p_ids, p_swift, p_n = pad(ids), pad(ids_swift), pad(normals)
+    steps = depth_steps(fragments.depth.reshape(H, W), ids)
+    p_ids, p_swift, p_n, p_steps = pad(ids), pad(ids_swift), pad(normals), pad(steps)
     for dy in range(3):
         for dx in range(3):
             win = np.s_[dy : dy + H, dx : dx + W]
-            edge |= (p_ids[win] != ids) | (p_swift[win] != ids)
+            edge |= (p_ids[win] != ids) | (p_swift[win] != ids) | p_steps[win]
             crease |= np.sum(p_n[win] * normals, axis=-1) < cos_limit
     compared = ~edge & ~(crease & (ids >= 0))
     return to8(swift), to8(lav), compared
 
 
-def check_against_offscreen(scene, web, monkeypatch) -> dict[str, float]:
-    """Assert the bound of the module docstring; return what was measured."""
-    offscreen = render(scene, (W, H)).astype(int)
-    swift, lav, compared = model_renders(scene, monkeypatch)
+def measure_against_offscreen(
+    scene, web, monkeypatch, backend="wgsl", model=None, models=None
+) -> dict:
+    """What the bound of the module docstring compares, against ``backend``'s render.
+    ``model``: the scene the numpy models draw (the same scene with the built-in shaders where
+    ``scene`` runs a user's, which numpy cannot); ``models``: its ``model_renders``, if made."""
+    H, W = web.shape[:2]
+    offscreen = render(scene, (W, H), backend=backend).astype(int)
+    swift, lav, compared = models or model_renders(model or scene, monkeypatch, (W, H))
     web = web.astype(int)
     assert web.shape == (H, W, 4) and (web[..., 3] == 255).all()
     diff = np.abs(web - offscreen)[..., :3].max(-1)
     predicted = np.abs(swift - lav)[..., :3].max(-1)
     over = compared & (diff > predicted + SLACK)
     worst = np.unravel_index(np.argmax(np.where(compared, diff - predicted, -999)), diff.shape)
-    assert not over.any(), (
-        f"{scene.name}: {over.sum()} pixels away from silhouettes differ from the offscreen "
-        f"render by more than the model predicts + {SLACK}; worst at (row, col) {worst}: page "
-        f"{web[worst][:3]}, offscreen {offscreen[worst][:3]}, SwiftShader model "
-        f"{swift[worst][:3]}, lavapipe model {lav[worst][:3]}"
-    )
-    # The mask leaves most of the picture compared: silhouettes are thin.
-    assert compared.mean() > 0.85, f"{scene.name}: only {compared.mean():.0%} of pixels compared"
     return {
         "max_abs_away": int(diff[compared].max()),
         "max_abs_all": int(diff.max()),
         "model_max": int(predicted[compared].max()),
         "compared": float(compared.mean()),
+        "over": int(over.sum()),
+        "most_over": int(np.max(np.where(compared, diff - predicted, 0))),
+        "worst": (
+            f"worst at (row, col) {tuple(int(i) for i in worst)}: page {web[worst][:3]}, "
+            f"offscreen {offscreen[worst][:3]}, SwiftShader model {swift[worst][:3]}, "
+            f"lavapipe model {lav[worst][:3]}"
+        ),
     }
+
+
+def assert_bound(scene, stats: dict) -> None:
+    assert stats["over"] == 0, (
+        f"{scene.name}: {stats['over']} pixels away from silhouettes differ from the offscreen "
+        f"render by more than the model predicts + {SLACK}; {stats['worst']}"
+    )
+    # The mask leaves most of the picture compared: silhouettes are thin.  The most folded
+    # surface, the displaced terrain with DISPLACED_NORMALS (creases and ridges), keeps 80 %.
+    share = stats["compared"]
+    assert share > 0.78, f"{scene.name}: only {share:.0%} of pixels compared"
+
+
+def check_against_offscreen(
+    scene, web, monkeypatch, backend="wgsl", model=None, models=None
+) -> dict:
+    """Assert the bound of the module docstring; return what was measured."""
+    stats = measure_against_offscreen(scene, web, monkeypatch, backend, model, models)
+    assert_bound(scene, stats)
+    return stats
 
 
 # -- the export -----------------------------------------------------------------------------------
 
 
+# The bound's cases: (width, height, textures) where textures is "generated" (the scenes'
+# stand-ins) or "files" (course-size files, tests/course_assets.py).  The suite runs the first;
+# benchmarks/browser_bound.py runs all four and writes the README's table.
+BOUND_CASES = [(200, 150, "generated"), (200, 150, "files"), (400, 300, "generated"),
+               (400, 300, "files")]  # fmt: skip
+CASES = [
+    c
+    for c in BOUND_CASES
+    if os.environ.get("A4WGPU_BOUND_CASES", "suite") == "all" or c == (W, H, "generated")
+]
+README = ROOT / "README.md"
+TABLE = re.compile(r"<!-- browser-bound.*?-->\n(.*?)<!-- /browser-bound -->", re.S)
+
+
+def readme_bound(scene: str, case_index: int) -> tuple[int, int] | None:
+    """(measured, predicted) of the README's table for ``scene`` and case ``case_index``."""
+    table = TABLE.search(README.read_text())
+    if table is None:
+        return None
+    for row in table.group(1).splitlines():
+        cells = [c.strip() for c in row.strip("|").split("|")]
+        if cells[0] == scene:
+            found = re.match(r"(\d+) \((\d+)\)", cells[1 + case_index])
+            return (int(found.group(1)), int(found.group(2))) if found else None
+    return None
+
+
+@pytest.fixture(scope="module")
+def course_assets(tmp_path_factory):
+    import course_assets
+
+    return course_assets.make_course_assets(tmp_path_factory.mktemp("course-assets"))
+
+
+@pytest.mark.parametrize("case", CASES, ids=[f"{w}x{h}-{t}" for w, h, t in CASES])
 @pytest.mark.parametrize("path", SCENES, ids=[p.stem for p in SCENES])
-def test_exported_page_matches_the_offscreen_render(browser, tmp_path, path, monkeypatch):
-    scene = load_scene(path)
-    html = export_page(scene, tmp_path / "page", (W, H))
+def test_exported_page_matches_the_offscreen_render(
+    browser, tmp_path, path, case, monkeypatch, request
+):
+    width, height, textures = case
+    assets = [request.getfixturevalue("course_assets")] if textures == "files" else []
+    scene = load_scene(path, asset_path=assets)
+    html = export_page(scene, tmp_path / "page", (width, height))
     assert sorted(p.name for p in html.parent.iterdir()) == ["a4wgpu.js", "index.html", "scene.js"]
     page, web = page_pixels(browser, html)
     try:
@@ -205,8 +302,37 @@ def test_exported_page_matches_the_offscreen_render(browser, tmp_path, path, mon
         assert page.console() == []  # no WebGPU error or warning
     finally:
         page.close()
-    stats = check_against_offscreen(scene, web, monkeypatch)
-    print(f"{scene.name}: {stats}")
+    stats = measure_against_offscreen(scene, web, monkeypatch)
+    print(f"{scene.name} {width}x{height} {textures}: {stats}")
+    out = os.environ.get("A4WGPU_BOUND_OUT")
+    if out:  # benchmarks/browser_bound.py collects the figures
+        with open(out, "a") as f:
+            f.write(json.dumps({"scene": scene.name, "case": list(case), **stats}) + "\n")
+    assert_bound(scene, stats)
+    # The README's table is this test's output: stale figures fail here.
+    index = BOUND_CASES.index(case)
+    measured = (stats["max_abs_away"], stats["model_max"])
+    assert readme_bound(scene.name, index) == measured, (
+        f"README.md's browser bound table is stale for {scene.name} at {width}x{height} "
+        f"({textures} textures): this test measures {measured[0]} ({measured[1]}); "
+        "regenerate it with .venv/bin/python benchmarks/browser_bound.py"
+    )
+
+
+def test_texture_with_alpha_keeps_its_colours(browser, tmp_path, monkeypatch):
+    """A PNG with alpha below 255 (random, down to 0, on every texel): its colour channels
+    reach the shader unpremultiplied, as the renderer uploads them (through a 2-D canvas they
+    would be premultiplied: RGB lost where alpha is small)."""
+    rgba = np.random.default_rng(7).integers(0, 256, (32, 64, 4), dtype=np.uint8)
+    earth = tmp_path / "assets" / "data" / "textures" / "Earth.png"
+    earth.parent.mkdir(parents=True)
+    Image.fromarray(rgba, "RGBA").save(earth)
+    scene = load_scene(ROOT / "scenes" / "TestScenePhong.xml", asset_path=[tmp_path / "assets"])
+    assert scene.textures["EarthTexture"].file == earth
+    html = export_page(scene, tmp_path / "page", (W, H))
+    page, web = page_pixels(browser, html)
+    page.close()
+    check_against_offscreen(scene, web, monkeypatch)
 
 
 def test_flag_variants_in_the_page(browser, tmp_path, flag_scene, monkeypatch):
@@ -226,15 +352,27 @@ def test_page_from_a_static_server_and_as_one_file(browser, tmp_path):
     single = export_page(scene, tmp_path / "one.html", (64, 48))
     assert sorted(p.name for p in tmp_path.iterdir()) == ["folder", "one.html"]
     assert '<script src="' not in single.read_text()
-    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=folder.parent)
+    requested = []
+
+    class Handler(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *args):
+            requested.append(self.path)
+
+    handler = functools.partial(Handler, directory=folder.parent)
     server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
     threading.Thread(target=server.serve_forever, daemon=True).start()
     try:
         served, pixels = page_pixels(browser, f"http://127.0.0.1:{server.server_port}/")
+        # What the canvas is handed (its current texture, read back) is what readPixels()
+        # reads: the copy keeps size, orientation and format.
+        shown = served.evaluate("window.a4wgpu.readCanvas()")["data"]
         served.close()
     finally:
         server.shutdown()
         server.server_close()
+    assert sorted(requested) == ["/", "/a4wgpu.js", "/scene.js"]  # no favicon request
+    canvas = np.frombuffer(base64.b64decode(shown), np.uint8).reshape(pixels.shape)
+    assert np.array_equal(canvas, pixels)
     one, same = page_pixels(browser, single)
     one.close()
     assert np.array_equal(pixels, same)
@@ -252,14 +390,17 @@ def test_page_from_a_static_server_and_as_one_file(browser, tmp_path):
     assert np.array_equal(pixels, read_page_pixels(folder, browser))
 
 
-def test_export_command(tmp_path, capsys, commands_share_the_browser):
+def test_export_command(tmp_path, capsys, commands_share_the_browser, monkeypatch):
     scene = ROOT / "scenes" / "TestScenePhong.xml"
     shot = tmp_path / "shot.png"
     argv = ["export", str(scene), "-o", str(tmp_path / "web"), "--size", "64x48"]
     assert main([*argv, "--screenshot", str(shot)]) == 0
     out = capsys.readouterr().out.splitlines()
-    assert out[0].startswith(f"{tmp_path / 'web' / 'index.html'}  (64x48, ")
-    assert out[1] == f"{shot}  (the page's first frame, drawn by headless Chromium)"
+    assert re.fullmatch(
+        r"WGSL: 2 module\(s\) checked by Chrome/[\d.]+ \(Tint\): no errors, no warnings", out[0]
+    )
+    assert out[1].startswith(f"{tmp_path / 'web' / 'index.html'}  (64x48, wgsl, ")
+    assert out[2] == f"{shot}  (the page's first frame, drawn by headless Chromium)"
     png = np.asarray(Image.open(shot))
     assert png.shape == (48, 64, 4)
     assert np.array_equal(png, read_page_pixels(tmp_path / "web" / "index.html"))
@@ -274,6 +415,101 @@ def test_export_command(tmp_path, capsys, commands_share_the_browser):
     assert "render size 9000x10 is outside what the device allows (1..8192 per side)" in (
         capsys.readouterr().err
     )
+    # Without Chromium: the page is written and says it was not checked; --screenshot
+    # refuses before writing anything.
+    monkeypatch.undo()
+    monkeypatch.setenv(chromium.CHROMIUM_ENV, str(tmp_path / "no-such-chromium"))
+    nothing = ["export", str(scene), "-o", str(tmp_path / "none"), "--size", "8x8"]
+    assert main([*nothing, "--screenshot", str(tmp_path / "none.png")]) == 2
+    assert capsys.readouterr().err.startswith(
+        f"a4wgpu: error: --screenshot needs Chromium: {chromium.CHROMIUM_ENV}="
+    )
+    assert not (tmp_path / "none").exists() and not (tmp_path / "none.png").exists()
+    assert main(nothing) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].startswith(
+        "WGSL: not checked by a browser's WGSL compiler (Tint): "
+        f"{chromium.CHROMIUM_ENV}={tmp_path / 'no-such-chromium'} is not an executable"
+    )
+    assert (tmp_path / "none" / "index.html").is_file()
+
+
+def test_export_refuses_a_shader_browsers_reject(browser, tmp_path, capsys, monkeypatch):
+    """A user Phong.wgsl with dpdx in a branch: naga renders it, Tint refuses it; export says
+    where in the user's file, exits 2 and writes nothing."""
+    shaders = tmp_path / "shaders"
+    shaders.mkdir()
+    phong = (ROOT / "wgsl" / "Phong.wgsl").read_text()
+    line = "    return phong_fragment(v, surface_normal(v));"
+    body = f"    var N = surface_normal(v);\n{BRANCHED_DPDX}\n    return phong_fragment(v, N);"
+    (shaders / "Phong.wgsl").write_text(phong.replace(line, body))
+    row = 1 + (shaders / "Phong.wgsl").read_text().splitlines().index(BRANCHED_DPDX)
+    column = 1 + BRANCHED_DPDX.index("dpdx")
+    monkeypatch.setattr(chromium, "Browser", lambda: browser)
+    monkeypatch.setattr(browser, "close", lambda: None)
+    scene = ROOT / "scenes" / "TestScenePhong.xml"
+    argv = ["export", str(scene), "--shader-dir", str(shaders), "-o", str(tmp_path / "web")]
+    assert main([*argv, "--size", "32x24"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(
+        f"a4wgpu: error: {shaders / 'Phong.wgsl'}:{row}:{column}: error: 'dpdx' must only be "
+        "called from uniform control flow"
+    ), err
+    assert "a browser would refuse this page's module Phong/wgsl (Phong.wgsl) [" in err
+    assert "nothing was written" in err
+    assert not (tmp_path / "web").exists()
+
+
+def _student_pair(folder: Path, slip: bool) -> Path:
+    """A student's CookTorrance.vert/.frag: the classic slip (ambient added once per light)
+    or the same shader with the ambient term after the loop."""
+    folder.mkdir(parents=True)
+    source = ROOT / "tests" / "students" / "ambient_per_light"
+    (folder / "CookTorrance.vert").write_text((source / "CookTorrance.vert").read_text())
+    frag = (source / "CookTorrance.frag").read_text()
+    ambient = "        total += ambientLightIntensity * kd;\n"
+    assert ambient in frag
+    if not slip:
+        frag = frag.replace(ambient, "").replace(
+            "    gl_FragColor", "    total += ambientLightIntensity * kd;\n    gl_FragColor"
+        )
+    (folder / "CookTorrance.frag").write_text(frag)
+    return folder
+
+
+def test_glsl_student_pages_match_the_glsl_backend(browser, tmp_path, monkeypatch):
+    """A student's GLSL pair exported (naga's WGSL of the glsl backend's Vulkan GLSL): each
+    page matches `render --backend glsl` within the bound, and the slip shows."""
+    path = ROOT / "scenes" / "TestSceneCookTorrance.xml"
+    size = (W // 2, H // 2)
+    models = model_renders(load_scene(path), monkeypatch, size)  # the same for both
+    pages = {}
+    for slip in (False, True):
+        shaders = _student_pair(tmp_path / f"student-{slip}", slip)
+        scene = load_scene(path, shader_dir=shaders)
+        html = export_page(scene, tmp_path / f"page-{slip}", size, browser=browser)
+        text = "".join(f.read_text() for f in html.parent.iterdir())
+        assert "CookTorrance.frag as naga's WGSL" in text
+        assert str(tmp_path) not in text and str(ROOT) not in text  # no folder of this machine
+        page, pages[slip] = page_pixels(browser, html)
+        page.close()
+        stats = check_against_offscreen(scene, pages[slip], monkeypatch, "glsl", models=models)
+        print(f"student slip={slip}: {stats}")
+    # Four lights: the slip adds the ambient term three times too often, on every pixel of
+    # the Cook-Torrance spheres (179 at 100×75): 25 levels brighter there, darker nowhere.
+    raised = pages[True].astype(int)[..., :3] - pages[False].astype(int)[..., :3]
+    assert (raised.max(-1) >= 20).sum() > 150
+    assert raised.min() >= -1
+
+
+def test_the_glsl_reference_as_a_page(browser, tmp_path, monkeypatch):
+    """--backend glsl: the package's glsl_ref/ through naga-wasm draws as the glsl backend."""
+    scene = load_scene(ROOT / "scenes" / "TestSceneNormalMapped.xml")
+    html = export_page(scene, tmp_path / "page", (W // 2, H // 2), backend="glsl", browser=browser)
+    assert "NormalMapped.frag as naga's WGSL" in (html.parent / "scene.js").read_text()
+    page, web = page_pixels(browser, html)
+    page.close()
+    check_against_offscreen(scene, web, monkeypatch, "glsl")
 
 
 @pytest.mark.parametrize(
@@ -287,8 +523,22 @@ def test_export_command(tmp_path, capsys, commands_share_the_browser):
             "navigator.gpu.requestAdapter = async () => null;",
             "This browser has WebGPU, but it offered no adapter",
         ),
+        (
+            "delete Navigator.prototype.gpu;"
+            "Object.defineProperty(window, 'isSecureContext', { value: false });",
+            "This page came over plain HTTP from",
+        ),
+        (  # headed Chromium under X11 without ANGLE on Vulkan loses the canvas's device
+            "Object.defineProperty(navigator, 'userAgent', { value: 'Mozilla/5.0 (X11; Linux "
+            "x86_64) AppleWebKit/537.36 (KHTML, like Gecko) Chrome/156.0.0.0 Safari/537.36' });"
+            "GPUCanvasContext.prototype.getCurrentTexture = () => { throw new Error("
+            "'A valid external Instance reference no longer exists.'); };",
+            "A valid external Instance reference no longer exists. (Chromium on Linux presents "
+            "a WebGPU canvas through ANGLE on Vulkan: start it with --enable-unsafe-webgpu "
+            "--use-angle=vulkan --enable-features=Vulkan,VulkanFromANGLE.)",
+        ),
     ],
-    ids=["no-navigator-gpu", "no-adapter"],
+    ids=["no-navigator-gpu", "no-adapter", "insecure-origin", "linux-lost-canvas"],
 )
 def test_page_says_clearly_when_there_is_no_webgpu(browser, tmp_path, init, expected):
     scene = load_scene(ROOT / "scenes" / "TestScenePhong.xml")
@@ -301,7 +551,10 @@ def test_page_says_clearly_when_there_is_no_webgpu(browser, tmp_path, init, expe
             page.evaluate("window.a4wgpu.ready")
         shown = page.evaluate("document.getElementById('message').textContent")
         assert shown.startswith(expected)
+        assert page.evaluate("window.a4wgpu.ready.catch((e) => e.message)") == shown
         assert page.evaluate("document.getElementById('message').className") == "error"
+        status = page.evaluate("document.getElementById('status').textContent")
+        assert status == "stopped: the scene cannot be drawn (see above)"
     finally:
         page.close()
 
@@ -317,12 +570,35 @@ def test_camera_and_exposure_keys_are_the_viewers(browser, tmp_path, monkeypatch
             np.frombuffer(interface.pack_frame(interface.frame_values(scene, W, H)), np.float32)
         )
         viewer = CameraController(scene.camera)
-        # "+" twice and "-" once as real keyboard events.
-        for key in ("+", "+", "-"):
-            for kind in ("keyDown", "keyUp"):
-                browser.call("Input.dispatchKeyEvent", page.session, type=kind, key=key, text=key)
-            viewer.key_down(key)
-            viewer.key_up(key)
+        # "+" twice (Shift held 60 ms, then "=": exposure up, the camera where it was) and "-"
+        # once, as real keyboard events, named by their physical key as the viewer names them.
+        shift = {"key": "Shift", "code": "ShiftLeft", "windowsVirtualKeyCode": 16}
+        plus = {"key": "+", "code": "Equal", "text": "+", "modifiers": 8}
+        minus = {"key": "-", "code": "Minus", "text": "-"}
+        presses = [([shift, plus], ["shift", "="]), ([shift, plus], ["shift", "="]),
+                   ([minus], ["-"])]  # fmt: skip
+        for events, names in presses:
+            for event in events:
+                browser.call("Input.dispatchKeyEvent", page.session, type="keyDown", **event)
+                if event is shift:  # the page moves the camera down meanwhile
+                    page.evaluate("new Promise((done) => setTimeout(done, 60))")
+            for event in reversed(events):
+                up = {k: v for k, v in event.items() if k != "text"}
+                browser.call("Input.dispatchKeyEvent", page.session, type="keyUp", **up)
+            for name in names:
+                viewer.key_down(name)
+            for name in reversed(names):
+                viewer.key_up(name)
+        assert page.evaluate("window.a4wgpu.controller.held.size") == 0
+        # Shift started the page's animation loop; it ends at its next frame (nothing held),
+        # before the scripted steps below, which must not meet a tick of real time.
+        page.evaluate(
+            "new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)))"
+        )
+        # Exposure up twice, down once, and the camera where it was.
+        assert page.evaluate("window.a4wgpu.controller.world") == list(
+            scene.camera.world.astype(np.float64).ravel()
+        )
         # Held keys, a drag, the wheel and orbit mode, through the page's controller.
         steps = [
             ("key_down", "w"), ("update", 0.25), ("key_up", "w"),
@@ -434,7 +710,7 @@ def test_tint_gate_every_package_module_and_the_controls(browser, tmp_path, gpu)
     row = 1 + (tmp_path / "MyPhong.wgsl").read_text().splitlines().index(BRANCHED_DPDX)
     for report in mine:
         assert [(m.kind, m.file, m.line) for m in report.problems] == [
-            ("error", str((tmp_path / "MyPhong.wgsl").resolve()), row)
+            ("error", str(tmp_path / "MyPhong.wgsl"), row)
         ]
         assert "'dpdx' must only be called from uniform control flow" in report.problems[0].text
     for report in (by_module[m.name] for m in controls["extra"]):
@@ -460,6 +736,16 @@ def test_check_wgsl_command(browser, tmp_path, capsys, monkeypatch, commands_sha
     lines = capsys.readouterr().out.splitlines()
     assert lines[1] == f"{bad}:7:16: error: {UNIFORMITY_ERROR}"
     assert lines[2] == f"    {bad}:6:5: info: control flow depends on possibly non-uniform value"
+    # A shader written for a4wgpu is named as given too (relative here), like a plain file.
+    phong = (ROOT / "wgsl" / "Phong.wgsl").read_text()
+    line = "    return phong_fragment(v, surface_normal(v));"
+    body = f"    var N = surface_normal(v);\n{BRANCHED_DPDX}\n    return phong_fragment(v, N);"
+    (tmp_path / "Toon.wgsl").write_text(phong.replace(line, body))
+    row = 1 + (tmp_path / "Toon.wgsl").read_text().splitlines().index(BRANCHED_DPDX)
+    monkeypatch.chdir(tmp_path)
+    assert main(["check-wgsl", "Toon.wgsl"]) == 1
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[1].startswith(f"Toon.wgsl:{row}:{1 + BRANCHED_DPDX.index('dpdx')}: error: ")
 
     monkeypatch.undo()  # the real Browser again, which must find no binary
     monkeypatch.setenv(chromium.CHROMIUM_ENV, str(tmp_path / "no-such-chromium"))
@@ -519,3 +805,37 @@ def test_mouse_drag_and_wheel_in_the_page(browser, tmp_path):
             assert hidden is (_ == 0)
     finally:
         page.close()
+
+
+def test_grade_writes_each_submissions_page(browser, tmp_path, capsys, monkeypatch):
+    """grade --pages: a submission's page draws its own shader (the slip), as the glsl
+    backend renders it."""
+    _student_pair(tmp_path / "class" / "bob", slip=True)
+    path = ROOT / "scenes" / "TestSceneCookTorrance.xml"
+    argv = ["grade", str(tmp_path / "class"), "-o", str(tmp_path / "report"), "--scenes",
+            str(path), "--size", "40x30", "--workers", "1", "-q", "--pages"]  # fmt: skip
+    assert main(argv) == 0
+    assert f"pages: 1 written under {tmp_path / 'report' / 'pages'}" in capsys.readouterr().out
+    (page,) = (tmp_path / "report" / "pages").glob("bob-*/TestSceneCookTorrance.html")
+    web = read_page_pixels(page, browser)
+    scene = load_scene(path, shader_dir=tmp_path / "class" / "bob")
+    check_against_offscreen(scene, web, monkeypatch, "glsl", load_scene(path))
+    correct = render(load_scene(path), (40, 30), backend="glsl").astype(int)
+    assert (web[..., :3].astype(int) - correct[..., :3]).max() >= 20  # the slip shows
+
+
+def test_glsl_page_without_naga_wasm_says_how_to_get_it(tmp_path, capsys, monkeypatch):
+    from a4wgpu.web import naga_wasm
+
+    monkeypatch.setattr(naga_wasm, "find_naga_wasm", lambda: None)
+    monkeypatch.setattr(naga_wasm, "_MADE", {})
+    monkeypatch.setenv(chromium.CHROMIUM_ENV, str(tmp_path / "no-such-chromium"))
+    scene = ROOT / "scenes" / "TestScenePhong.xml"
+    argv = ["export", str(scene), "--backend", "glsl", "-o", str(tmp_path / "web")]
+    assert main(argv) == 2
+    assert capsys.readouterr().err == (
+        "a4wgpu: error: a GLSL material needs naga-wasm to become WGSL for the page; install "
+        "Node.js and run 'npm install naga-wasm@30.1.0' in the working directory (or point "
+        "A4WGPU_NAGA_WASM at its folder)\n"
+    )
+    assert not (tmp_path / "web").exists()

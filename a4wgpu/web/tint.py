@@ -13,6 +13,7 @@ warning of ``getCompilationInfo()`` and of validation, at the file and line a pe
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import json
 import re
@@ -29,7 +30,6 @@ from ..shaders.sources import read_source, source_dir
 from ..shaders.variants import Variant, derive_variant
 from ..shaders.wgsl import assemble_wgsl_mapped, scan_wgsl, wgsl_providers, wgsl_shader_path
 from .chromium import Browser, BrowserError
-from .export import page_file
 
 _COMPUTE = re.compile(r"@compute\b[^;{]*?\bfn\s+([A-Za-z_]\w*)")
 _DIRECTIVE = re.compile(r"^\s*#(include|if)\b", re.M)
@@ -212,13 +212,22 @@ def user_modules(path: Path) -> list[WgslModule]:
     from ..shaders.providers import called_providers
 
     if _DIRECTIVE.search(text) or called_providers(text):
-        return [_variant_module(v) for v in shader_variants(path.stem, path.resolve())]
+        # Lines of the file are named as the user named it, as for a plain file.
+        resolved, given = str(path.resolve()), str(path)
+        return [
+            dataclasses.replace(
+                m, origins=tuple((given if f == resolved else f, n) for f, n in m.origins)
+            )
+            for m in (_variant_module(v) for v in shader_variants(path.stem, path.resolve()))
+        ]
     origins = tuple((str(path), i) for i in range(1, text.count("\n") + 2))
     return [WgslModule(str(path), text, origins, compute=tuple(_COMPUTE.findall(text)))]
 
 
 def compile_modules(modules: list[WgslModule], browser: Browser | None = None) -> list[Report]:
     """Compile ``modules`` in one page of Chromium (a fresh browser unless one is given)."""
+    from .export import page_file  # export imports this module (through bundle)
+
     own = browser is None
     browser = browser or Browser()
     try:
