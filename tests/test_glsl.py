@@ -241,6 +241,7 @@ float ramp(float x) {
 """
     vs, fs = translate(VERT, frag)
     order = [m.group(1) for m in re.finditer(r"^\w+ (\w+)\(", fs.text, re.M)]
+    order = [n for n in order if not n.startswith("a4_wd_")]  # the loop watchdog's own
     assert order == ["ramp", "shade", "main"]  # callee first; prototypes gone
     assert "vec3 shade(vec2 p);" not in fs.text
     compile_450(gpu, vs, fs)

@@ -35,6 +35,7 @@ from .preprocessor import Macro, glsl_int, group_directives, preprocess
 from .sourcemap import Translation
 from .stage import Stage, Var
 from .toplevel import TopItem, split_top_level
+from .watchdog import guard_loops
 
 
 def translate_program(
@@ -59,10 +60,12 @@ def translate_program(
     fs = _analyse("fragment", fragment, providers, flags)
     _check_attributes(vs, attributes)
     locations = _varying_locations(vs, fs)
-    return (
+    pair = (
         emit(vs, attributes, locations, flags, set(vs.uniforms) | set(fs.uniforms)),
         emit(fs, attributes, locations, flags, set(vs.uniforms) | set(fs.uniforms)),
     )
+    free = max((locations[n] + location_count(v) for n, v in vs.varyings.items()), default=0)
+    return guard_loops(*pair, free)  # every loop bounded (watchdog.py)
 
 
 def translate_stage(
