@@ -24,13 +24,16 @@ def parse_size(text: str) -> tuple[int, int]:
     return int(m.group(1)), int(m.group(2))
 
 
-def add_scene_options(parser: argparse.ArgumentParser) -> None:
-    """--asset-path and --shader-dir, for every command that loads scenes."""
+def add_scene_options(parser: argparse.ArgumentParser, *, shader_dir: bool = True) -> None:
+    """--asset-path and --shader-dir, for every command that loads scenes (``grade`` takes no
+    --shader-dir: the submissions' shaders replace the built-in ones)."""
     parser.add_argument(
         "--asset-path", action="append", default=[], metavar="DIR",
         help="extra folder to look for texture/mesh/cube-map files (repeatable; also the "
         "A4WGPU_ASSET_PATH environment variable)",
     )  # fmt: skip
+    if not shader_dir:
+        return
     parser.add_argument(
         "--shader-dir", metavar="DIR",
         help="folder of user shaders NAME.wgsl or NAME.vert/.frag (default: the scene's folder)",

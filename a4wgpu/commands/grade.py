@@ -1,5 +1,5 @@
-"""``a4wgpu grade SUBMISSIONS/ -o REPORT/ [--scenes …] [--size WxH] [--workers N]
-[--scheduler tcp://HOST:PORT] [--resume]``."""
+"""``a4wgpu grade SUBMISSIONS/ -o REPORT/ [--scenes …] [--normal-space object|tangent|either]
+[--size WxH] [--workers N] [--scheduler tcp://HOST:PORT] [--resume] [--asset-path DIR]``."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import os
 import signal
 import sys
 
-from . import parse_size
+from . import add_scene_options, parse_size
 from .compare import parse_tolerance
 
 
@@ -35,13 +35,20 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "in it (CookTorrance, ReflectionMap, Environment, NormalMapped, DispMapped, Phong: "
         "NAME.vert + NAME.frag) is translated, compiled and rendered on every scene whose "
         "materials use that type, in place of the built-in shader, and compared with the "
-        "package's own shader on the same scene. REPORT/ gets index.html, results.csv and "
-        "results.json, written as results arrive.",
+        "package's own shader on the same scene. A SUBMISSIONS folder that holds shader files "
+        "itself is graded as one submission. REPORT/ gets index.html, results.csv (one row per "
+        "submission × shader), scenes.csv and results.json, written as results arrive.",
     )  # fmt: skip
     p.add_argument("submissions", metavar="SUBMISSIONS", help="folder of submission folders")
     p.add_argument("-o", "--output", required=True, metavar="REPORT", help="report folder")
     p.add_argument("--scenes", nargs="+", metavar="SCENE",
-                   help="scene XML files (default: the bundled scenes)")  # fmt: skip
+                   help="scene files, folders of them or bundled scene names, as render takes; "
+                   "'grading' (the default: the bundled grading scenes, which see every term "
+                   "of every course shader) or 'course' (the course's own scenes)")  # fmt: skip
+    p.add_argument("--normal-space", choices=("object", "tangent", "either"), default="object",
+                   help="the normal-map convention NormalMapped is held to: object (the "
+                   "handout's, default), tangent (the course's own earthNormalMap_1k.png), or "
+                   "either; a submission that matches the other one gets that verdict")  # fmt: skip
     p.add_argument("--size", type=parse_size, default=(160, 120), metavar="WxH",
                    help="render size (default 160x120)")  # fmt: skip
     p.add_argument("--workers", type=_workers, metavar="N",
@@ -58,6 +65,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--tolerance", type=parse_tolerance, default=4 / 255, metavar="T",
                    help="largest max abs difference graded 'ok' (default 4/255)")  # fmt: skip
     p.add_argument("-q", "--quiet", action="store_true", help="no line per result")
+    add_scene_options(p, shader_dir=False)
     p.set_defaults(run=run)
 
 
@@ -77,6 +85,7 @@ def run(args: argparse.Namespace) -> int:
             args.submissions, args.output, scenes=args.scenes, size=args.size,
             workers=args.workers, scheduler=args.scheduler, resume=args.resume,
             time_limit=args.time_limit, tolerance=args.tolerance, progress=progress,
+            normal_space=args.normal_space, asset_path=args.asset_path,
         )  # fmt: skip
     except KeyboardInterrupt:
         print(f"a4wgpu: interrupted; the results that arrived are in {args.output} — run the "

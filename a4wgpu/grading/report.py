@@ -23,10 +23,15 @@ from typing import Any
 from ..errors import A4Error
 from ..io.files import write_atomic, write_text
 from .submissions import COURSE_SHADERS
-from .tasks import METRICS, VERDICTS
+from .tasks import DIFFERS, HEAT_STOPS, METRICS, OK, VERDICTS
 
 JOURNAL = "results.jsonl"
-FIELDS = ("submission", "shader", "scene", "verdict", *METRICS, "error")
+#: results.csv: one row per submission × shader (a spreadsheet sorts it by student)
+FIELDS = ("submission", "shader", "verdict", "summary", "scenes", "max_abs", "rmse",
+          "share_over_4", "flip_mean", "error")  # fmt: skip
+#: scenes.csv: one row per render
+SCENE_FIELDS = ("submission", "shader", "scene", "verdict", *METRICS, "mistakes", "detail",
+                "objects", "warnings", "error")  # fmt: skip
 REFRESH_SECONDS = 2.0
 
 
@@ -56,14 +61,17 @@ class Report:
                 "continue it, or choose another -o (or remove the folder) to start over",
                 file=journal,
             )
-        if resume and journal.exists():
-            self._read_journal(journal)
-        folder.mkdir(parents=True, exist_ok=True)
-        tail = journal.read_bytes()[-1:] if journal.exists() else b""
-        torn = tail not in (b"", b"\n")
-        self._journal = open(journal, "a", encoding="utf-8")  # noqa: SIM115 (open for the run)
-        if torn:  # end the half-written line, or the next result would be glued to it
-            self._journal.write("\n")
+        try:
+            if resume and journal.exists():
+                self._read_journal(journal)
+            folder.mkdir(parents=True, exist_ok=True)
+            tail = journal.read_bytes()[-1:] if journal.exists() else b""
+            torn = tail not in (b"", b"\n")
+            self._journal = open(journal, "a", encoding="utf-8")  # noqa: SIM115 (for the run)
+            if torn:  # end the half-written line, or the next result would be glued to it
+                self._journal.write("\n")
+        except OSError as exc:
+            raise _write_error(folder, exc) from None
 
     def _read_journal(self, journal: Path) -> None:
         for line in journal.read_text(encoding="utf-8", errors="replace").splitlines():
@@ -80,12 +88,19 @@ class Report:
 
     def add(self, result: dict[str, Any]) -> None:
         """Store one result: images, then the journal line, then (throttled) the summaries."""
+        try:
+            self._add(result)
+        except OSError as exc:
+            raise _write_error(self.folder, exc) from None
+
+    def _add(self, result: dict[str, Any]) -> None:
         entry = {k: v for k, v in result.items() if k != "images"}
         entry["images"] = {}
         for kind, data in sorted(result.get("images", {}).items()):
             if kind == "reference":
                 w, h = self.meta["size"]
-                rel = f"img/reference/{result['scene']}-{w}x{h}.png"
+                space = "" if result.get("space", "object") == "object" else "-tangent"
+                rel = f"img/reference/{result['scene']}{space}-{w}x{h}.png"
             else:
                 name = f"{result['shader']}-{result['scene']}-{kind}.png"
                 rel = f"img/{slug(result['submission'])}/{name}"
@@ -107,18 +122,19 @@ class Report:
             self.add(result)
 
     def refresh(self) -> None:
-        """Rewrite results.json, results.csv and index.html from what has arrived."""
+        """Rewrite results.json, results.csv, scenes.csv and index.html from what has arrived."""
         self._last_refresh = time.monotonic()
         entries = self.sorted_results()
-        write_text(self.folder / "results.json", json.dumps(
-            {"meta": self.meta, "results": entries}, indent=1, sort_keys=True) + "\n")  # fmt: skip
-        buf = io.StringIO()
-        writer = csv.writer(buf, lineterminator="\n")
-        writer.writerow(FIELDS)
-        for e in entries:
-            writer.writerow(["" if e.get(f) is None else e.get(f) for f in FIELDS])
-        write_text(self.folder / "results.csv", buf.getvalue())
-        write_text(self.folder / "index.html", render_html(self.meta, self.rows, entries))
+        verdicts = shader_verdicts(entries)
+        try:
+            write_text(self.folder / "results.json", json.dumps(
+                {"meta": self.meta, "verdicts": verdicts, "results": entries}, indent=1,
+                sort_keys=True) + "\n")  # fmt: skip
+            write_text(self.folder / "results.csv", _csv(FIELDS, verdicts))
+            write_text(self.folder / "scenes.csv", _csv(SCENE_FIELDS, entries))
+            write_text(self.folder / "index.html", render_html(self.meta, self.rows, entries))
+        except OSError as exc:
+            raise _write_error(self.folder, exc) from None
 
     def sorted_results(self) -> list[dict[str, Any]]:
         order = {s: i for i, s in enumerate(COURSE_SHADERS)}
@@ -128,18 +144,80 @@ class Report:
         )
 
     def close(self) -> None:
-        self.refresh()
-        self._journal.close()
+        try:
+            self.refresh()
+        finally:
+            self._journal.close()
 
 
-_COLOURS = {"ok": "#2e7d32", "differs": "#ef6c00", "does not compile": "#c62828",
+def _write_error(folder: Path, exc: OSError) -> A4Error:
+    return A4Error(f"cannot write the report ({exc.strerror or exc}); give -o a folder you may "
+                   "write to, on a disk with room", file=folder)  # fmt: skip
+
+
+def _csv(fields: tuple[str, ...], rows: list[dict[str, Any]]) -> str:
+    buf = io.StringIO()
+    writer = csv.writer(buf, lineterminator="\n")
+    writer.writerow(fields)
+    for row in rows:
+        cells = []
+        for f in fields:
+            v = row.get(f)
+            cells.append("" if v is None else "; ".join(v) if isinstance(v, list) else v)
+        writer.writerow(cells)
+    return buf.getvalue()
+
+
+def shader_verdicts(entries: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """One verdict per submission × shader, from its scenes' results (in ``entries`` order):
+    the worst scene verdict; a "differs" whose every differing scene matches one catalogued
+    mistake names it.  Metrics are the worst over the scenes, in 1/255 (RMSE too)."""
+    rank = {v: i for i, v in enumerate(VERDICTS)}
+    cells: dict[tuple[str, str], list[dict[str, Any]]] = {}
+    for e in entries:
+        cells.setdefault((e["submission"], e["shader"]), []).append(e)
+    out = []
+    for (sub, shader), scenes in cells.items():
+        verdict = max((e["verdict"] for e in scenes), key=lambda v: rank.get(v, len(rank)))
+        summary = verdict
+        differing = [e for e in scenes if e["verdict"] == DIFFERS]
+        mistake = ""
+        if verdict == DIFFERS:
+            common = [set(e.get("mistakes") or []) for e in differing]
+            named = [m for m in differing[0].get("mistakes") or [] if all(m in c for c in common)]
+            if named:
+                mistake = named[0]
+                summary = f"differs: {mistake} — matches exactly"
+            else:
+                summary = f"differs on {len(differing)} of {len(scenes)} scenes"
+        elif verdict != OK:
+            details = [
+                e.get("detail") for e in scenes if e["verdict"] == verdict and e.get("detail")
+            ]
+            summary = f"{verdict}: {details[0]}" if details else verdict
+
+        errors = list(dict.fromkeys(e["error"] for e in scenes if e.get("error")))
+        out.append({
+            "submission": sub, "shader": shader, "verdict": verdict, "summary": summary,
+            "mistake": mistake, "scenes": [e["scene"] for e in scenes if e["scene"]],
+            **{k: _worst(scenes, k) for k in METRICS}, "error": "\n".join(errors),
+        })  # fmt: skip
+    return out
+
+
+_COLOURS = {"ok": "#2e7d32", "object-space normals": "#558b2f", "tangent-space normals": "#558b2f",
+            "differs": "#ef6c00", "loop did not end": "#ad1457", "does not compile": "#c62828",
             "timed out": "#6a1b9a", "crashed": "#4e342e", "missing": "#9e9e9e"}  # fmt: skip
 
 _STYLE = """body{font:14px system-ui,sans-serif;margin:1em}table{border-collapse:collapse}
 td,th{border:1px solid #ccc;padding:4px;vertical-align:top}th{cursor:pointer;background:#eee}
 .v{color:#fff;padding:1px 5px;border-radius:3px;font-weight:600}.m{font:12px monospace}
 pre{max-width:28em;white-space:pre-wrap;font-size:11px;margin:2px 0}img{image-rendering:pixelated;
-width:96px;border:1px solid #999}.s{margin-bottom:6px}.n{color:#999;font-size:12px}"""
+width:96px;border:1px solid #999}.s{margin:6px 0 0 8px;border-left:2px solid #ddd;padding-left:6px}
+.n{color:#777;font-size:12px}.w{color:#8d6e00;font-size:12px}.bar{display:inline-block;width:320px;
+height:14px;border:1px solid #999;vertical-align:middle}.ticks{display:inline-block;width:320px;
+position:relative;height:14px;font-size:11px}
+.ticks span{position:absolute;transform:translateX(-50%)}"""
 
 _SCRIPT = """function sortBy(c){const t=document.getElementById('g'),b=t.tBodies[0],
 r=[...b.rows],k=x=>x.cells[c].dataset.k,n=r.every(x=>!isNaN(parseFloat(k(x))));
@@ -148,58 +226,106 @@ r.sort((p,q)=>{const a=k(p),e=k(q),v=n?parseFloat(a)-parseFloat(e):a.localeCompa
 return d?-v:v});r.forEach(x=>b.appendChild(x))}"""
 
 
+def _scale_bar() -> str:
+    """The heat map's colour scale (tasks.HEAT_STOPS) with its levels, 0 to 255 /255."""
+    import math
+
+    top = math.log2(256)
+    stops = ",".join(f"rgb{c} {math.log2(1 + v) / top * 100:.1f}%" for v, c in HEAT_STOPS)
+    ticks = "".join(f"<span style='left:{math.log2(1 + v) / top * 100:.1f}%'>{v}</span>"
+                    for v, _ in HEAT_STOPS)  # fmt: skip
+    return (f"<p>Difference (largest of R, G, B, in /255): <span class=bar style='background:"
+            f"linear-gradient(to right,{stops})'></span><br><span style='display:inline-block;"
+            f"width:15.5em'></span><span class=ticks>{ticks}</span></p>")  # fmt: skip
+
+
+def _worst(scenes: list[dict[str, Any]], key: str) -> Any:
+    values = [e[key] for e in scenes if e.get(key) is not None]
+    return max(values) if values else None
+
+
 def render_html(meta: dict[str, Any], rows: list[str], entries: list[dict[str, Any]]) -> str:
-    """One row per submission, one column per shader; click a header to sort by it."""
+    """One row per submission, one column per shader: the verdict of each submission × shader
+    with its scenes beneath; click a header to sort."""
+    verdicts = {(v["submission"], v["shader"]): v for v in shader_verdicts(entries)}
     by_cell: dict[tuple[str, str], list[dict[str, Any]]] = {}
     for e in entries:
         by_cell.setdefault((e["submission"], e["shader"]), []).append(e)
     names = list(dict.fromkeys([*rows, *(e["submission"] for e in entries)]))
     rank = {v: i for i, v in enumerate(VERDICTS)}
+    space = meta.get("normal_space", "object")
+    note = f"<p class=w>{html.escape(meta['note'])}</p>" if meta.get("note") else ""
     out = [
         "<!doctype html><meta charset=utf-8><title>a4wgpu grade</title>",
         f"<style>{_STYLE}</style><script>{_SCRIPT}</script>",
-        f"<h1>Grading report</h1><p>{len(names)} submissions; {len(entries)} results; "
-        f"{meta['size'][0]}x{meta['size'][1]}; ok = max abs difference ≤ "
-        f"{meta['tolerance'] * 255:g}/255 against the package's own shader on the same scene. "
-        "Images: reference | submission | difference ×32. Click a header to sort.</p>",
+        f"<h1>Grading report</h1>{note}<p>{len(names)} submissions; {len(verdicts)} verdicts "
+        f"(one per submission × shader) from {sum(1 for e in entries if e['scene'])} renders at "
+        f"{meta['size'][0]}x{meta['size'][1]}; ok = every scene within "
+        f"{meta['tolerance']:g}/255 (max abs difference of R, G, B) of the package's own shader; "
+        f"NormalMapped held to {html.escape(space)}-space normal maps. All differences are in "
+        "/255 (max, RMSE); &gt;4 = share of pixels off by more than 4/255; FLIP: mean error, 0–1."
+        " Images: reference | submission (opaque, as graded) | difference. Click a header to "
+        "sort.</p>",
+        _scale_bar(),
         "<table id=g><thead><tr><th onclick=sortBy(0)>submission</th><th onclick=sortBy(1)>ok</th>",
     ]
     out += [f"<th onclick=sortBy({i + 2})>{s}</th>" for i, s in enumerate(COURSE_SHADERS)]
     out.append("</tr></thead><tbody>")
+    scene_objects = meta.get("scene_objects", {})
     for name in names:
-        cells = [by_cell.get((name, s), []) for s in COURSE_SHADERS]
-        graded = [e for c in cells for e in c if e["verdict"] != "missing"]
-        ok = sum(e["verdict"] == "ok" for e in graded)
+        cells = [verdicts.get((name, s)) for s in COURSE_SHADERS]
+        graded = [c for c in cells if c is not None and c["verdict"] != "missing"]
+        ok = sum(c["verdict"] == OK for c in graded)
         out.append(f"<tr><td data-k='{html.escape(name, quote=True)}'>{html.escape(name)}</td>"
-                   f"<td data-k={ok}>{ok}/{len(graded)}</td>")  # fmt: skip
-        for cell in cells:
-            worst = max((rank.get(e["verdict"], 0) for e in cell), default=len(VERDICTS))
-            flips = [e["flip_mean"] for e in cell if e.get("flip_mean") is not None]
-            key = worst + (max(flips) if flips else 0.99)
-            out.append(f"<td data-k={key:.6f}>")
-            out += [_scene_html(e) for e in cell] or ["<span class=n>not graded: no scene of "
-                                                      "this run uses it</span>"]  # fmt: skip
+                   f"<td data-k={ok}>{ok}/{len(graded)} shaders</td>")  # fmt: skip
+        for shader, cell in zip(COURSE_SHADERS, cells):
+            if cell is None:
+                users = [n for n, t in scene_objects.items() if shader in t]
+                why = "no scene of this run uses it" if not users else "not graded"
+                out.append(f"<td data-k={len(VERDICTS) + 1}><span class=n>{why}</span></td>")
+                continue
+            key = rank.get(cell["verdict"], len(VERDICTS)) + min((cell["max_abs"] or 0) / 256, 0.99)
+            out.append(f"<td data-k={key:.6f}>{_verdict_html(cell)}")
+            out += [_scene_html(e) for e in by_cell[(name, shader)] if e["scene"]]
             out.append("</td>")
         out.append("</tr>")
     out.append("</tbody></table>")
     return "\n".join(out) + "\n"
 
 
+def _badge(verdict: str) -> str:
+    return (f"<span class=v style='background:{_COLOURS.get(verdict, '#000')}'>"
+            f"{html.escape(verdict)}</span>")  # fmt: skip
+
+
+def _verdict_html(v: dict[str, Any]) -> str:
+    parts = [f"<div>{_badge(v['verdict'])}"]
+    if v["summary"] != v["verdict"]:
+        parts.append(f" {html.escape(v['summary'].removeprefix(v['verdict'] + ': '))}")
+    parts.append("</div>")
+    if v.get("error"):  # shown once for the shader, not once per scene
+        parts.append(f"<pre>{html.escape(v['error'])}</pre>")
+    return "".join(parts)
+
+
 def _scene_html(e: dict[str, Any]) -> str:
-    v = e["verdict"]
-    parts = [f"<div class=s><span class=v style='background:{_COLOURS.get(v, '#000')}'>"
-             f"{html.escape(v)}</span> {html.escape(e['scene'])}"]  # fmt: skip
+    parts = [f"<div class=s>{_badge(e['verdict'])} {html.escape(e['scene'])}"]
+    if e.get("objects"):
+        parts.append(f" <span class=n>({html.escape(', '.join(e['objects']))})</span>")
     if e.get("max_abs") is not None:
         parts.append(
-            f"<div class=m>max {e['max_abs'] * 255:.0f}/255 · RMSE {e['rmse']:.4f} · "
-            f"&gt;4/255 {e['share_over_4'] * 100:.2f}% · FLIP {e['flip_mean']:.4f}</div>"
+            f"<div class=m>max {e['max_abs']:.0f}/255 · RMSE {e['rmse']:.2f}/255 · "
+            f"&gt;4 {e['share_over_4'] * 100:.2f}% · FLIP {e['flip_mean']:.4f}</div>"
         )
+    if e.get("mistakes"):
+        parts.append(f"<div class=n>matches: {html.escape('; '.join(e['mistakes']))}</div>")
+    if e.get("detail"):
+        parts.append(f"<div class=n>{html.escape(e['detail'])}</div>")
     imgs = e.get("images") or {}
     if imgs:
         parts.append("<div>" + "".join(
             f"<a href='{html.escape(imgs[k])}'><img src='{html.escape(imgs[k])}' alt='{k}' "
             f"title='{k}'></a>" for k in ("reference", "submission", "difference") if k in imgs
         ) + "</div>")  # fmt: skip
-    if e.get("error"):
-        parts.append(f"<pre>{html.escape(e['error'])}</pre>")
+    parts += [f"<div class=w>warning: {html.escape(w)}</div>" for w in e.get("warnings") or []]
     return "".join(parts) + "</div>"

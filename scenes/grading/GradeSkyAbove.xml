@@ -1,0 +1,68 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Grading scene: mirror objects in a sky box, exposure 1.7, the camera
+     away from the box's centre and looking down, non-uniform scale (README: Grading a class). -->
+<scene>
+  <cubemap>
+    <name>Sky</name>
+    <data><generator type="CubeGenSky"><size>64</size></generator></data>
+  </cubemap>
+  <mesh>
+    <name>SkyBox</name>
+    <data><generator type="MeshGenSkyBox"/></data>
+  </mesh>
+  <mesh>
+    <name>Teapot</name>
+    <data><generator type="MeshGenTeapot"><divisions>6</divisions></generator></data>
+  </mesh>
+  <material>
+    <name>Mirror</name>
+    <data>
+      <type>ReflectionMap</type>
+    </data>
+  </material>
+  <material>
+    <name>SkyLight</name>
+    <data>
+      <type>Environment</type>
+    </data>
+  </material>
+  <object>
+    <name>Teapot</name>
+    <data>
+      <mesh>Teapot</mesh>
+      <material>Mirror</material>
+      <scale>0.45 0.6 0.5</scale>
+      <rotation>10 30 0</rotation>
+      <translation>-1.2 -0.4 0</translation>
+    </data>
+  </object>
+  <object>
+    <name>Ellipsoid</name>
+    <data>
+      <mesh>Sphere</mesh>
+      <material>Mirror</material>
+      <scale>0.5 0.9 0.7</scale>
+      <rotation>30 0 20</rotation>
+      <translation>1.3 0.3 0.2</translation>
+    </data>
+  </object>
+  <object>
+    <name>SkyBox</name>
+    <data>
+      <mesh>SkyBox</mesh>
+      <material>SkyLight</material>
+      <scale>1 1 1</scale>
+      <translation>0 0 0</translation>
+    </data>
+  </object>
+  <object>
+    <name>Camera</name>
+    <data type="SceneCamera">
+      <rotation>-28 5 0</rotation>
+      <translation>0.5 3.5 6</translation>
+      <zPlanes>0.02 1000</zPlanes>
+      <perspective>0.014 0.0105</perspective>
+      <exposure>1.7</exposure>
+    </data>
+  </object>
+</scene>
