@@ -56,7 +56,12 @@ def render(
                 scene, width, height, backend=backend, target_format=target_format,
                 sample_count=sample_count, lod=lod,
             )  # fmt: skip
-            return frame.render()
+            image = frame.render()
+        if backend == "glsl":  # translated shaders: say where the loop watchdog stopped a loop
+            from .shaders.glsl.watchdog import warn_if_stopped
+
+            warn_if_stopped(image, scene.path)
+        return image
     if backend == "numpy":
         from .backends.gpu import LOD_MODES
         from .backends.numpy import render_numpy

@@ -193,7 +193,7 @@
     <data>
       <mesh>Plane</mesh>
       <material>CTTextured</material>
-      <scale>1.6 1 1.5</scale>
+      <scale>1.6 2.5 1.5</scale>
       <rotation>8 0 0</rotation>
       <translation>-1.6 -1.3 0</translation>
     </data>
@@ -203,7 +203,7 @@
     <data>
       <mesh>Plane</mesh>
       <material>PhongTextured</material>
-      <scale>1.6 1 1.5</scale>
+      <scale>1.6 2.5 1.5</scale>
       <rotation>8 0 0</rotation>
       <translation>1.6 -1.3 0</translation>
     </data>

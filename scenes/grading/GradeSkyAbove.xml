@@ -47,6 +47,15 @@
     </data>
   </object>
   <object>
+    <name>MirrorFloor</name>
+    <data>
+      <mesh>Plane</mesh>
+      <material>Mirror</material>
+      <scale>2.6 2.5 1.2</scale>
+      <translation>0 -1.1 0</translation>
+    </data>
+  </object>
+  <object>
     <name>SkyBox</name>
     <data>
       <mesh>SkyBox</mesh>

@@ -16,9 +16,12 @@ varying.  ``stopped_pixels`` counts the sentinel in a rendered image.
 from __future__ import annotations
 
 import re
+import warnings
+from pathlib import Path
 
 import numpy as np
 
+from ...errors import A4Warning
 from .names import FRAG_OUT, PREFIX
 from .sourcemap import Piece, SourceMap, Translation
 
@@ -181,3 +184,11 @@ def loop_warning(image: np.ndarray) -> str | None:
         "a watchdog this shader hangs the display); check every loop's condition and that its "
         "counter moves"
     )
+
+
+def warn_if_stopped(image: np.ndarray, scene: Path) -> None:
+    """An ``A4Warning`` (printed by the command line as ``a4wgpu: warning: …``) when the
+    render of ``scene`` had loops stopped."""
+    text = loop_warning(image)
+    if text:
+        warnings.warn(A4Warning(f"{scene}: {text}"), stacklevel=3)
