@@ -1,10 +1,14 @@
 """A synthetic class for ``a4wgpu grade``: one submission per behaviour a grader meets, with the
-verdict each must get on TestSceneCookTorrance (which draws CookTorrance and Phong)."""
+verdict each must get on TestSceneCookTorrance (which draws CookTorrance and Phong) and
+TestSceneNormalMapped (NormalMapped), graded with the handout's object-space normal maps."""
 
 from __future__ import annotations
 
 import os
 from pathlib import Path
+
+from a4wgpu.grading.mistakes import mistakes_of
+from a4wgpu.grading.mutants import resolve_flags
 
 ROOT = Path(__file__).resolve().parents[1]
 REF = ROOT / "glsl_ref"
@@ -45,19 +49,43 @@ CAROL_LINE = CAROL_FRAG.splitlines().index(
     "    gl_FragColor = vec4(exposure * color, 1.0) * color;"
 ) + 1  # fmt: skip
 
-EXPECTED = {  # (submission, shader) → verdict on TestSceneCookTorrance
+# the loop of the issue, at the top of a correct main: lavapipe alone would stop it after
+# 65,535 iterations and draw the right picture
+WHILE_LOOP = "float k = 0.0;\n    while (k >= 0.0) k += 1.0;"
+
+
+def tangent_space(ext: str) -> str:
+    """The reference NormalMapped as a correct tangent-space submission (no #ifdef)."""
+    return resolve_flags(_ref("NormalMapped", ext), frozenset({"TANGENTS"}))
+
+
+def slip(shader: str, name: str) -> tuple[str, str]:
+    """(vert, frag) of the catalogued mistake ``name`` of ``shader``."""
+    m = next(m for m in mistakes_of(shader) if m.name == name)
+    return m.vert, m.frag
+
+
+EXPECTED = {  # (submission, shader) → the verdict of that submission × shader
     ("alice_correct", "CookTorrance"): "ok",
     ("alice_correct", "Phong"): "ok",
     ("bob_ambient_per_light", "CookTorrance"): "differs",
     ("carol_type_error", "CookTorrance"): "does not compile",
-    # a loop that never ends: lavapipe stops every loop after 65535 iterations, so it renders,
-    # 65535 times too bright
-    ("dave_endless_loop", "CookTorrance"): "differs",
+    # loops that never end: the watchdog stops them and says so
+    ("dave_endless_loop", "CookTorrance"): "loop did not end",
+    ("walt_while_loop", "CookTorrance"): "loop did not end",
+    ("olga_object_space", "NormalMapped"): "ok",
+    ("tom_tangent_space", "NormalMapped"): "tangent-space normals",
+    ("sam_no_exposure", "CookTorrance"): "differs",
     ("erin_huge_array", "CookTorrance"): "timed out",  # a 10⁶-element array: lavapipe spins
     ("frank_crash", "CookTorrance"): "crashed",  # tests/fault_injection: SIGSEGV in naga
     ("heidi_links", "CookTorrance"): "does not compile",  # .vert links outside
     ("ivan_latin1", "CookTorrance"): "does not compile",  # not UTF-8
     ("kate_100mb", "Phong"): "does not compile",  # a 100 MB .frag is never read
+}
+SUMMARIES = {  # what the report says of the slips
+    ("bob_ambient_per_light", "CookTorrance"): "differs: ambient added once per light — "
+    "matches exactly",
+    ("sam_no_exposure", "CookTorrance"): "differs: exposure not applied — matches exactly",
 }
 
 
@@ -75,6 +103,14 @@ def build_class(root: Path, outside: Path) -> Path:
     loop = "for (int i = 0; i < numLights; ) { color += kd * 0.001; }"
     _put(root / "dave_endless_loop", "CookTorrance.vert", _ref("CookTorrance", "vert"))
     _put(root / "dave_endless_loop", "CookTorrance.frag", _ct_with(loop))
+    _put(root / "walt_while_loop", "CookTorrance.vert", _ref("CookTorrance", "vert"))
+    _put(root / "walt_while_loop", "CookTorrance.frag", _ref("CookTorrance", "frag").replace(
+        "void main() {", "void main() {\n    " + WHILE_LOOP, 1))  # fmt: skip
+    for ext in ("vert", "frag"):
+        _put(root / "olga_object_space", f"NormalMapped.{ext}", _ref("NormalMapped", ext))
+        _put(root / "tom_tangent_space", f"NormalMapped.{ext}", tangent_space(ext))
+    for ext, text in zip(("vert", "frag"), slip("CookTorrance", "exposure not applied")):
+        _put(root / "sam_no_exposure", f"CookTorrance.{ext}", text)
     huge = "float big[1000000];\n    big[numLights] = 1.0;\n    color += vec3(big[0]);"
     _put(root / "erin_huge_array", "CookTorrance.vert", _ref("CookTorrance", "vert"))
     _put(root / "erin_huge_array", "CookTorrance.frag", _ct_with(huge))

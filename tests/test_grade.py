@@ -10,14 +10,16 @@ import shutil
 from pathlib import Path
 
 import pytest
-from grading_class import CAROL_LINE, EXPECTED, FAULT_INJECTION, build_class
+from grading_class import CAROL_LINE, EXPECTED, FAULT_INJECTION, SUMMARIES, build_class
 
 from a4wgpu.cli import main
 from a4wgpu.grading.submissions import COURSE_SHADERS, read_limited
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENE = ROOT / "scenes" / "TestSceneCookTorrance.xml"
-ARGS = ["--scenes", str(SCENE), "--size", "40x30", "--time-limit", "8", "-q"]
+# a file by path, a bundled scene by name: what render takes
+ARGS = ["--scenes", str(SCENE), "TestSceneNormalMapped", "--size", "40x30", "--time-limit", "8",
+        "-q"]  # fmt: skip
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -43,13 +45,24 @@ def _by_key(results: dict) -> dict:
     return {(e["submission"], e["shader"], e["scene"]): e for e in results["results"]}
 
 
+def _verdicts(results: dict) -> dict:
+    return {(v["submission"], v["shader"]): v for v in results["verdicts"]}
+
+
 def test_every_submission_gets_its_verdict(graded):
     results = graded[2]
-    got = _by_key(results)
-    for (sub, shader), verdict in EXPECTED.items():
-        assert got[sub, shader, "TestSceneCookTorrance"]["verdict"] == verdict, (sub, shader)
-    graded_cells = {(s, sh) for s, sh, scene in got if scene}
+    verdicts = _verdicts(results)
+    for key, verdict in EXPECTED.items():
+        assert verdicts[key]["verdict"] == verdict, (key, verdicts[key])
+    for key, summary in SUMMARIES.items():
+        assert verdicts[key]["summary"] == summary, verdicts[key]
+    assert verdicts["tom_tangent_space", "NormalMapped"]["summary"] == (
+        "tangent-space normals: matches the tangent-space convention; the handout asks for "
+        "object space (grade with --normal-space tangent or either to accept it)"
+    )
+    graded_cells = {k for k, v in verdicts.items() if v["verdict"] != "missing"}
     assert graded_cells == set(EXPECTED)  # nothing else was rendered or refused
+    got = _by_key(results)
     # what is not there, or only behind a link, is "missing" — never read through the link
     for sub in ("grace_missing", "mallory_folder_link", "nadia_latin1_\ufffd"):
         assert all(got[sub, s, ""]["verdict"] == "missing" for s in COURSE_SHADERS)
@@ -59,7 +72,11 @@ def test_every_submission_gets_its_verdict(graded):
     assert got["heidi_links", "Environment", ""]["verdict"] == "missing"  # shaders/ is a link
     assert ("alice_correct", "Environment", "") not in got  # present, but no scene given uses it
     rows = {e["submission"] for e in results["results"]}
-    assert len(rows) == 12
+    assert len(rows) == 16
+    # the loop watchdog's pixels, and which objects of each scene use the shader
+    walt = got["walt_while_loop", "CookTorrance", "TestSceneCookTorrance"]
+    assert walt["stopped_pixels"] > 0 and "a loop did not end in" in walt["error"]
+    assert got["alice_correct", "Phong", "TestSceneCookTorrance"]["objects"] == ["Earth2"]
 
 
 def test_metrics_and_messages(graded):
@@ -73,11 +90,12 @@ def test_metrics_and_messages(graded):
         0,
     )
     bob = got["bob_ambient_per_light", "CookTorrance"]
-    # one extra exposure·Ia·kd = 2 · 0.05 · 1.0 = 0.1 in blue: 25.5 levels, rounded either way
-    assert round(bob["max_abs"] * 255) in (25, 26)
+    # one extra exposure·Ia·kd = 2 · 0.05 · 1.0 = 0.1 in blue: 25.5 levels (every metric /255)
+    assert round(bob["max_abs"]) in (25, 26) and 0 < bob["rmse"] < bob["max_abs"]
     assert 0 < bob["share_over_4"] < 0.5 and bob["flip_mean"] > 0
-    assert got["dave_endless_loop", "CookTorrance"]["max_abs"] > 0.5
-    carol = got["carol_type_error", "CookTorrance"]["error"]
+    assert "ambient added once per light" in bob["mistakes"]
+    verdicts = _verdicts(results)
+    carol = verdicts["carol_type_error", "CookTorrance"]["error"]
     m = re.search(r"carol_type_error/CookTorrance\.frag:(\d+):(\d+): ", carol)
     assert m and int(m.group(1)) <= CAROL_LINE, carol  # at the faulty line (or main's)
     messages = {
@@ -91,19 +109,35 @@ def test_metrics_and_messages(graded):
         "endless or very long loop?); the worker was killed and replaced",
     }
     for key, text in messages.items():
-        assert got[key]["error"] == text
-    assert got["frank_crash", "CookTorrance"]["error"].startswith(
+        assert verdicts[key]["error"] == text
+    assert verdicts["frank_crash", "CookTorrance"]["error"].startswith(
         "the render process died (killed by signal SIGSEGV)"
     )
-    # the report: a row per submission, thumbnails that exist, errors escaped, csv = json
+    # the report: a row per submission, thumbnails that exist, errors escaped, each error once
     page = (report / "index.html").read_text()
-    assert page.count("<tr><td data-k=") == 12 and "nadia_latin1_\ufffd" in page
+    assert page.count("<tr><td data-k=") == 16 and "nadia_latin1_\ufffd" in page
     for e in results["results"]:
         for rel in e["images"].values():
             assert (report / rel).is_file() and f"src='{rel}'" in page
     assert "&lt;submission&gt;" not in page and "<submission>" not in page
-    csv_rows = (report / "results.csv").read_text().count("\n")
-    assert csv_rows > len(results["results"])  # header + rows (errors span lines)
+    assert page.count("heidi_links/CookTorrance.vert is a symbolic link") == 1  # once
+    assert "matches exactly" in page and "Difference (largest of R, G, B, in /255)" in page
+    # thumbnails as the metric sees them: opaque, whatever alpha the shader wrote
+    from PIL import Image
+
+    for e in results["results"]:
+        for rel in e["images"].values():
+            assert Image.open(report / rel).getextrema()[3] == (255, 255), rel
+    # results.csv: one row per submission × shader, sortable by student
+    import csv
+
+    rows = list(csv.DictReader((report / "results.csv").open()))
+    assert [(r["submission"], r["shader"]) for r in rows] == [
+        (v["submission"], v["shader"]) for v in results["verdicts"]
+    ]
+    assert rows == sorted(rows, key=lambda r: r["submission"])
+    bob_row = next(r for r in rows if r["submission"] == "bob_ambient_per_light")
+    assert bob_row["verdict"] == "differs" and float(bob_row["max_abs"]) == bob["max_abs"]
 
 
 def test_dask_local_cluster_gives_the_same_report(graded, tmp_path):
@@ -139,12 +173,12 @@ def test_resume_after_an_interruption(graded, tmp_path, capsys):
     assert "pass --resume to continue it" in capsys.readouterr().err
     assert main(["grade", str(klass), "-o", str(copy), "--resume", *ARGS[:-1]]) == 0
     out = capsys.readouterr().out
-    assert "5 renders kept from the interrupted run" in out and "; 2 renders in" in out
+    assert "9 renders kept from the interrupted run" in out and "; 2 renders in" in out
     assert json.loads((copy / "results.json").read_text()) == results
     # the journal now holds everything once: a second resume renders nothing, adds no line
     lines = (copy / "results.jsonl").read_text().count("\n")
     assert main(["grade", str(klass), "-o", str(copy), "--resume", *ARGS[:-1]]) == 0
-    assert "0 renders to do (7 renders kept" in capsys.readouterr().out
+    assert "0 renders to do (11 renders kept" in capsys.readouterr().out
     assert (copy / "results.jsonl").read_text().count("\n") == lines
 
 
@@ -190,6 +224,6 @@ def test_ctrl_c_keeps_the_results_and_resume_finishes(tmp_path):
     assert 1 <= kept < 6
     done = subprocess.run([*cmd, "--resume"], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
-    assert f"6 ok; {6 - kept} renders in" in done.stdout  # only the ones not done
+    assert f"6 ok; {6 - kept} renders in" in done.stdout  # only the ones not done (6 verdicts)
     results = json.loads((report / "results.json").read_text())["results"]
     assert [e["verdict"] for e in results if e["scene"]] == ["ok"] * 6

@@ -6,7 +6,8 @@ The child is ``python -m a4wgpu.grading.sandbox``, started with ``subprocess`` (
 a daemon process, which may not fork ``multiprocessing`` children).  The parent sends pickled
 tasks on the child's stdin; the child answers on a private copy of its stdout (fd 1 itself goes
 to stderr, so nothing the driver prints can corrupt the stream): first ``"started"`` once the
-reference is rendered, then the result.  Only the parent's pickles are ever loaded: a
+reference is rendered, then (optionally) ``OWN_WORK`` once the submission's render is done,
+then the result.  Only the parent's pickles are ever loaded: a
 submission's text is data inside them.
 """
 
@@ -27,6 +28,9 @@ from typing import Any
 from .tasks import CRASHED, TIMED_OUT, empty_result
 
 SETUP_LIMIT = 300.0  # seconds for a fresh process to start and render a scene's reference
+#: Sent by the child once the submission's render is done, before the package's own renders
+#: (the catalogued mistakes): the time limit stops counting there.
+OWN_WORK = "own work"
 _HEADER = struct.Struct("<Q")
 
 
@@ -99,6 +103,8 @@ class Sandbox:
                 return empty_result(task, TIMED_OUT, f"no render after {SETUP_LIMIT:.0f} s "
                                     "(the sandbox did not start)")  # fmt: skip
             result = _receive(fd, time_limit)
+            while result == OWN_WORK:  # the package's own renders follow: not the shader's time
+                result = _receive(fd, SETUP_LIMIT)
         except (EOFError, BrokenPipeError, OSError, pickle.UnpicklingError):
             return empty_result(task, CRASHED, self._crash_text())
         if result is None:
@@ -167,7 +173,14 @@ def _child() -> None:
     out = os.fdopen(os.dup(1), "wb")
     os.dup2(2, 1)  # whatever else writes to stdout lands in the log
     sys.stdout = sys.stderr
+    import warnings
+
+    from ..errors import A4Warning
     from .tasks import execute
+
+    # scene and loop warnings are in each result; printed here they would end up in the log
+    # whose last line a crash report quotes
+    warnings.simplefilter("ignore", A4Warning)
 
     stdin = sys.stdin.buffer
     while True:
@@ -182,7 +195,7 @@ def _child() -> None:
             sent.append(True)
 
         try:
-            result = execute(task, started=started)
+            result = execute(task, started=started, own_work=lambda: _send(out, OWN_WORK))
         except Exception as exc:  # a failure of ours or of wgpu on this shader: this task only
             result = empty_result(task, CRASHED, f"{type(exc).__name__}: {exc}")
         if not sent:

@@ -177,10 +177,14 @@ def _translator_warnings(scene: Any, shader: str, folder: Path) -> list[str]:
     return list(dict.fromkeys(out))
 
 
-def execute(task: dict[str, Any], started: Callable[[], None] = lambda: None) -> dict[str, Any]:
+def execute(
+    task: dict[str, Any],
+    started: Callable[[], None] = lambda: None,
+    own_work: Callable[[], None] = lambda: None,
+) -> dict[str, Any]:
     """Run ``task``: the reference render (cached), then ``started()`` — from there on the time
-    limit counts — then the submission's render, the metrics, and for a submission that
-    differs the catalogued mistakes it matches."""
+    limit counts — then the submission's render and the metrics, then ``own_work()`` — the
+    limit stops — and for a submission that differs the catalogued mistakes it matches."""
     from ..errors import A4Error, DeviceError
     from ..io.files import png_bytes
     from ..shaders.glsl.watchdog import loop_warning, stopped_pixels
@@ -219,6 +223,7 @@ def execute(task: dict[str, Any], started: Callable[[], None] = lambda: None) ->
         result["verdict"], result["stopped_pixels"] = LOOP, stopped
         result["error"] = loop_warning(image) or ""
     elif result["verdict"] == DIFFERS:
+        own_work()
         result["mistakes"] = matching_mistakes(task, image, assets)
     against = other if result.get("space") == "tangent" else ref
     result["images"] = {
