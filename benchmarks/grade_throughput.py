@@ -2,12 +2,13 @@
 LocalCluster, on the same synthetic class, and the projected time for a class of 300.
 
     .venv/bin/python benchmarks/grade_throughput.py [--submissions 6] [--size 160x120]
-        [--project 300] [--workers-for-projection 8 32]
+        [--project 300] [--workers-for-projection 8 32] [--scenes course|grading]
 
 The class is N correct submissions of all six course shaders (the reference GLSL, each copy
 made distinct by a comment so nothing is shared between submissions: every task translates,
-compiles and builds its pipeline afresh, as a real class does), graded on the bundled scenes
-(7 renders per submission).  Each figure is the whole ``grade`` run — sandbox start, reference
+compiles and builds its pipeline afresh, as a real class does), graded on the course's bundled
+scenes (7 renders per submission; ``--scenes grading``: the grading set, ``grade``'s
+default).  Each figure is the whole ``grade`` run — sandbox start, reference
 renders, report writing included — divided into renders; the 1-worker local run is the
 baseline of the ratios.  Never asserted anywhere: machines are shared and noisy.
 """
@@ -52,7 +53,10 @@ def main() -> int:
     p.add_argument("--size", type=parse_size, default=(160, 120))
     p.add_argument("--project", type=int, default=300, help="class size to project")
     p.add_argument("--workers-for-projection", type=int, nargs="+", default=[8, 32])
+    p.add_argument("--scenes", choices=("course", "grading"), default="course")
     args = p.parse_args()
+    folder = ROOT / "scenes" / ("grading" if args.scenes == "grading" else "")
+    scenes = sorted(folder.glob("*.xml"))  # file paths: what every version of grade takes
     load_before = os.getloadavg()[0]
     with tempfile.TemporaryDirectory() as tmp:
         klass = Path(tmp) / "class"
@@ -60,7 +64,7 @@ def main() -> int:
         rates = {}
         for workers in (1, 2):
             rates[f"local {workers}"], renders = run(
-                klass, Path(tmp) / f"local{workers}", args.size, workers=workers
+                klass, Path(tmp) / f"local{workers}", args.size, workers=workers, scenes=scenes
             )
         from distributed import LocalCluster
 
@@ -68,12 +72,17 @@ def main() -> int:
             n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
         ) as cluster:
             rates["LocalCluster 2"], _ = run(
-                klass, Path(tmp) / "dask", args.size, scheduler=cluster.scheduler_address
+                klass,
+                Path(tmp) / "dask",
+                args.size,
+                scheduler=cluster.scheduler_address,
+                scenes=scenes,
             )
     base = rates["local 1"]
     w, h = args.size
     each = renders // args.submissions  # every shader on each bundled scene that uses it
-    print(f"{args.submissions} submissions x {each} renders = {renders} renders at {w}x{h}, "
+    print(f"{args.submissions} submissions x {each} renders ({args.scenes} scenes) = {renders} "
+          f"renders at {w}x{h}, "
           f"{os.cpu_count()} cores, load average {load_before:.1f} before, "
           f"{os.getloadavg()[0]:.1f} after (other work skews the ratios)")  # fmt: skip
     print(f"{'runner':<16} {'renders/s':>10} {'vs 1 worker':>12}")

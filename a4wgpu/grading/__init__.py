@@ -11,12 +11,13 @@ from __future__ import annotations
 
 import os
 import time
+import warnings
 from collections import Counter
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-from ..errors import A4Error
+from ..errors import A4Error, A4Warning
 from .report import Report, shader_verdicts
 from .tasks import (
     LEVEL4,
@@ -127,8 +128,8 @@ def grade(
     check_output(Path(report_dir), resume)
     client = connect(scheduler) if scheduler else None  # before REPORT/ is touched
     subs, note = _submissions(root)
-    if note:
-        progress(note)
+    if note:  # printed by the command line, -q or not
+        warnings.warn(A4Warning(note), stacklevel=2)
     meta = {"size": list(size), "tolerance": tolerance * 255, "scenes": [n for n, _, _ in table],
             "normal_space": normal_space, "note": note,
             "scene_objects": {n: sorted(t) for n, _, t in table}}  # fmt: skip
