@@ -73,7 +73,7 @@ def main() -> int:
                 for s in args.shaders for k, m in enumerate(everything[s])}  # fmt: skip
         write_class(klass, subs)
         summary = grade(klass, Path(tmp) / "report", scenes=args.scenes, size=args.size,
-                        workers=args.workers)  # fmt: skip
+                        workers=args.workers, name_mistakes=False)  # fmt: skip
         verdicts = _verdicts(Path(tmp) / "report")
         good = Path(tmp) / "correct"
         write_class(good, correct_variants())

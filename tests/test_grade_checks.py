@@ -152,7 +152,7 @@ def test_every_catalogue_entry_edits_the_reference_once_and_translates():
             providers = [("environment", "cube")]
         translate_program(Source("m.vert", m.vert), Source("m.frag", m.frag), attributes=attrs,
                           providers=[p for p in providers if p[0] in m.vert + m.frag or
-                                     p[0] == "environment"])  # fmt: skip
+                                     p[0] == "environment"], reference=False)  # fmt: skip
     with pytest.raises(ValueError, match="occurs 0 times, not once"):
         apply_edit("abc", "x", "y", "here")
 
@@ -160,12 +160,14 @@ def test_every_catalogue_entry_edits_the_reference_once_and_translates():
 @pytest.mark.parametrize(
     ("shader", "name", "scene"),
     [
-        ("Phong", "normals transformed by mWorld instead of mWorldIT", "GradeLitOneLight"),
         ("Environment", "exposure not applied", "GradeSkyLevel"),
-        ("CookTorrance", "D as pow(a, exp(b)) instead of a·exp(b)", "GradeLitThreeLights"),
+        ("Environment", "sky sampled at the fragment position instead of along the view direction",
+         "GradeSkyAbove"),
     ],
 )  # fmt: skip
 def test_a_slip_is_named(gpu, shader, name, scene):
+    """A sample (Environment has the fewest entries to render); bob and sam in test_grade.py
+    are two more, scripts/grade_synthetic_class.py runs every entry."""
     result = tasks.execute(_task(shader, *slip(shader, name), f"grading/{scene}.xml"))
     assert result["verdict"] == "differs" and name in result["mistakes"], result["mistakes"]
     assert result["mistakes"][0] == name  # no earlier entry draws the same picture
@@ -176,7 +178,8 @@ def test_the_grading_scenes_see_what_the_course_scenes_cannot(gpu):
     the grading set (non-uniform scale)."""
     wrong = slip("CookTorrance", "normals transformed by mWorld instead of mWorldIT")
     course = tasks.execute(_task("CookTorrance", *wrong, "TestSceneCookTorrance.xml"))
-    grading = tasks.execute(_task("CookTorrance", *wrong, "grading/GradeLitThreeLights.xml"))
+    task = _task("CookTorrance", *wrong, "grading/GradeLitThreeLights.xml")
+    grading = tasks.execute({**task, "name_mistakes": False})
     assert course["verdict"] == "ok" and grading["verdict"] == "differs"
 
 
@@ -244,3 +247,15 @@ def test_a_folder_of_shader_files_is_graded_as_one_submission(tmp_path, capsys):
     assert code == 0 and f"{student} holds shader files itself (Phong.frag, Phong.vert): graded " \
         "as one submission, erika" in printed.err  # fmt: skip
     assert "graded: 5 missing, 1 ok;" in printed.out
+
+
+def test_the_difference_heat_map_separates_small_from_large():
+    ref = np.zeros((1, 4, 4), np.uint8)
+    img = ref.copy()
+    img[0, :, 0] = (0, 1, 26, 226)  # none, one level, an ambient offset, a wrong normal
+    heat = tasks.difference_heat_map(ref, img)
+    colours = [tuple(int(x) for x in c) for c in heat[0, :, :3]]
+    assert colours[0] == (0, 0, 0) and colours[1] == (40, 40, 150)  # HEAT_STOPS at 0 and 1
+    assert len(set(colours)) == 4 and (heat[..., 3] == 255).all()
+    # monotone in brightness: more difference, a lighter colour
+    assert [sum(c) for c in colours] == sorted(sum(c) for c in colours)

@@ -31,7 +31,7 @@ from .tasks import (
 
 DEFAULT_TIME_LIMIT = 60.0
 #: The bundled scenes ``grade`` uses by default: every term of every course shader visible
-#: (scenes/grading/README.md); ``--scenes course`` grades on the course's own scenes.
+#: (README: Grading a class); ``--scenes course`` grades on the course's own scenes.
 SCENE_SETS = {"grading": "grading", "course": "."}
 
 
@@ -101,11 +101,13 @@ def grade(
     tolerance: float = LEVEL4,
     normal_space: str = "object",
     asset_path: Sequence[str | Path] = (),
+    name_mistakes: bool = True,
     progress: Callable[[str], None] = lambda line: None,
 ) -> dict[str, Any]:
     """Grade every sub-folder of ``submissions`` (or ``submissions`` itself when it holds
     shader files) into ``report_dir``; ``normal_space`` (object, tangent or either) is the
-    normal-map convention NormalMapped is held to.  Returns a summary: ``verdicts`` (count per
+    normal-map convention NormalMapped is held to; ``name_mistakes=False`` skips matching the
+    catalogue (scripts that only need verdicts).  Returns a summary: ``verdicts`` (count per
     verdict, one per submission × shader), ``ran`` (tasks rendered now), ``resumed`` (found
     done), ``seconds`` (of rendering) and ``replaced`` (sandbox processes killed or lost)."""
     try:
@@ -150,6 +152,7 @@ def grade(
                 continue
             for name, ref in used:
                 task = make_task(sub.name, pair, name, ref, size, tolerance, normal_space, assets)
+                task["name_mistakes"] = name_mistakes
                 if report.done(task_key(task), task["digest"]):
                     kept += 1
                 else:

@@ -222,7 +222,7 @@ def execute(
     if stopped:
         result["verdict"], result["stopped_pixels"] = LOOP, stopped
         result["error"] = loop_warning(image) or ""
-    elif result["verdict"] == DIFFERS:
+    elif result["verdict"] == DIFFERS and task.get("name_mistakes", True):
         own_work()
         result["mistakes"] = matching_mistakes(task, image, assets)
     against = other if result.get("space") == "tangent" else ref
