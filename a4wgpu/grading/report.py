@@ -213,7 +213,8 @@ _STYLE = """body{font:14px system-ui,sans-serif;margin:1em}table{border-collapse
 td,th{border:1px solid #ccc;padding:4px;vertical-align:top}th{cursor:pointer;background:#eee}
 .v{color:#fff;padding:1px 5px;border-radius:3px;font-weight:600}.m{font:12px monospace}
 pre{max-width:28em;white-space:pre-wrap;font-size:11px;margin:2px 0}img{image-rendering:pixelated;
-width:96px;border:1px solid #999}.s{margin:6px 0 0 8px;border-left:2px solid #ddd;padding-left:6px}
+width:72px;border:1px solid #999}
+.t{white-space:nowrap}.s{margin:6px 0 0 8px;border-left:2px solid #ddd;padding-left:6px}
 .n{color:#777;font-size:12px}.w{color:#8d6e00;font-size:12px}.bar{display:inline-block;width:320px;
 height:14px;border:1px solid #999;vertical-align:middle}.ticks{display:inline-block;width:320px;
 position:relative;height:14px;font-size:11px}
@@ -323,7 +324,7 @@ def _scene_html(e: dict[str, Any]) -> str:
         parts.append(f"<div class=n>{html.escape(e['detail'])}</div>")
     imgs = e.get("images") or {}
     if imgs:
-        parts.append("<div>" + "".join(
+        parts.append("<div class=t>" + "".join(
             f"<a href='{html.escape(imgs[k])}'><img src='{html.escape(imgs[k])}' alt='{k}' "
             f"title='{k}'></a>" for k in ("reference", "submission", "difference") if k in imgs
         ) + "</div>")  # fmt: skip
