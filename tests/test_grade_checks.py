@@ -173,6 +173,18 @@ def test_a_slip_is_named(gpu, shader, name, scene):
     assert result["mistakes"][0] == name  # no earlier entry draws the same picture
 
 
+def test_translator_warnings_reach_the_result(gpu):
+    frag = _ref("Phong", "frag").replace("uniform float shininess;", "uniform float shininess;\n"
+                                         "uniform float glossiness;")  # fmt: skip
+    frag = frag.replace(
+        "vec3 color = blinn_phong(N, V, worldPos, kd, ks, shininess);",
+        "vec3 color = blinn_phong(N, V, worldPos, kd, ks, shininess + glossiness);",
+    )
+    result = tasks.execute(_task("Phong", _ref("Phong", "vert"), frag, "TestScenePhong.xml"))
+    assert result["verdict"] == "ok"  # an unset uniform reads 0
+    assert any(w.startswith("s/Phong.frag:") and "glossiness" in w for w in result["warnings"])
+
+
 def test_the_grading_scenes_see_what_the_course_scenes_cannot(gpu):
     """mWorld for normals is invisible under uniform scaling (the course's scenes), visible in
     the grading set (non-uniform scale)."""

@@ -173,7 +173,7 @@ def _translator_warnings(scene: Any, shader: str, folder: Path) -> list[str]:
     for material in scene.materials.values():
         if material.shader == shader:
             for tr in translate_variant(gpu.variant(scene, material, "glsl")):
-                out += [w.replace(str(folder) + os.sep, "") for w in tr.warnings]
+                out += list(tr.warnings)
     return list(dict.fromkeys(out))
 
 
@@ -215,7 +215,7 @@ def execute(
     result = empty_result(task, OK if within else DIFFERS)
     result.update(metrics)
     result["objects"] = [o.name for o in scene.drawables() if scene.material_of(o).shader == shader]
-    result["warnings"] = [*scene.warnings, *translator]
+    result["warnings"] = [*scene.warnings, *(_submission_text(w, task, path) for w in translator)]
     if other is not None:
         _normal_space_verdict(result, image, ref, other, space, task["tolerance"])
     stopped = stopped_pixels(image)
