@@ -3,19 +3,22 @@ reference shaders (a4wgpu/grading/mutants.py) graded as a submission of its own,
 false alarms on the reference and on correct variants (object- and tangent-space).
 
     .venv/bin/python scripts/grading_mutants.py [--size 160x120] [--workers 2] [--scenes grading]
-        [--shaders CookTorrance Phong ...] [--json OUT.json]
+        [--shaders CookTorrance Phong ...] [--json OUT.json] [--verdicts OUT.json]
 
 Runs ``a4wgpu grade`` itself (sandboxes, time limits, the same verdicts a class gets) on a
-class of one submission per mutant, at the size ``grade`` uses by default.  A mutant is
-detected when its verdict is not ok.  Prints, per shader, the share detected and every mutant
-that survives; then the verdicts of the correct submissions, which must all be ok (0 false
-alarms).  The README's figure (Grading a class) comes from this script.
+class of one submission per mutant.  A mutant is detected when its verdict is not ok; one no
+picture can show (``equivalent``: the alpha written, a varying the fragment stage never
+reads, ...) is listed with the reason and left out of the share.  Prints, per shader, the share
+detected and every mutant that survives; then the verdicts of the correct submissions, which
+must all be ok (0 false alarms).  ``--verdicts`` prints again from a saved ``--json`` run.
+The README's figure (Grading a class) comes from this script.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 import tempfile
 from collections import Counter
@@ -26,7 +29,7 @@ sys.path.insert(0, str(ROOT))
 
 from a4wgpu.commands import parse_size  # noqa: E402
 from a4wgpu.grading import grade  # noqa: E402
-from a4wgpu.grading.mutants import mutants, resolve_flags  # noqa: E402
+from a4wgpu.grading.mutants import Mutant, mutants, resolve_flags  # noqa: E402
 from a4wgpu.grading.submissions import COURSE_SHADERS  # noqa: E402
 
 
@@ -49,6 +52,27 @@ def correct_variants() -> dict[str, dict[str, tuple[str, str]]]:
     return {"reference": plain, "builtins": builtins, "tangent_space": {"NormalMapped": tangent}}
 
 
+def equivalent(m: Mutant) -> str | None:
+    """Why no picture can show mutant ``m`` (an equivalent mutant), or None."""
+    text = m.vert if m.stage == "vert" else m.frag
+    line = text.splitlines()[m.line - 1].strip()
+    frag = m.frag
+    if line.startswith("gl_FragColor = vec4(") and line.endswith(f", {m.after});"):
+        return "the alpha written: grading compares R, G, B (as the course's framework shows)"
+    target = re.match(r"(\w+) = ", line)
+    written = target.group(1) if target else ""
+    if m.stage == "vert" and written and not re.search(rf"\b{written}\b", frag) and written \
+            not in ("gl_Position", "world", "p", "n"):  # fmt: skip
+        return f"writes the varying {written}, which the fragment stage never reads"
+    if "inversesqrt(len2) : vec3(" in line and m.before == "0.0":
+        return "safe_normalize's result for a vector shorter than 1e-6, which never occurs"
+    if m.shader == "Environment" and "v / inversesqrt(len2)" in line:
+        return "scales the view direction (by its length²): a cube-map lookup uses the direction"
+    if m.shader == "DispMapped" and line.startswith("return dot(getNormalColor(vUV)"):
+        return "height_at's parameter uv is vUV at its only call"
+    return None
+
+
 def write_class(root: Path, subs: dict[str, dict[str, tuple[str, str]]]) -> None:
     for name, pairs in subs.items():
         folder = root / name
@@ -65,8 +89,23 @@ def main() -> int:
     p.add_argument("--scenes", nargs="+", default=["grading"])
     p.add_argument("--shaders", nargs="+", default=list(COURSE_SHADERS))
     p.add_argument("--json", type=Path, help="write the per-mutant verdicts here")
+    p.add_argument("--verdicts", type=Path, metavar="JSON",
+                   help="print from a previous --json run's verdicts (no rendering)")  # fmt: skip
     args = p.parse_args()
     everything = {s: mutants(s) for s in args.shaders}
+    if args.verdicts:
+        saved = json.loads(args.verdicts.read_text())
+        by_label = {e["mutant"]: e["verdict"] for es in saved["mutants"].values() for e in es}
+        verdicts = {(f"{m.shader}-{k:03d}", m.shader): by_label[m.label]
+                    for ms in everything.values() for k, m in enumerate(ms)}  # fmt: skip
+        correct = saved["correct"]
+        summary = saved["summary"]
+    else:
+        verdicts, correct, summary = _run(args, everything)
+    return _print(args, everything, verdicts, correct, summary)
+
+
+def _run(args: argparse.Namespace, everything: dict[str, list[Mutant]]) -> tuple:
     with tempfile.TemporaryDirectory() as tmp:
         klass = Path(tmp) / "mutants"
         subs = {f"{m.shader}-{k:03d}": {m.shader: (m.vert, m.frag)}
@@ -80,35 +119,52 @@ def main() -> int:
         grade(good, Path(tmp) / "report-correct", scenes=args.scenes, size=args.size,
               workers=args.workers, normal_space="either")  # fmt: skip
         correct = _verdicts(Path(tmp) / "report-correct")
-    rows, survivors, total_detected, total = [], [], 0, 0
+    summary = {"ran": summary["ran"], "seconds": summary["seconds"]}
+    return verdicts, {f"{k[0]} {k[1]}": v for k, v in correct.items()}, summary
+
+
+def _print(args, everything, verdicts, correct, summary) -> int:
+    rows, survivors, equivalents = [], [], []
     out: dict[str, list[dict[str, str]]] = {}
     for shader in args.shaders:
         ms = everything[shader]
         got = [verdicts[(f"{shader}-{k:03d}", shader)] for k in range(len(ms))]
+        why = [equivalent(m) for m in ms]
         counts = Counter(got)
         detected = sum(v != "ok" for v in got)
-        total_detected += detected
-        total += len(ms)
-        rows.append((shader, len(ms), detected, counts))
-        survivors += [m.label for m, v in zip(ms, got) if v == "ok"]
-        out[shader] = [{"mutant": m.label, "verdict": v} for m, v in zip(ms, got)]
+        n_equivalent = sum(1 for v, w in zip(got, why) if v == "ok" and w)
+        rows.append((shader, len(ms), n_equivalent, detected, counts))
+        survivors += [m.label for m, v, w in zip(ms, got, why) if v == "ok" and not w]
+        equivalents += [f"{m.label} — {w}" for m, v, w in zip(ms, got, why) if v == "ok" and w]
+        out[shader] = [{"mutant": m.label, "verdict": v, "equivalent": w or ""}
+                       for m, v, w in zip(ms, got, why)]  # fmt: skip
     w, h = args.size
     print(f"single-token mutants of glsl_ref/ graded on {' '.join(args.scenes)} at {w}x{h} "
           f"({summary['ran']} renders in {summary['seconds']:.0f} s)")  # fmt: skip
-    print(f"{'shader':<14} {'mutants':>7} {'detected':>8} {'share':>7}  verdicts")
-    for shader, n, detected, counts in rows:
-        how = ", ".join(f"{c} {v}" for v, c in counts.most_common())
-        print(f"{shader:<14} {n:>7} {detected:>8} {detected / n:>7.1%}  {how}")
-    print(f"{'all':<14} {total:>7} {total_detected:>8} {total_detected / total:>7.1%}")
-    print("\nundetected (the picture of every grading scene within tolerance):")
-    for label in survivors:
+    print("| shader | mutants | equivalent | detected | share of the others |")
+    print("| --- | ---: | ---: | ---: | ---: |")
+    totals = [0, 0, 0]
+    for shader, n, eq, detected, _ in rows:
+        totals = [totals[0] + n, totals[1] + eq, totals[2] + detected]
+        print(f"| {shader} | {n} | {eq} | {detected} | {detected / (n - eq):.1%} |")
+    n, eq, detected = totals
+    print(f"| all | {n} | {eq} | {detected} | {detected / (n - eq):.1%} |")
+    print("\nverdicts: " + "; ".join(
+        f"{shader} " + ", ".join(f"{c} {v}" for v, c in counts.most_common())
+        for shader, _, _, _, counts in rows))  # fmt: skip
+    print("\nequivalent (no picture can show them):")
+    for label in equivalents:
+        print(f"  {label}")
+    print("\nundetected (every grading scene within tolerance):")
+    for label in survivors or ["(none)"]:
         print(f"  {label}")
     alarms = {k: v for k, v in correct.items() if v not in ("ok", "missing")}
     graded = sum(v != "missing" for v in correct.values())
     print(f"\ncorrect submissions (reference, built-ins, tangent space; --normal-space either): "
           f"{graded} graded, {len(alarms)} false alarms {alarms or ''}")  # fmt: skip
     if args.json:
-        args.json.write_text(json.dumps({"mutants": out, "false_alarms": len(alarms)}, indent=1))
+        saved = {"mutants": out, "correct": correct, "summary": summary}
+        args.json.write_text(json.dumps(saved, indent=1) + "\n")
     return 0 if not alarms else 1
 
 
