@@ -127,8 +127,8 @@ def grade(
     table = scene_table(scenes, assets)
     from .runner import connect, run_dask, run_local
 
-    check_output(Path(report_dir), resume)
     client = connect(scheduler) if scheduler else None  # before REPORT/ is touched
+    check_output(Path(report_dir), resume)
     subs, note = _submissions(root)
     if note:  # printed by the command line, -q or not
         warnings.warn(A4Warning(note), stacklevel=2)
