@@ -128,7 +128,7 @@ def grade(
     from .runner import connect, run_dask, run_local
 
     client = connect(scheduler) if scheduler else None  # before REPORT/ is touched
-    check_output(Path(report_dir), resume)
+    check_output(Path(report_dir))
     subs, note = _submissions(root)
     if note:  # printed by the command line, -q or not
         warnings.warn(A4Warning(note), stacklevel=2)
@@ -182,7 +182,7 @@ def grade(
             "seconds": seconds, "replaced": replaced}  # fmt: skip
 
 
-def check_output(folder: Path, resume: bool) -> None:
+def check_output(folder: Path) -> None:
     """Refuse, before anything runs, a REPORT that cannot be a writable folder."""
     for parent in [folder, *folder.parents]:
         if parent.exists():
