@@ -31,6 +31,7 @@ class Mutant:
     shader: str
     stage: str  # vert or frag
     line: int
+    column: int
     before: str
     after: str
     vert: str
@@ -38,7 +39,7 @@ class Mutant:
 
     @property
     def label(self) -> str:
-        return f"{self.shader}.{self.stage}:{self.line}: {self.before} → {self.after}"
+        return f"{self.shader}.{self.stage}:{self.line}:{self.column}: {self.before} → {self.after}"
 
 
 def resolve_flags(text: str, on: frozenset[str] = frozenset()) -> str:
@@ -114,7 +115,8 @@ def token_mutants(shader: str, stage: str, text: str) -> Iterator[tuple[int, int
             after = _OPERATORS[t.text]
         elif t.kind == "id" and k > 0 and sig[k - 1].text == ".":
             after = _swizzle(t.text)
-        elif t.kind == "id" and t.text in declared:
+        elif t.kind == "id" and t.text in declared and sig[k - 1].text not in _TYPES:
+            # (after a type: a parameter that shadows the uniform, not a use of it)
             others = [n for n in by_type[declared[t.text]] if n != t.text]
             after = others[0] if others else None
         if after is not None:
@@ -134,5 +136,7 @@ def mutants(shader: str) -> list[Mutant]:
             changed = text[:pos] + after + text[pos + length :]
             pair = {**texts, stage: changed}
             line = text.count("\n", 0, pos) + 1
-            out.append(Mutant(shader, stage, line, before, after, pair["vert"], pair["frag"]))
+            column = pos - (text.rfind("\n", 0, pos) + 1) + 1
+            out.append(Mutant(shader, stage, line, column, before, after, pair["vert"],
+                              pair["frag"]))  # fmt: skip
     return out

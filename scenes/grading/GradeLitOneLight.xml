@@ -38,7 +38,7 @@
       <type>CookTorrance</type>
       <diffuse><color>200 120 60 255</color></diffuse>
       <specular><color>180 200 255 255</color></specular>
-      <roughness>0.35</roughness>
+      <roughness>0.15</roughness>
     </data>
   </material>
   <material>
@@ -47,7 +47,7 @@
       <type>CookTorrance</type>
       <diffuse><texture>Planet</texture></diffuse>
       <specular><texture>Grid</texture></specular>
-      <roughness>0.2</roughness>
+      <roughness>0.45</roughness>
     </data>
   </material>
   <material>
@@ -56,7 +56,7 @@
       <type>Phong</type>
       <diffuse><color>60 160 220 255</color></diffuse>
       <specular><color>255 220 160 255</color></specular>
-      <shininess>25</shininess>
+      <shininess>3</shininess>
     </data>
   </material>
   <material>
@@ -75,7 +75,7 @@
       <diffuse><color>230 200 90 255</color></diffuse>
       <normal><texture>Discs</texture></normal>
       <specular><color>200 255 200 255</color></specular>
-      <shininess>30</shininess>
+      <shininess>4</shininess>
     </data>
   </material>
   <material>
@@ -95,7 +95,7 @@
       <diffuse><color>150 220 140 255</color></diffuse>
       <normal><texture>Heights</texture></normal>
       <specular><color>255 255 255 255</color></specular>
-      <shininess>35</shininess><dispMagnitude>0.25</dispMagnitude>
+      <shininess>3</shininess><dispMagnitude>0.25</dispMagnitude>
     </data>
   </material>
   <material>
@@ -193,9 +193,9 @@
     <data>
       <mesh>Plane</mesh>
       <material>CTTextured</material>
-      <scale>1.6 2.5 1.5</scale>
+      <scale>0.8 2.5 1.5</scale>
       <rotation>8 0 0</rotation>
-      <translation>-1.6 -1.3 0</translation>
+      <translation>-2.4 -1.3 0</translation>
     </data>
   </object>
   <object>
@@ -203,9 +203,29 @@
     <data>
       <mesh>Plane</mesh>
       <material>PhongTextured</material>
-      <scale>1.6 2.5 1.5</scale>
+      <scale>0.8 2.5 1.5</scale>
       <rotation>8 0 0</rotation>
-      <translation>1.6 -1.3 0</translation>
+      <translation>-0.8 -1.3 0</translation>
+    </data>
+  </object>
+  <object>
+    <name>FloorNM</name>
+    <data>
+      <mesh>Plane</mesh>
+      <material>NMTextured</material>
+      <scale>0.8 2.5 1.5</scale>
+      <rotation>8 0 0</rotation>
+      <translation>0.8 -1.3 0</translation>
+    </data>
+  </object>
+  <object>
+    <name>FloorDM</name>
+    <data>
+      <mesh>Plane</mesh>
+      <material>DMPlain</material>
+      <scale>0.8 2.5 1.5</scale>
+      <rotation>8 0 0</rotation>
+      <translation>2.4 -1.3 0</translation>
     </data>
   </object>
   <object>

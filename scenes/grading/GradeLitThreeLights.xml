@@ -39,7 +39,7 @@
       <type>CookTorrance</type>
       <diffuse><color>200 120 60 255</color></diffuse>
       <specular><color>180 200 255 255</color></specular>
-      <roughness>0.35</roughness>
+      <roughness>0.15</roughness>
     </data>
   </material>
   <material>
@@ -48,7 +48,7 @@
       <type>CookTorrance</type>
       <diffuse><texture>Planet</texture></diffuse>
       <specular><texture>Grid</texture></specular>
-      <roughness>0.2</roughness>
+      <roughness>0.45</roughness>
     </data>
   </material>
   <material>
@@ -57,7 +57,7 @@
       <type>Phong</type>
       <diffuse><color>60 160 220 255</color></diffuse>
       <specular><color>255 220 160 255</color></specular>
-      <shininess>25</shininess>
+      <shininess>3</shininess>
     </data>
   </material>
   <material>
@@ -76,7 +76,7 @@
       <diffuse><color>230 200 90 255</color></diffuse>
       <normal><texture>Discs</texture></normal>
       <specular><color>200 255 200 255</color></specular>
-      <shininess>30</shininess>
+      <shininess>4</shininess>
     </data>
   </material>
   <material>
@@ -96,7 +96,7 @@
       <diffuse><color>150 220 140 255</color></diffuse>
       <normal><texture>Heights</texture></normal>
       <specular><color>255 255 255 255</color></specular>
-      <shininess>35</shininess><dispMagnitude>0.25</dispMagnitude>
+      <shininess>3</shininess><dispMagnitude>0.25</dispMagnitude>
     </data>
   </material>
   <material>
@@ -194,8 +194,8 @@
     <data>
       <mesh>Plane</mesh>
       <material>CTTextured</material>
-      <scale>1.6 2.5 1.5</scale>
-      <translation>-1.6 -1.3 0</translation>
+      <scale>0.8 2.5 1.5</scale>
+      <translation>-2.4 -1.3 0</translation>
     </data>
   </object>
   <object>
@@ -203,8 +203,26 @@
     <data>
       <mesh>Plane</mesh>
       <material>PhongTextured</material>
-      <scale>1.6 2.5 1.5</scale>
-      <translation>1.6 -1.3 0</translation>
+      <scale>0.8 2.5 1.5</scale>
+      <translation>-0.8 -1.3 0</translation>
+    </data>
+  </object>
+  <object>
+    <name>FloorNM</name>
+    <data>
+      <mesh>Plane</mesh>
+      <material>NMTextured</material>
+      <scale>0.8 2.5 1.5</scale>
+      <translation>0.8 -1.3 0</translation>
+    </data>
+  </object>
+  <object>
+    <name>FloorDM</name>
+    <data>
+      <mesh>Plane</mesh>
+      <material>DMPlain</material>
+      <scale>0.8 2.5 1.5</scale>
+      <translation>2.4 -1.3 0</translation>
     </data>
   </object>
   <object>
@@ -215,17 +233,17 @@
     </data>
   </object>
   <object>
-    <name>Cool</name>
+    <name>Rim</name>
     <data type="SceneLight">
-      <translation>-4 1 3</translation>
-      <intensity>1.5 3 6</intensity>
+      <translation>-1 2.5 -4</translation>
+      <intensity>6 9 12</intensity>
     </data>
   </object>
   <object>
-    <name>Low</name>
+    <name>Near</name>
     <data type="SceneLight">
-      <translation>0.5 -0.4 3</translation>
-      <intensity>0.8 1.6 0.6</intensity>
+      <translation>-1.6 -0.95 0.4</translation>
+      <intensity>0.03 0.02 0.04</intensity>
     </data>
   </object>
   <object>
