@@ -68,6 +68,10 @@ def equivalent(m: Mutant) -> str | None:
         return "safe_normalize's result for a vector shorter than 1e-6, which never occurs"
     if m.shader == "Environment" and "v / inversesqrt(len2)" in line:
         return "scales the view direction (by its length²): a cube-map lookup uses the direction"
+    if re.search(r"clamp\((dot\(\w+, \w+\)|cos_angle), [\w.]+, 1\.75\)", line):
+        return "the upper bound of a cosine of unit vectors, which never exceeds 1"
+    if "vec3(1.0 / 3.0)" in line and m.before in ("rgb", "xyz"):
+        return "the mean of the three channels does not depend on their order"
     if m.shader == "DispMapped" and line.startswith("return dot(getNormalColor(vUV)"):
         return "height_at's parameter uv is vUV at its only call"
     return None
