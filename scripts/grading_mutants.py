@@ -56,7 +56,8 @@ def equivalent(m: Mutant) -> str | None:
     """Why no picture can show mutant ``m`` (an equivalent mutant), or None."""
     text = m.vert if m.stage == "vert" else m.frag
     line = text.splitlines()[m.line - 1].strip()
-    frag = m.frag
+    # the fragment stage's code: no comments, no declarations of varyings
+    frag = re.sub(r"//[^\n]*|/\*.*?\*/|^\s*varying [^;]*;", "", m.frag, flags=re.S | re.M)
     if line.startswith("gl_FragColor = vec4(") and line.endswith(f", {m.after});"):
         return "the alpha written: grading compares R, G, B (as the course's framework shows)"
     target = re.match(r"(\w+) = ", line)
@@ -68,8 +69,12 @@ def equivalent(m: Mutant) -> str | None:
         return "safe_normalize's result for a vector shorter than 1e-6, which never occurs"
     if m.shader == "Environment" and "v / inversesqrt(len2)" in line:
         return "scales the view direction (by its length²): a cube-map lookup uses the direction"
-    if re.search(r"clamp\((dot\(\w+, \w+\)|cos_angle), [\w.]+, 1\.75\)", line):
-        return "the upper bound of a cosine of unit vectors, which never exceeds 1"
+    if re.search(
+        r"clamp\((dot\(\w+, \w+\)|cos_angle|n_dot_h|1\.0 - v_dot_h), [\w.]+, 1\.75\)", line
+    ):
+        return "the upper bound of a cosine of unit vectors (or 1 − V·H), which never exceeds 1"
+    if line.startswith("return n_dot_h > 0.0 ?") and line.endswith(": 0.5;"):
+        return "D for N·H ≤ 0, which never occurs where N·L > 0 and N·V > 0 (H lies between)"
     if "vec3(1.0 / 3.0)" in line and m.before in ("rgb", "xyz"):
         return "the mean of the three channels does not depend on their order"
     if m.shader == "DispMapped" and line.startswith("return dot(getNormalColor(vUV)"):

@@ -47,7 +47,7 @@
       <type>CookTorrance</type>
       <diffuse><texture>Planet</texture></diffuse>
       <specular><texture>Grid</texture></specular>
-      <roughness>0.45</roughness>
+      <roughness>0.8</roughness>
     </data>
   </material>
   <material>
@@ -56,7 +56,7 @@
       <type>Phong</type>
       <diffuse><color>60 160 220 255</color></diffuse>
       <specular><color>255 220 160 255</color></specular>
-      <shininess>3</shininess>
+      <shininess>1</shininess>
     </data>
   </material>
   <material>
@@ -75,7 +75,7 @@
       <diffuse><color>230 200 90 255</color></diffuse>
       <normal><texture>Discs</texture></normal>
       <specular><color>200 255 200 255</color></specular>
-      <shininess>4</shininess>
+      <shininess>1</shininess>
     </data>
   </material>
   <material>
@@ -95,7 +95,7 @@
       <diffuse><color>150 220 140 255</color></diffuse>
       <normal><texture>Heights</texture></normal>
       <specular><color>255 255 255 255</color></specular>
-      <shininess>3</shininess><dispMagnitude>0.25</dispMagnitude>
+      <shininess>1</shininess><dispMagnitude>0.25</dispMagnitude>
     </data>
   </material>
   <material>
@@ -193,9 +193,9 @@
     <data>
       <mesh>Plane</mesh>
       <material>CTTextured</material>
-      <scale>0.8 2.5 1.5</scale>
+      <scale>0.8 2.5 0.75</scale>
       <rotation>8 0 0</rotation>
-      <translation>-2.4 -1.3 0</translation>
+      <translation>-0.8 -1.3 -0.75</translation>
     </data>
   </object>
   <object>
@@ -203,9 +203,9 @@
     <data>
       <mesh>Plane</mesh>
       <material>PhongTextured</material>
-      <scale>0.8 2.5 1.5</scale>
+      <scale>0.8 2.5 0.75</scale>
       <rotation>8 0 0</rotation>
-      <translation>-0.8 -1.3 0</translation>
+      <translation>0.8 -1.3 -0.75</translation>
     </data>
   </object>
   <object>
@@ -213,9 +213,9 @@
     <data>
       <mesh>Plane</mesh>
       <material>NMTextured</material>
-      <scale>0.8 2.5 1.5</scale>
+      <scale>0.8 2.5 0.75</scale>
       <rotation>8 0 0</rotation>
-      <translation>0.8 -1.3 0</translation>
+      <translation>-0.8 -1.3 0.75</translation>
     </data>
   </object>
   <object>
@@ -223,9 +223,9 @@
     <data>
       <mesh>Plane</mesh>
       <material>DMPlain</material>
-      <scale>0.8 2.5 1.5</scale>
+      <scale>0.8 2.5 0.75</scale>
       <rotation>8 0 0</rotation>
-      <translation>2.4 -1.3 0</translation>
+      <translation>0.8 -1.3 0.75</translation>
     </data>
   </object>
   <object>

@@ -48,7 +48,7 @@
       <type>CookTorrance</type>
       <diffuse><texture>Planet</texture></diffuse>
       <specular><texture>Grid</texture></specular>
-      <roughness>0.45</roughness>
+      <roughness>0.8</roughness>
     </data>
   </material>
   <material>
@@ -57,7 +57,7 @@
       <type>Phong</type>
       <diffuse><color>60 160 220 255</color></diffuse>
       <specular><color>255 220 160 255</color></specular>
-      <shininess>3</shininess>
+      <shininess>1</shininess>
     </data>
   </material>
   <material>
@@ -76,7 +76,7 @@
       <diffuse><color>230 200 90 255</color></diffuse>
       <normal><texture>Discs</texture></normal>
       <specular><color>200 255 200 255</color></specular>
-      <shininess>4</shininess>
+      <shininess>1</shininess>
     </data>
   </material>
   <material>
@@ -96,7 +96,7 @@
       <diffuse><color>150 220 140 255</color></diffuse>
       <normal><texture>Heights</texture></normal>
       <specular><color>255 255 255 255</color></specular>
-      <shininess>3</shininess><dispMagnitude>0.25</dispMagnitude>
+      <shininess>1</shininess><dispMagnitude>0.25</dispMagnitude>
     </data>
   </material>
   <material>
@@ -194,8 +194,8 @@
     <data>
       <mesh>Plane</mesh>
       <material>CTTextured</material>
-      <scale>0.8 2.5 1.5</scale>
-      <translation>-2.4 -1.3 0</translation>
+      <scale>0.8 2.5 0.75</scale>
+      <translation>-0.8 -1.3 -0.75</translation>
     </data>
   </object>
   <object>
@@ -203,8 +203,8 @@
     <data>
       <mesh>Plane</mesh>
       <material>PhongTextured</material>
-      <scale>0.8 2.5 1.5</scale>
-      <translation>-0.8 -1.3 0</translation>
+      <scale>0.8 2.5 0.75</scale>
+      <translation>0.8 -1.3 -0.75</translation>
     </data>
   </object>
   <object>
@@ -212,8 +212,8 @@
     <data>
       <mesh>Plane</mesh>
       <material>NMTextured</material>
-      <scale>0.8 2.5 1.5</scale>
-      <translation>0.8 -1.3 0</translation>
+      <scale>0.8 2.5 0.75</scale>
+      <translation>-0.8 -1.3 0.75</translation>
     </data>
   </object>
   <object>
@@ -221,8 +221,8 @@
     <data>
       <mesh>Plane</mesh>
       <material>DMPlain</material>
-      <scale>0.8 2.5 1.5</scale>
-      <translation>2.4 -1.3 0</translation>
+      <scale>0.8 2.5 0.75</scale>
+      <translation>0.8 -1.3 0.75</translation>
     </data>
   </object>
   <object>
@@ -242,7 +242,7 @@
   <object>
     <name>Near</name>
     <data type="SceneLight">
-      <translation>-1.6 -0.95 0.4</translation>
+      <translation>0 -0.95 0</translation>
       <intensity>0.03 0.02 0.04</intensity>
     </data>
   </object>
