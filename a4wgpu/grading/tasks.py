@@ -196,7 +196,6 @@ def execute(
     space = task.get("normal_space", "object")
     try:
         ref = _reference(task["scene_ref"], size, assets)
-        scene = _load(task["scene_ref"], assets)
         other = None
         if shader == "NormalMapped":
             other = _reference(task["scene_ref"], size, assets, "tangent")
@@ -204,7 +203,7 @@ def execute(
         return empty_result(task, CRASHED, f"the reference render of {path.name} failed: {exc}")
     started()
     try:
-        image, _, translator = _render_pair(shader, task["vert"], task["frag"],
+        image, scene, translator = _render_pair(shader, task["vert"], task["frag"],
                                             task["scene_ref"], size, assets)  # fmt: skip
     except DeviceError as exc:  # the shader took the device down (lost, out of memory)
         return empty_result(task, CRASHED, f"the GPU device failed: {exc}")
