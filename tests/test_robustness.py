@@ -125,7 +125,8 @@ def test_render_size_limits(gpu, capsys, tmp_path):
     assert code == 2
     assert err == (
         "a4wgpu: error: render size 20000x10 is outside what the device allows (1..16384 per "
-        "side); choose a smaller --size\na4wgpu: 1 of 1 scenes failed\n"
+        "side); choose a smaller size (--size; size= in Python)\n"
+        "a4wgpu: 1 of 1 scenes failed\n"
     )
     assert listing(tmp_path) == []
     # --save-float reads back 16 bytes a pixel: 12000² of them do not fit one 2 GiB buffer.
@@ -133,7 +134,8 @@ def test_render_size_limits(gpu, capsys, tmp_path):
         gpu.check_size(12000, 12000, 16)
     assert str(info.value) == (
         "render size 12000x12000 at 16 bytes a pixel needs a 2,304,000,000-byte read-back "
-        "buffer, over the device's max-buffer-size of 2,147,483,647 bytes; choose a smaller --size"
+        "buffer, over the device's max-buffer-size of 2,147,483,647 bytes; choose a smaller "
+        "size (--size; size= in Python)"
     )
     gpu.check_size(12000, 12000, 4)
 
@@ -179,8 +181,9 @@ def test_mesh_buffer_limit():
         (
             '<cubemap><name>Sky</name><data><generator type="CubeGenSky"><size>8192</size>'
             "</generator></data></cubemap>",
-            "cubemap 'Sky': CubeGenSky size 8192 is over the cube map limit of 4096 texels per "
-            "face side; use <size>4096</size> or less",
+            # The cube map limit is the size parameter's own range (the one texgen and --list
+            # use too), so the parameter's range check speaks first.
+            "<size> of CubeGenSky in cubemap 'Sky': must be at most 4096, got 8192",
         ),
         (
             '<mesh><name>P</name><data><generator type="MeshGenPlane"><divLatitude>4096'
@@ -315,8 +318,8 @@ def test_wgpu_errors_other_than_lost_pass_through():
     with pytest.raises(DeviceError) as info, device_mod.device_errors():
         raise wgpu.GPUOutOfMemoryError("Out of memory")
     assert str(info.value) == (
-        "the GPU ran out of memory (Out of memory); try a smaller --size, fewer or smaller "
-        "textures, or --samples 1"
+        "the GPU ran out of memory (Out of memory); try a smaller size (--size; size= in "
+        "Python), fewer or smaller textures, or --samples 1 (sample_count=1)"
     )
 
 
@@ -369,16 +372,32 @@ def test_glsl_too_deep_for_naga_is_refused(monkeypatch, statement, column, what)
     )
 
 
-def test_naga_rust_debug_text_stays_out_of_the_error(tmp_path):
-    # glslang takes mat2(vec4); naga refuses it and logs Rust debug text first
-    frag = tmp_path / "Mat.frag"
-    frag.write_text(_deep_fragment("mat2 m = mat2(vec4(1.0));\nfloat x = m[0][0], y = 1.0;"))
+_NAGA_LOGS = """
+from a4wgpu.backends.device import get_device
+from a4wgpu.backends.glsl import compile_stage
+from a4wgpu.errors import ShaderError
+from a4wgpu.shaders.glsl import Source, Translation
+from a4wgpu.shaders.glsl.sourcemap import Piece, SourceMap
+
+text = "#version 450\\nlayout(location=0) out vec4 o;\\n" \\
+    "void main() { mat2 m = mat2(vec4(1.0)); o = vec4(m[0], m[1]); }\\n"
+tr = Translation("fragment", Source("Mat.frag", text), text,
+                 SourceMap([Piece(text, None, False)]), {})
+try:
+    compile_stage(get_device(), tr)
+except ShaderError as exc:
+    print(exc)
+"""
+
+
+def test_naga_rust_debug_text_stays_out_of_the_error():
+    # naga refuses mat2(vec4) and logs Rust debug text first (the translator now rewrites it
+    # for naga, so this hands naga such 450 text itself)
     run = subprocess.run(
-        [sys.executable, "-m", "a4wgpu", "translate", str(frag), "--no-wgsl"],
-        capture_output=True, text=True, timeout=120,
+        [sys.executable, "-c", _NAGA_LOGS], capture_output=True, text=True, timeout=120
     )  # fmt: skip
-    assert run.returncode == 2
-    assert run.stderr.startswith("a4wgpu: error: naga rejected the translated fragment shader")
-    # naga names the function, not the line: main, at line 5
-    assert f"{frag}:5:6: Composing 0's component type is not expected\n" in run.stderr
-    assert "Value(" not in run.stderr and "Matrix component" not in run.stderr
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.startswith("naga rejected the translated fragment shader")
+    assert "Mat.frag: fragment stage: in function main: Composing 0's component type is not " \
+        "expected" in run.stdout  # fmt: skip
+    assert "Value(" not in run.stderr + run.stdout and "Matrix component" not in run.stderr

@@ -4,12 +4,14 @@ from __future__ import annotations
 
 import argparse
 import re
+from collections.abc import Callable
 from pathlib import Path
 
+from ..bundled import bundled_scenes, one_scene, resolve_scene
 from ..errors import A4Error
 from ..scene.model import Scene
 from ..scene.parser import load_scene
-from ..shaders.sources import source_dir
+from ..scene.shader_files import expected_files
 
 
 def parse_size(text: str) -> tuple[int, int]:
@@ -24,11 +26,26 @@ def parse_size(text: str) -> tuple[int, int]:
     return int(m.group(1)), int(m.group(2))
 
 
+def existing_folder(what: str) -> Callable[[str], str]:
+    """An argparse type: the text of an existing folder, else an error (exit 2) that says
+    what the option expects — a mistyped --shader-dir must not silently render built-ins."""
+
+    def check(text: str) -> str:
+        path = Path(text)
+        if path.is_dir():
+            return text
+        state = "is a file, not a folder" if path.exists() else "does not exist"
+        raise argparse.ArgumentTypeError(f"{text} {state}; give the folder that holds {what}")
+
+    return check
+
+
 def add_scene_options(parser: argparse.ArgumentParser, *, shader_dir: bool = True) -> None:
     """--asset-path and --shader-dir, for every command that loads scenes (``grade`` takes no
     --shader-dir: the submissions' shaders replace the built-in ones)."""
     parser.add_argument(
         "--asset-path", action="append", default=[], metavar="DIR",
+        type=existing_folder("the scene's texture, mesh or cube-map files"),
         help="extra folder to look for texture/mesh/cube-map files (repeatable; also the "
         "A4WGPU_ASSET_PATH environment variable)",
     )  # fmt: skip
@@ -36,7 +53,10 @@ def add_scene_options(parser: argparse.ArgumentParser, *, shader_dir: bool = Tru
         return
     parser.add_argument(
         "--shader-dir", metavar="DIR",
-        help="folder of user shaders NAME.wgsl or NAME.vert/.frag (default: the scene's folder)",
+        type=existing_folder(f"the user shaders ({expected_files('NAME')}, NAME a material "
+                             "type; names compare case-insensitively)"),
+        help="folder of user shaders NAME.wgsl or NAME.vert + NAME.frag, NAME a material type, "
+        "compared case-insensitively (default: the scene's folder)",
     )  # fmt: skip
 
 
@@ -55,36 +75,10 @@ def add_gpu_options(parser: argparse.ArgumentParser, lod: str = "declared") -> N
     )  # fmt: skip
 
 
-def bundled_scenes() -> list[Path]:
-    """The test scenes shipped with the package, by name."""
-    return sorted(source_dir("scenes").glob("*.xml"))
-
-
-def bundled_scene(name: str | Path) -> Path | None:
-    """The bundled scene a bare name means: ``TestScenePhong``, ``TestScenePhong.xml`` or
-    ``scenes/TestScenePhong.xml`` (as the README writes it), or None."""
-    path = Path(name)
-    if path.parent not in (Path("."), Path("scenes")) or path.suffix not in ("", ".xml"):
-        return None
-    candidate = source_dir("scenes") / f"{path.stem}.xml"
-    return candidate if candidate.is_file() else None
-
-
-def resolve_scene(name: str | Path) -> Path:
-    """A scene argument as a file: the path itself when it exists, else the bundled scene of
-    that name; a missing file is left for the parser to report (it says where it looked)."""
-    path = Path(name)
-    if path.exists():
-        return path
-    return bundled_scene(name) or path
-
-
 def load(path: str | Path, args: argparse.Namespace) -> Scene:
-    path = resolve_scene(path)
-    if path.is_dir():  # scene_paths() expands folders; this one holds no scene
-        raise A4Error("a folder with no scene files (*.xml) in it; name scene files or a "
-                      "folder that holds some", file=path)  # fmt: skip
-    return load_scene(path, asset_path=args.asset_path, shader_dir=args.shader_dir)
+    """The one scene ``path`` stands for (a file, a bundled name, a folder of one scene),
+    loaded with the command's --asset-path and --shader-dir."""
+    return load_scene(one_scene(path), asset_path=args.asset_path, shader_dir=args.shader_dir)
 
 
 def scene_paths(names: list[str]) -> list[Path]:

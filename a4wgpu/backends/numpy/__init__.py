@@ -25,6 +25,7 @@ import numpy as np
 
 from ...errors import A4Error
 from ...resources.loader import ResourceCache
+from ...scene import transforms
 from ...scene.model import Scene
 from ...shaders import interface
 from ...shaders.variants import derive_variant
@@ -97,7 +98,7 @@ def prepare(
     if not (min(width, height) >= 1 and width * height <= MAX_PIXELS):
         raise A4Error(
             f"render size {width}x{height} is outside what the numpy backend renders "
-            f"(1 to {MAX_PIXELS} pixels); choose a smaller --size"
+            f"(1 to {MAX_PIXELS} pixels); choose a smaller size (--size; size= in Python)"
         )
     from ..wgsl import WGSL
 
@@ -127,9 +128,9 @@ def prepare(
         assert obj.mesh is not None
         mesh = resources.mesh(scene.meshes[obj.mesh], tangents="TANGENTS" in variant.flags)
         clip, varyings = stages.vertex_stage(draw, mesh, frame)
-        draws.append(
-            (draw, raster.clip_primitives(stages.primitives(clip, varyings, mesh.indices)))
-        )
+        prims = stages.primitives(clip, varyings, mesh.indices)
+        near_w = scene.camera.near if not scene.camera.orthographic else 1.0
+        draws.append((draw, raster.clip_primitives(prims, frame.view_projection, near_w)))
     return PreparedScene(width, height, frame, draws)
 
 
@@ -150,8 +151,10 @@ def rasterize_and_shade(
     buffer = raster.FragmentBuffer.empty(width, height)
     screens = []
     triangles = covered = 0
-    for index, (_draw, prims) in enumerate(prepared.draws):
-        screen = raster.to_screen(prims, width, height, jitter)
+    for index, (draw, prims) in enumerate(prepared.draws):
+        screen = raster.to_screen(
+            prims, width, height, jitter, clockwise=transforms.mirrors(draw.obj.world)
+        )
         triangles += len(screen.triangles)
         covered += raster.rasterize(screen, buffer, index)
         screens.append(screen)

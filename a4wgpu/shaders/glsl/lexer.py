@@ -50,6 +50,7 @@ class Token:
         return f"Token({self.kind}, {self.text!r}, {self.src.where(self.pos)})"
 
 
+BOM = "\ufeff"
 _TOKEN = re.compile(
     r"""
     (?P<comment>//[^\n]*|/\*.*?\*/)
@@ -66,20 +67,46 @@ _TOKEN = re.compile(
 )
 
 
-def tokenize(src: Source) -> list[Token]:
-    """All tokens of ``src``, trivia (whitespace, newlines, comments) included."""
+def tokenize(src: Source, lenient: bool = False) -> list[Token]:
+    """All tokens of ``src``, trivia (whitespace, newlines, comments) included.  ``lenient``:
+    a character no token starts with becomes a token of kind ``bad`` (the preprocessor refuses
+    it where it is active, so an earlier error is reported first, in file order as glslang
+    reads it, and an inactive ``#if 0`` block may hold anything)."""
     tokens: list[Token] = []
     pos, text = 0, src.text
+    if text.startswith(BOM):  # a UTF-8 byte-order mark, as editors on Windows write: no code
+        tokens.append(Token("ws", " ", src, 0))  # one character, as in the file
+        pos = 1
     while pos < len(text):
         m = _TOKEN.match(text, pos)
+        if m is None and lenient:
+            tokens.append(Token("bad", text[pos], src, pos))
+            pos += 1
+            continue
         if m is None:
-            raise error(src, pos, f"unexpected character {text[pos]!r}")
+            raise error(src, pos, *unexpected_character(text[pos]))
         kind = m.lastgroup or "punct"
         if kind == "open":
             raise error(src, pos, "unterminated /* comment")
         tokens.append(Token(kind, m.group(), src, pos))
         pos = m.end()
     return tokens
+
+
+def bad_token_error(tok: Token) -> ShaderError:
+    """The error for a ``bad`` token of a lenient tokenize."""
+    message, fix = unexpected_character(tok.text)
+    return error(tok.src, tok.pos, message, fix)
+
+
+def unexpected_character(char: str) -> tuple[str, str]:
+    """(message, fix) for a character no GLSL token starts with."""
+    if "\udc80" <= char <= "\udcff":  # a byte read_glsl could not decode (surrogateescape)
+        return (f"byte 0x{ord(char) - 0xDC00:02X} is not text: the file is not UTF-8 (nor ASCII)",
+                "GLSL source is ASCII; remove the byte or save the file as UTF-8")  # fmt: skip
+    if char == BOM:
+        return "a byte-order mark (U+FEFF) inside the file", "remove it"
+    return f"unexpected character {char!r}", ""
 
 
 def error(src: Source, pos: int, message: str, fix: str = "") -> ShaderError:
@@ -97,3 +124,37 @@ def tok_error(tok: Token, message: str, fix: str = "") -> ShaderError:
 
 def significant(tokens: Iterable[Token]) -> list[Token]:
     return [t for t in tokens if not t.trivia]
+
+
+def previous_significant(toks: list[Token], i: int) -> int | None:
+    for j in range(i - 1, -1, -1):
+        if not toks[j].trivia:
+            return j
+    return None
+
+
+def next_significant(toks: list[Token], i: int) -> int | None:
+    while i < len(toks) and toks[i].trivia:
+        i += 1
+    return i if i < len(toks) else None
+
+
+def split_args(toks: list[Token], open_i: int) -> tuple[list[list[Token]], int]:
+    """Arguments of the call whose '(' is at ``open_i``; returns them and the ')' index."""
+    args: list[list[Token]] = [[]]
+    depth = 0
+    for j in range(open_i, len(toks)):
+        t = toks[j]
+        if t.text in "([{":
+            depth += 1
+            if depth == 1:
+                continue
+        elif t.text in ")]}":
+            depth -= 1
+            if depth == 0:
+                return ([] if args == [[]] else args), j
+        elif t.text == "," and depth == 1:
+            args.append([])
+            continue
+        args[-1].append(t)
+    raise tok_error(toks[open_i], "missing ')'")
