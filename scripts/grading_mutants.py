@@ -65,7 +65,7 @@ def equivalent(m: Mutant) -> str | None:
     if m.stage == "vert" and written and not re.search(rf"\b{written}\b", frag) and written \
             not in ("gl_Position", "world", "p", "n"):  # fmt: skip
         return f"writes the varying {written}, which the fragment stage never reads"
-    if "inversesqrt(len2) : vec3(" in line and m.before == "0.0":
+    if re.search(r"inversesqrt\((len2|dot\(u, u\))\) : vec3\(", line) and m.before == "0.0":
         return "safe_normalize's result for a vector shorter than 1e-6, which never occurs"
     if m.shader == "Environment" and "v / inversesqrt(len2)" in line:
         return "scales the view direction (by its length²): a cube-map lookup uses the direction"

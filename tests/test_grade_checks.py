@@ -161,8 +161,7 @@ def test_every_catalogue_entry_edits_the_reference_once_and_translates():
     ("shader", "name", "scene"),
     [
         ("Environment", "exposure not applied", "GradeSkyLevel"),
-        ("Environment", "sky sampled at the fragment position instead of along the view direction",
-         "GradeSkyAbove"),
+        ("Environment", "sky sampled towards the camera (direction reversed)", "GradeSkyAbove"),
     ],
 )  # fmt: skip
 def test_a_slip_is_named(gpu, shader, name, scene):
