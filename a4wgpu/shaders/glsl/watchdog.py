@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import re
 import warnings
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -89,10 +90,12 @@ def _guard(tr: Translation, declaration: str, entry: str) -> Translation:
     out[head:head] = [Piece(_GLOBALS + declaration, None, False)]
     out.append(Piece(entry, None, False))
     text = "".join(p.text for p in out)
-    functions = dict(tr.functions)
+    functions, bodies = dict(tr.functions), dict(tr.bodies)
     if "main" in functions:  # naga names the renamed entry point in its messages
         functions[MAIN] = functions["main"]
-    return Translation(tr.stage, tr.source, text, SourceMap(out), functions, tr.warnings)
+    if "main" in bodies:
+        bodies[MAIN] = bodies["main"]
+    return replace(tr, text=text, source_map=SourceMap(out), functions=functions, bodies=bodies)
 
 
 def _is_word(p: Piece, word: str) -> bool:
