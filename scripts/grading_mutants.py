@@ -67,7 +67,9 @@ def equivalent(m: Mutant) -> str | None:
         return f"writes the varying {written}, which the fragment stage never reads"
     if re.search(r"inversesqrt\((len2|dot\(u, u\))\) : vec3\(", line) and m.before == "0.0":
         return "safe_normalize's result for a vector shorter than 1e-6, which never occurs"
-    if m.shader == "Environment" and "v / inversesqrt(len2)" in line:
+    if ("abs(v." in line and line.startswith("float m = ")) or line.startswith("vec3 u = v "):
+        return "safe_normalize's pre-scaling of v: any positive scale leaves its direction"
+    if m.shader == "Environment" and re.search(r"(v|u) / inversesqrt\(", line):
         return "scales the view direction (by its length²): a cube-map lookup uses the direction"
     if re.search(
         r"clamp\((dot\(\w+, \w+\)|cos_angle|n_dot_h|1\.0 - v_dot_h), [\w.]+, 1\.75\)", line
