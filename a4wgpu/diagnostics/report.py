@@ -8,33 +8,57 @@ rendered through ``wgsl`` into rgba8unorm at the report size without MSAA):
 * ``size`` — the render size (the image is then resampled to the report size for comparison:
   box-averaged when larger by a whole factor, bilinear otherwise);
 * ``texture`` — the ``size`` parameter of every generated 2D texture, × 0.25 … × 2;
+* ``filtering`` — 2D texture filtering, where a drawn material reads a texture: the numpy
+  backend's exact float64 bilinear against its emulation of lavapipe's 8-bit filter (the GPU
+  always filters in 8 bits; there are no mipmaps, every lookup reads level 0);
 * ``format`` — rgba8unorm, rgba16float, rgba32float;
 * ``msaa`` — 1 or 4 samples (rgba32float cannot be multisampled, so MSAA runs on rgba8unorm);
 * ``backend`` — wgsl, glsl, numpy;
 * ``lod`` — ``auto``: generated meshes tessellated for their size on screen
-  (a4wgpu/resources/lod.py), against the declared tessellation of the baseline.
+  (a4wgpu/resources/lod.py), against the declared tessellation of the baseline;
+* ``msaa×lod`` — the two knobs that interact (MSAA smooths the silhouettes LOD moves), as a
+  grid: 1 and 4 samples × declared and auto.
 
-Knobs change **copies** of the scene's declarations (``dataclasses.replace``); the parsed scene
-is never mutated.
+The adapter is chosen for the whole run (``--adapter``, as for ``render``).  Knobs change
+**copies** of the scene's declarations (``dataclasses.replace``); the parsed scene is never
+mutated.
 
 **The reference** each point is measured against: the numpy float64 backend, with every sphere
-and plane at 4× the declared divLatitude (the top of the divisions sweep), generated textures
-at 2× their declared size, rendered at the report size with 4×4 jittered samples per pixel,
-each sample clamped to [0, 1] and the 16 averaged — a box-filtered, anti-aliased image of the
-display values.  ``--quick``: 2× divisions, textures as declared, 2×2 samples, at 160×120.
-Errors are over all pixels and the RGB channels, in display units ([0, 1], 1/255 = one rgba8
-level): max abs, RMSE and the share of pixels with a channel off by more than 1/255.
+and plane at 4× the declared divLatitude (the top of the divisions sweep), every teapot at 4×
+its divisions per patch, generated textures at 2× their declared size, rendered at the report
+size with 4×4 jittered samples per pixel, each sample clamped to [0, 1] and the 16 averaged — a
+box-filtered, anti-aliased image of the display values.  OBJ meshes and boxes are exact as
+declared (the report names them).  Its own *uncertainty* is the RMSE between it and a reference
+refined once more (6×6 samples, 8× divisions); points whose RMSE is within it of the
+baseline's are marked indistinguishable, and the Pareto front does not separate points closer
+than it.  ``--quick``: 2× divisions, textures as declared, 2×2 samples (refined: 3×3, 3×), at
+160×120.
 
-**Run time**: *first frame* = a fresh renderer on the process's device (fresh pipelines, meshes
-and textures generated and uploaded) to the first image read back, after a warm-up render has
-paid the process's one-time costs; *steady* = the median of repeated frames of a prepared
-scene (draw + read back; the CSV also has their minimum, the steadier estimate on a shared
-machine).  The numpy backend has no separate preparation: its first frame includes generating
-meshes and textures, its steady frames reuse them.
+**Errors**, in display units ([0, 1], 1/255 = one rgba8 level), of every render as an 8-bit
+display shows it: rgba8 as stored, float targets clamped and rounded the same way (so the
+formats meet the reference on the same footing).  Over all pixels (max abs, RMSE, the share of
+pixels with a channel off by more than 1/255, mean FLIP), over the *interior* — pixels more
+than two 4-neighbour steps from any edge between objects or between an object and the
+background in the reference's object map — and over those *edges*; and the interior RMSE of
+each object.  The edges carry the aliasing; the interior shows precision (shading, filtering,
+target formats).
 
-Outputs: ``report.md`` (a table per scene), ``report.csv`` (one row per point, the columns in
-``CSV_COLUMNS``) and ``plots/SCENE.png`` (RMSE against steady time, log–log, one colour per
-knob, the Pareto front — points no other point beats on both time and error — joined).
+**Run time**: *steady* = repeated frames of a prepared scene (draw + read back), the repeats
+interleaved across the scene's points (one frame of each point per round, so a slow spell of
+the machine falls on all alike), given as the median, the interquartile range and the min–max;
+a point is on the *Pareto front* unless another is faster beyond both min–max spreads without
+being worse beyond the reference's uncertainty, or better beyond that uncertainty without
+being slower beyond the spreads.  *First frame* = a fresh renderer on the process's device
+(fresh pipelines, meshes and textures generated and uploaded) to the first image read back,
+after a warm-up render has paid the process's one-time costs; *cold* = ``a4wgpu render`` of
+the scene as declared in a fresh process with Mesa's shader cache empty.  The numpy backend has
+no separate preparation: its first frame includes generating meshes and textures, its steady
+frames reuse them.
+
+Outputs: ``report.md`` (a table per scene and one of the interior RMSE per object),
+``report.csv`` (one row per point, the columns in ``CSV_COLUMNS``) and ``plots/SCENE.png``
+(RMSE against steady time, log–log, one colour per knob, the min–max as bars, the Pareto front
+joined).
 
 This module runs the sweep and writes the files; ``sweep.py`` moves the knobs and measures each
 point, ``report_files.py`` writes the tables and draws the plots.
@@ -52,11 +76,14 @@ from ..scene.model import Scene
 from .report_files import csv_text, markdown, plot_png
 from .sweep import (
     PointResult,
+    Reference,
     SweepConfig,
+    cold_first_frame,
+    make_reference,
     mark_pareto,
-    measure,
-    reference_image,
+    prepare_point,
     sweep_points,
+    time_interleaved,
     warm_up,
 )
 
@@ -89,6 +116,7 @@ class Report:
     seconds: float
     config: SweepConfig
     files: list[Path] = field(default_factory=list)
+    references: dict[str, Reference] = field(default_factory=dict)  # by scene name
 
 
 def run_report(
@@ -108,19 +136,26 @@ def run_report(
     if plans:
         warm_up(plans[0][0])
     results: list[PointResult] = []
+    references = {}
     try:
         for scene, points in plans:
-            reference = reference_image(scene, config)
+            reference = make_reference(scene, config)
+            references[scene.name] = reference
             bar.step(f"{scene.name}: reference")
-            scene_results = []
+            prepared = []
             for knob, value, settings in points:
-                scene_results.append(measure(scene, knob, value, settings, reference, config))
+                prepared.append(prepare_point(scene, knob, value, settings, reference))
                 bar.step(f"{scene.name}: {knob} {value}")
-            mark_pareto(scene_results)
+            time_interleaved(prepared, config)
+            scene_results = [result for result, _ in prepared]
+            del prepared  # the frames' GPU objects
+            if config.cold and scene_results and scene_results[0].ok:
+                scene_results[0].cold_s = cold_first_frame(scene, config.size)
+            mark_pareto(scene_results, reference.uncertainty)
             results += scene_results
     finally:
         bar.close()
-    report = Report(results, time.perf_counter() - start, config)
+    report = Report(results, time.perf_counter() - start, config, references=references)
     out = Path(out_dir)
     report.files.append(write_text(out / "report.md", markdown(report)))
     report.files.append(write_text(out / "report.csv", csv_text(results)))

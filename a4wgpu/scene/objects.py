@@ -13,7 +13,8 @@ from ..errors import did_you_mean
 from ..resources.registry import short_type_name
 from . import transforms
 from .elements import FLOAT32_MAX, ElementReader, text_of
-from .model import MAX_POINT_LIGHTS, Camera, Light, MaterialDecl, MeshDecl, SceneObject
+from .lights import select_lights
+from .model import Camera, Light, MaterialDecl, MeshDecl, SceneObject
 
 OBJECT_TYPES = ("SceneObject", "SceneCamera", "SceneLight")
 # Exposure × Σ I / (near² + |light − eye|²): a light lights a point only beyond 1e-5 of their
@@ -189,13 +190,8 @@ class ObjectReader(ElementReader):
             )
         if len(cameras) > 1:
             self.warnings.append(f"{len(cameras)} cameras; using the first, {cameras[0].name!r}")
-        if len(lights) > MAX_POINT_LIGHTS:
-            dropped = ", ".join(light.name for light in lights[MAX_POINT_LIGHTS:])
-            self.warnings.append(
-                f"{len(lights)} point lights, but at most {MAX_POINT_LIGHTS} reach a shader; "
-                f"ignoring {dropped}"
-            )
-            lights = lights[:MAX_POINT_LIGHTS]
+        lights, self.dropped_lights, notes = select_lights(lights, objects)
+        self.warnings += notes
         camera_el = by_name[cameras[0].name]["el"]
         self.check_camera_range(cameras[0], camera_el)
         self.check_light_range(cameras[0], lights, ambient, camera_el)
