@@ -40,14 +40,17 @@ def existing_folder(what: str) -> Callable[[str], str]:
     return check
 
 
-def add_scene_options(parser: argparse.ArgumentParser) -> None:
-    """--asset-path and --shader-dir, for every command that loads scenes."""
+def add_scene_options(parser: argparse.ArgumentParser, *, shader_dir: bool = True) -> None:
+    """--asset-path and --shader-dir, for every command that loads scenes (``grade`` takes no
+    --shader-dir: the submissions' shaders replace the built-in ones)."""
     parser.add_argument(
         "--asset-path", action="append", default=[], metavar="DIR",
         type=existing_folder("the scene's texture, mesh or cube-map files"),
         help="extra folder to look for texture/mesh/cube-map files (repeatable; also the "
         "A4WGPU_ASSET_PATH environment variable)",
     )  # fmt: skip
+    if not shader_dir:
+        return
     parser.add_argument(
         "--shader-dir", metavar="DIR",
         type=existing_folder(f"the user shaders ({expected_files('NAME')}, NAME a material "
