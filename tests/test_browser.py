@@ -219,6 +219,37 @@ def test_flag_variants_in_the_page(browser, tmp_path, flag_scene, monkeypatch):
     check_against_offscreen(scene, web, monkeypatch)
 
 
+BACK_FACES = """<scene>
+  <material><name>White</name><data><type>Ambient</type>
+    <diffuse><color>255 255 255 255</color></diffuse></data></material>
+  <object><name>Facing</name><data><mesh>Plane</mesh><material>White</material>
+    <scale>0.4 0.4 0.4</scale><rotation>90 0 0</rotation><translation>-0.5 0 0</translation>
+  </data></object>
+  <object><name>Away</name><data><mesh>Plane</mesh><material>White</material>
+    <scale>0.4 0.4 0.4</scale><rotation>-90 0 0</rotation><translation>0.5 0 0</translation>
+  </data></object>
+  <object><name>Camera</name><data type="SceneCamera"><translation>0 0 6</translation>
+    <perspective>0.01 0.01</perspective><zPlanes>0.02 100</zPlanes></data></object>
+</scene>"""
+
+
+def test_back_faces_are_culled_in_the_page(browser, tmp_path):
+    """Two planes, one turned towards the camera and one away: the page, like the offscreen
+    render, draws the front face white and leaves the back face's square the background."""
+    (tmp_path / "back.xml").write_text(BACK_FACES)
+    scene = load_scene(tmp_path / "back.xml")
+    html = export_page(scene, tmp_path / "page", (64, 48))
+    page, web = page_pixels(browser, html)
+    page.close()
+    offscreen = render(scene, (64, 48))
+    for img in (offscreen, web):
+        white = (img[..., :3] == 255).all(-1)
+        black = (img[..., :3] == 0).all(-1)
+        assert white[:, :32].sum() > 50 and not white[:, 32:].any()  # the facing plane only
+        assert (white | black).mean() > 0.95  # nothing but the plane and the background
+    assert np.array_equal(web[..., :3] == 255, offscreen[..., :3] == 255)
+
+
 def test_page_from_a_static_server_and_as_one_file(browser, tmp_path):
     """The folder served over HTTP and the single file opened from disk draw the same."""
     scene = load_scene(ROOT / "scenes" / "TestSceneReflection.xml")

@@ -238,6 +238,8 @@ GENTYPE = {
     "faceforward(x, y, x)": -X, "reflect(x, y)": X - 2 * Y * Y * X,
     "refract(x, y, 0.5)": 0.5 * X - (0.5 * Y * X + math.sqrt(1 - 0.25 * (1 - (Y * X) ** 2))) * Y,
     "matrixCompMult(mat2(x), mat2(y))[0][0]": X * Y,
+    # off-diagonal entries tell a component-wise product from a matrix product (0.54 here)
+    "matrixCompMult(mat2(x, y, 0.5, 0.2), mat2(y, x, 0.3, 0.9))[1][0]": 0.5 * 0.3,
 }  # fmt: skip
 
 

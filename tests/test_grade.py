@@ -106,6 +106,26 @@ def test_metrics_and_messages(graded):
     assert csv_rows > len(results["results"])  # header + rows (errors span lines)
 
 
+def test_default_tolerance_is_4_levels(tmp_path):
+    """Without --tolerance, a shader 0.03 (7.65 levels) off everywhere it draws differs: the
+    default is 4/255, between the reference's exact match and a visible error."""
+    from grading_class import MAIN_CALL, REF
+
+    sub = tmp_path / "class" / "olivia_offset"
+    sub.mkdir(parents=True)
+    (sub / "CookTorrance.vert").write_text((REF / "CookTorrance.vert").read_text())
+    frag = (REF / "CookTorrance.frag").read_text()
+    assert MAIN_CALL in frag
+    off = "gl_FragColor = vec4(exposure * color + 0.03, 1.0);"
+    (sub / "CookTorrance.frag").write_text(frag.replace(MAIN_CALL, off))
+    report = tmp_path / "report"
+    assert main(["grade", str(sub.parent), "-o", str(report), "--workers", "1", *ARGS]) == 0
+    results = json.loads((report / "results.json").read_text())
+    (entry,) = [e for e in results["results"] if e["scene"]]
+    assert round(entry["max_abs"] * 255) in (7, 8) and entry["verdict"] == "differs"
+    assert results["meta"]["tolerance"] == 4 / 255
+
+
 def test_dask_local_cluster_gives_the_same_report(graded, tmp_path):
     import distributed  # the test extra has it: the cluster path is always tested
 

@@ -84,6 +84,27 @@ def test_levels_never_exceed_the_declared_divisions():
     assert lod.lod_params("MeshGenSphere", declared, 1e9) == declared
 
 
+def test_pixels_per_unit_bounds_the_measured_image_motion(scene):
+    """The screen scale against the camera itself: points of each object's bounding ball,
+    moved by 1e-6 object units in random directions, projected to pixels.  The stated bound
+    must hold (no motion larger) and be tight within 2× (measured: 1.4×), so the LOD levels
+    it picks are the ones the bound says."""
+    view, proj = scene.camera.view_matrix(), scene.camera.projection_matrix(W, H)
+    rng = np.random.default_rng(7)
+    to_pixels = lambda p: (p[:, :2] / p[:, 3:] + 1) * np.array([W, H]) / 2  # noqa: E731
+    for obj in scene.drawables():
+        points = rng.normal(size=(20000, 3))
+        points /= np.linalg.norm(points, axis=1, keepdims=True)
+        points[10000:] *= rng.uniform(0, 1, size=(10000, 1))  # the ball, surface and inside
+        step = rng.normal(size=points.shape)
+        step *= 1e-6 / np.linalg.norm(step, axis=1, keepdims=True)
+        clip = lambda p: np.c_[p, np.ones(len(p))] @ (proj @ view @ obj.world).T  # noqa: E731,B023
+        moved = np.linalg.norm(to_pixels(clip(points + step)) - to_pixels(clip(points)), axis=1)
+        measured = float(moved.max() / 1e-6)
+        bound = lod.pixels_per_unit(obj.world, 1.0, view, proj, W, H)
+        assert measured <= bound <= 2 * measured, (obj.name, measured, bound)
+
+
 def _ray_distances(scene, obj):
     """Per pixel, the distance of the pixel centre's ray from ``obj``'s centre (world units)."""
     cam = scene.camera

@@ -313,6 +313,24 @@ def test_normal_from_height_flat_cases():
     assert (n[..., 2] > 0).all()
 
 
+def test_sphere_relief_is_the_normal_of_the_displaced_surface():
+    """The planet's normal map against the surface itself: r = 1 + a·h along MeshGenSphere's
+    normal, its normal the cross product of central differences of the displaced points (no
+    gradient formula); they agree to the 8-bit encoding where the relief tilts it by degrees."""
+    got = decode_normals(TEXTURES.get("TexGenNormalFromHeight")(size=64))[1:-1]
+    h = TEXTURES.get("TexGenPlanetHeight")(size=64)[..., :3].astype(np.float64).mean(-1) / 255
+    u, v = textures.texel_centres(64, 32)
+    plain = textures.sphere_normals(u, v)
+    p = (1.0 + textures.SPHERE_RELIEF * h)[..., None] * plain
+    n = np.cross((np.roll(p, -1, 1) - np.roll(p, 1, 1))[1:-1], p[2:] - p[:-2])  # ∂u × ∂v
+    n /= np.linalg.norm(n, axis=-1, keepdims=True)
+    n *= np.sign((n * plain[1:-1]).sum(-1))[..., None]  # outward
+    got /= np.linalg.norm(got, axis=-1, keepdims=True)
+    degrees = lambda a, b: np.degrees(np.arccos(np.clip((a * b).sum(-1), -1, 1)))  # noqa: E731
+    assert (degrees(n, plain[1:-1]) > 5).sum() > 20  # the relief tilts normals by degrees
+    assert degrees(n, got).max() < 1.0  # measured 0.35°; inverted relief: 19°
+
+
 # --------------------------------------------------------------------------------------------
 # Cube maps: face selection
 # --------------------------------------------------------------------------------------------
