@@ -10,13 +10,15 @@ import shutil
 from pathlib import Path
 
 import pytest
-from grading_class import CAROL_LINE, EXPECTED, FAULT_INJECTION, build_class
+from grading_class import CAROL_LINE, EXPECTED, FAULT_INJECTION, MAIN_CALL, REF, build_class
 
 from a4wgpu.cli import main
 from a4wgpu.grading.submissions import COURSE_SHADERS, read_limited
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENE = ROOT / "scenes" / "TestSceneCookTorrance.xml"
+#: s1–s5 of the interruption test name this; tests/fault_injection blocks their compile on it.
+BLOCK = "a4BlockedUntilKilled"
 ARGS = ["--scenes", str(SCENE), "--size", "40x30", "--time-limit", "8", "-q"]
 
 
@@ -109,8 +111,6 @@ def test_metrics_and_messages(graded):
 def test_default_tolerance_is_4_levels(tmp_path):
     """Without --tolerance, a shader 0.03 (7.65 levels) off everywhere it draws differs: the
     default is 4/255, between the reference's exact match and a visible error."""
-    from grading_class import MAIN_CALL, REF
-
     sub = tmp_path / "class" / "olivia_offset"
     sub.mkdir(parents=True)
     (sub / "CookTorrance.vert").write_text((REF / "CookTorrance.vert").read_text())
@@ -181,35 +181,42 @@ def test_read_limited_refuses_what_is_not_a_plain_file(tmp_path):
 
 
 def test_ctrl_c_keeps_the_results_and_resume_finishes(tmp_path):
-    """A real interruption: SIGINT to a running ``a4wgpu grade`` once a result has arrived."""
+    """A real interruption: SIGINT to a running ``a4wgpu grade`` once a result has arrived.
+    s1–s5 name an identifier that blocks their sandbox while it compiles
+    (tests/fault_injection), so when the signal is sent exactly s0 is done, however fast the
+    renders are; the resume runs without the block."""
     import signal
     import subprocess
     import sys
     import time
 
     klass = tmp_path / "class"
-    for i in range(6):  # the signal lands after the first of six: five still to do
+    for i in range(6):
         for ext in ("vert", "frag"):
-            text = (ROOT / "glsl_ref" / f"CookTorrance.{ext}").read_text() + f"// {i}\n"
+            text = (ROOT / "glsl_ref" / f"CookTorrance.{ext}").read_text()
+            if i and ext == "frag":
+                text = text.replace(MAIN_CALL, f"float {BLOCK} = 1.0;\n    color *= {BLOCK};\n    "
+                                    + MAIN_CALL)  # fmt: skip
             (klass / f"s{i}").mkdir(parents=True, exist_ok=True)
             (klass / f"s{i}" / f"CookTorrance.{ext}").write_text(text)
     report = tmp_path / "report"
     cmd = [sys.executable, "-m", "a4wgpu", "grade", str(klass), "-o", str(report),
-           "--workers", "1", *ARGS]  # fmt: skip
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+           "--workers", "1", *ARGS, "--time-limit", "600"]  # fmt: skip
+    env = {**os.environ, "A4WGPU_TEST_BLOCK": BLOCK}
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     journal = report / "results.jsonl"
-    deadline = time.monotonic() + 120
+    deadline = time.monotonic() + 120  # a safety net only: s1 blocks until the signal
     while time.monotonic() < deadline and proc.poll() is None:
         if journal.exists() and '"verdict": "ok"' in journal.read_text():
             break
         time.sleep(0.05)
+    assert proc.poll() is None, proc.communicate()
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=60)
-    kept = journal.read_text().count('"verdict": "ok"')
     assert proc.returncode == 130 and "run the same command with --resume to go on" in err
-    assert 1 <= kept < 6
+    assert journal.read_text().count('"verdict": "ok"') == 1  # s0, and nothing after it
     done = subprocess.run([*cmd, "--resume"], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
-    assert f"6 ok; {6 - kept} renders in" in done.stdout  # only the ones not done
+    assert "6 ok; 5 renders in" in done.stdout  # only the five not done
     results = json.loads((report / "results.json").read_text())["results"]
     assert [e["verdict"] for e in results if e["scene"]] == ["ok"] * 6

@@ -4,10 +4,10 @@ end to end with the stated CSV columns."""
 from __future__ import annotations
 
 import csv
-import importlib.util
 import re
 
 import numpy as np
+from PIL import Image
 
 from a4wgpu.cli import main
 from a4wgpu.diagnostics.sweep import (
@@ -80,8 +80,22 @@ def test_quick_report_end_to_end(gpu, scenes_dir, tmp_path, capsys):
     assert {r["knob"] for r in rows} >= {"baseline", "divisions", "size", "format", "msaa",
                                          "backend"}  # fmt: skip
     assert {r["backend"] for r in rows} == {"wgsl", "glsl", "numpy"}
-    measured = [r for r in rows if not r["note"].startswith("skipped")]
-    assert all(float(r["rmse"]) >= 0 and float(r["steady_median_s"]) > 0 for r in measured)
+    measured = rows
+    assert [r["note"] for r in rows] == [""] * len(rows)  # every point rendered, none skipped
+    assert all(float(r["steady_median_s"]) > 0 for r in rows)
+    # The errors, by what each knob does: GLSL renders bit for bit as WGSL; 4× MSAA comes
+    # closer to the supersampled reference and an 8-division sphere farther; the float
+    # targets differ from rgba8 by its rounding only.
+    by = {(r["knob"], r["value"]): r for r in rows}
+    base = by["baseline", "as declared"]
+    assert 0 < float(base["rmse"]) < 0.05
+    assert (by["backend", "glsl"]["rmse"], by["backend", "glsl"]["max_abs"]) == (
+        base["rmse"], base["max_abs"])  # fmt: skip
+    assert (
+        float(by["msaa", "4x"]["rmse"]) < float(base["rmse"]) < float(by["divisions", "8"]["rmse"])
+    )
+    for fmt in ("rgba16float", "rgba32float"):
+        assert abs(float(by["format", fmt]["rmse"]) - float(base["rmse"])) < 0.5 / 255
     assert any(r["pareto"] == "1" for r in rows)
     # Enough steady frames on the GPU points to rank them (2 were noise); FLIP beside RMSE.
     gpu_rows = [r for r in measured if r["backend"] != "numpy"]
@@ -97,8 +111,8 @@ def test_quick_report_end_to_end(gpu, scenes_dir, tmp_path, capsys):
     assert 0 < float(numpy_row["rmse"]) < 0.05
     md = (out / "report.md").read_text()
     assert "Reference: numpy float64" in md and "TestSceneCookTorrance" in md
-    if importlib.util.find_spec("matplotlib") is not None:
-        assert (out / "plots" / "TestSceneCookTorrance.png").stat().st_size > 1000
+    with Image.open(out / "plots" / "TestSceneCookTorrance.png") as plot:  # matplotlib: test extra
+        assert plot.format == "PNG" and min(plot.size) >= 300
 
 
 def _clustered_points():

@@ -11,7 +11,6 @@ otherwise than expected (a reject_ case that loads, another case that is refused
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -51,8 +50,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    "stress.txt (the table) there")  # fmt: skip
     p.add_argument(
         "--backends", default=",".join(BACKENDS), metavar="LIST",
-        help=f"comma-separated backends (default: {','.join(BACKENDS)}; those not installed "
-        "are skipped with a note)",
+        help=f"comma-separated backends (default: {','.join(BACKENDS)})",
     )  # fmt: skip
     p.add_argument("--size", type=parse_size, default=(64, 48), metavar="WxH",
                    help="image size (default 64x48)")  # fmt: skip
@@ -81,21 +79,14 @@ def case_paths(names: list[str]) -> list[Path]:
     return paths
 
 
-def available_backends(requested: list[str]) -> tuple[list[str], list[str]]:
-    """(usable backends, notes about the skipped ones)."""
-    usable, notes = [], []
+def requested_backends(requested: list[str]) -> list[str]:
+    """The ``--backends`` list, each name checked (all three are part of the package)."""
     for name in requested:
         if name not in BACKENDS:
             raise A4Error(
                 f"unknown backend {name!r} in --backends; choose from {', '.join(BACKENDS)}"
             )
-        module = {"wgsl": "a4wgpu.backends.wgsl", "glsl": "a4wgpu.backends.glsl",
-                  "numpy": "a4wgpu.backends.numpy"}[name]  # fmt: skip
-        if importlib.util.find_spec(module) is None:
-            notes.append(f"backend {name} is not available in this installation; skipped")
-        else:
-            usable.append(name)
-    return usable, notes
+    return requested
 
 
 @dataclass
@@ -126,7 +117,8 @@ def measure(case: str, backend: str, image: np.ndarray, reference: np.ndarray | 
 
 def run(args: argparse.Namespace) -> int:
     paths = case_paths(args.cases)
-    backends, notes = available_backends([b for b in args.backends.split(",") if b])
+    backends = requested_backends([b for b in args.backends.split(",") if b])
+    notes = []
     if "numpy" not in backends:
         notes.append("no numpy reference: the Δnumpy columns are left empty")
     size = args.size

@@ -325,14 +325,6 @@ def measure(
     result = PointResult(scene.name, knob, value, s)
     # Collect the previous points' renderers now, not in the middle of this point's timing.
     gc.collect()
-    if s.backend == "glsl":
-        try:
-            from ..backends import shader_backend
-
-            shader_backend("glsl")
-        except Exception as exc:  # the glsl backend may not be installed/ready
-            result.note = f"skipped: glsl backend unavailable ({exc})"
-            return result
     variant_scene = with_knobs(scene, s.divisions, s.texture_scale)
     try:
         if s.backend == "numpy":

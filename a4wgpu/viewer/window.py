@@ -35,7 +35,7 @@ from typing import Any, TextIO
 import numpy as np
 
 from ..backends import GPU_BACKENDS, shader_backend
-from ..errors import A4Error, A4Warning, ShaderError
+from ..errors import A4Error, A4Warning
 from ..io.files import write_png
 from ..scene.model import Scene
 from ..scene.parser import load_scene
@@ -192,10 +192,7 @@ class Viewer:
             print(f"a4wgpu: warning: {self.scene_path}: {warning}", file=self.err)
 
     def _watch_lists(self) -> tuple[list[Path], list[Path], list[Path]]:
-        trees = []
-        for name in ("wgsl", "glsl_ref"):
-            with contextlib.suppress(ShaderError):  # glsl_ref/ may not be installed
-                trees.append(source_dir(name))
+        trees = [source_dir("wgsl"), source_dir("glsl_ref")]  # both ship in the wheel
         # Resolved paths: the parser resolves user shader files, so one file has one name.
         folders = [(self.shader_dir or self.scene_path.parent).resolve()]
         files = [self.scene_path.resolve()]
