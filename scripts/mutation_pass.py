@@ -91,8 +91,8 @@ MUTATIONS = [
         (W, "Blinn-Phong exponent", LIGHT, "specular_power(dot(N, H), shininess)", "specular_power(dot(N, H), shininess * 1.1)", 1),
         (W, "Fresnel F0", LIGHT, "const F0: f32 = 0.04;", "const F0: f32 = 0.05;", 1),
         (W, "Fresnel power", LIGHT, "(1.0 - F0) * x2 * x2 * x", "(1.0 - F0) * x2 * x2", 1),
-        (W, "Beckmann exp sign", LIGHT, "exp(-tan2 / m2)", "exp(-tan2 / m2 * 1.1)", 1),
-        (W, "Beckmann cos⁴", LIGHT, "(m2 * c2 * c2)", "(m2 * c2)", 1),
+        (W, "Beckmann exp sign", LIGHT, "exp(-tan2 / m2)", "exp(-tan2 / m2 * 1.1)", 2),  # 1: the UNGUARDED branch
+        (W, "Beckmann cos⁴", LIGHT, "(m2 * c2 * c2)", "(m2 * c2)", 2),  # 1: the UNGUARDED branch
         (W, "G factor 2", LIGHT, "2.0 * n_dot_h * n_dot_v / vh", "1.0 * n_dot_h * n_dot_v / vh", 1),
         (W, "G light term", LIGHT, "2.0 * n_dot_h * n_dot_l / vh", "1.0 * n_dot_h * n_dot_l / vh", 1),
         (W, "Cook-Torrance π", LIGHT, "const PI: f32 = 3.141592653589793;", "const PI: f32 = 3.0;", 1),

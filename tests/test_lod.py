@@ -285,4 +285,16 @@ def test_a_textured_plane_would_move_by_more_than_a_level_as_one_cell(gpu, tmp_p
     ref = gpu.prepare(scene, 800, 600).render().astype(int)
     img = gpu.prepare(load_scene(tmp_path / "one_cell.xml"), 800, 600).render().astype(int)
     diff = np.abs(img - ref)[..., :3].max(-1)
-    assert diff.max() == 2 and (diff > 1).sum() < 20
+    assert diff.max() > 1  # more than a level: why a textured plane keeps its mesh
+    # Rounding, not a shift of the picture: a few pixels, where the texture changes fast —
+    # their 3×3 neighbourhoods vary more than 90% of the image's.
+    moved = diff > 0
+    assert moved.mean() < 1e-3
+    rgb = ref[..., :3]
+    padded = np.pad(rgb, ((1, 1), (1, 1), (0, 0)), mode="edge")
+    spread = np.zeros(diff.shape, int)
+    for dy in range(3):
+        for dx in range(3):
+            window = padded[dy : dy + rgb.shape[0], dx : dx + rgb.shape[1]]
+            spread = np.maximum(spread, np.abs(window - rgb).max(-1))
+    assert np.median(spread[moved]) > np.percentile(spread, 90)

@@ -28,6 +28,32 @@ def test_mutation_text_is_where_the_pass_changes_it(m):
         assert (ROOT / test).is_file(), f"{m.term}: guarding test file {test} does not exist"
 
 
+def _open_branches(text: str, offset: int) -> list[str]:
+    """The preprocessor branches (``#if X`` or ``#else of X``) open at ``offset``."""
+    stack: list[str] = []
+    for line in text[:offset].splitlines():
+        words = line.split()
+        if words[:1] == ["#if"]:
+            stack.append(words[1])
+        elif words[:1] == ["#else"]:
+            stack[-1] = f"else of {stack[-1]}"
+        elif words[:1] == ["#endif"]:
+            stack.pop()
+    return stack
+
+
+@pytest.mark.parametrize("m", [m for m in MUTATIONS if m.file.endswith(".wgsl")],
+                         ids=lambda m: f"{m.backend} {m.term}")  # fmt: skip
+def test_wgsl_mutations_change_the_guarded_code(m):
+    """Not the UNGUARDED branch (only the stability diagnostics compile it): a mutation there
+    changes nothing any render draws."""
+    text = (ROOT / m.file).read_text(encoding="utf-8")
+    offset = -1
+    for _ in range(m.nth):
+        offset = text.find(m.old, offset + 1)
+    assert "UNGUARDED" not in _open_branches(text, offset)
+
+
 def test_a_moved_text_is_reported_not_a_crash(tmp_path):
     moved = mutation_pass.Mutation("wgsl", "exposure", "wgsl/Phong.wgsl", "frame.exposure * color",
                                    "(frame.exposure + 0.01) * color")  # fmt: skip
