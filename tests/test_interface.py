@@ -167,3 +167,24 @@ def test_layout_offsets_follow_std140():
     offsets = {s.field.name: s.offset for s in slots}
     assert (offsets["worldCam"], offsets["exposure"], offsets["numLights"]) == (192, 204, 220)
     assert (offsets["lightPosition"], offsets["lightIntensity"], size) == (224, 480, 736)
+
+
+def test_docs_design_states_the_interface_blocks():
+    """docs/design.md §3's table of uniform blocks: each row's binding, names, size in bytes
+    and members (arrays with their length), in order, are those of UNIFORM_BLOCKS."""
+    from pathlib import Path
+
+    design = (Path(__file__).resolve().parents[1] / "docs" / "design.md").read_text()
+    rows = re.findall(r"^\| (\d), (\d) \| `(\w+): (\w+)` / `(\w+)` \((\d+) bytes\) \| (.*) \|$",
+                      design, re.MULTILINE)  # fmt: skip
+    assert len(rows) == len(UNIFORM_BLOCKS)
+    for (group, binding, var, struct, glsl, size, members), block in zip(
+        rows, UNIFORM_BLOCKS, strict=True
+    ):
+        assert (int(group), int(binding), var, struct) == (
+            block.group, block.binding, block.var, block.struct)  # fmt: skip
+        assert glsl == f"A4{block.struct}"
+        assert int(size) == block_layout(block)[1], f"{struct}: the size in docs/design.md"
+        # the members: the backticked names outside parentheses, in order
+        named = re.findall(r"`(\w+(?:\[\d+\])?)`", re.sub(r"\([^()]*\)", "", members))
+        assert named == [f.name + (f"[{f.count}]" if f.count else "") for f in block.fields]
