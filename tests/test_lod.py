@@ -13,6 +13,7 @@ import pytest
 from a4wgpu.diagnostics.compare import off_silhouette
 from a4wgpu.resources import lod
 from a4wgpu.resources.meshes import cylinder, sphere
+from a4wgpu.resources.registry import MESHES
 from a4wgpu.scene.parser import load_scene
 
 W, H = 160, 120
@@ -84,25 +85,61 @@ def test_levels_never_exceed_the_declared_divisions():
     assert lod.lod_params("MeshGenSphere", declared, 1e9) == declared
 
 
+def measured_pixels_per_unit(scene, obj, rng) -> float:
+    """The camera itself: the largest image motion (pixels) of points of ``obj``'s bounding
+    ball (radius 1) moved by 1e-6 object units in random directions, per unit."""
+    view, proj = scene.camera.view_matrix(), scene.camera.projection_matrix(W, H)
+    points = rng.normal(size=(20000, 3))
+    points /= np.linalg.norm(points, axis=1, keepdims=True)
+    points[10000:] *= rng.uniform(0, 1, size=(10000, 1))  # the ball, surface and inside
+    step = rng.normal(size=points.shape)
+    step *= 1e-6 / np.linalg.norm(step, axis=1, keepdims=True)
+    to_clip = (proj @ view @ obj.world).T
+
+    def pixels(p):
+        clip = np.c_[p, np.ones(len(p))] @ to_clip
+        return (clip[:, :2] / clip[:, 3:] + 1) * np.array([W, H]) / 2
+
+    return float(np.linalg.norm(pixels(points + step) - pixels(points), axis=1).max() / 1e-6)
+
+
 def test_pixels_per_unit_bounds_the_measured_image_motion(scene):
-    """The screen scale against the camera itself: points of each object's bounding ball,
-    moved by 1e-6 object units in random directions, projected to pixels.  The stated bound
-    must hold (no motion larger) and be tight within 2× (measured: 1.4×), so the LOD levels
-    it picks are the ones the bound says."""
+    """The stated screen scale must hold (no motion larger) and be tight within 2× (measured:
+    1.4×), so the LOD levels it picks are the ones the bound says."""
     view, proj = scene.camera.view_matrix(), scene.camera.projection_matrix(W, H)
     rng = np.random.default_rng(7)
-    to_pixels = lambda p: (p[:, :2] / p[:, 3:] + 1) * np.array([W, H]) / 2  # noqa: E731
     for obj in scene.drawables():
-        points = rng.normal(size=(20000, 3))
-        points /= np.linalg.norm(points, axis=1, keepdims=True)
-        points[10000:] *= rng.uniform(0, 1, size=(10000, 1))  # the ball, surface and inside
-        step = rng.normal(size=points.shape)
-        step *= 1e-6 / np.linalg.norm(step, axis=1, keepdims=True)
-        clip = lambda p: np.c_[p, np.ones(len(p))] @ (proj @ view @ obj.world).T  # noqa: E731,B023
-        moved = np.linalg.norm(to_pixels(clip(points + step)) - to_pixels(clip(points)), axis=1)
-        measured = float(moved.max() / 1e-6)
+        measured = measured_pixels_per_unit(scene, obj, rng)
         bound = lod.pixels_per_unit(obj.world, 1.0, view, proj, W, H)
         assert measured <= bound <= 2 * measured, (obj.name, measured, bound)
+
+
+def test_the_readme_bounds_hold_on_the_chosen_meshes(gpu, scene):
+    """The README's promises, as its numbers (not lod's constants): every chosen sphere's
+    silhouette within 0.25 px of the true one at the measured screen scale; a lit material's
+    triangles at most 2·10⁻⁴ farther from the surface than the declared ones; the unlit marker
+    bound by the silhouette only (so coarser than lit spheres of its size on screen would be);
+    the mirror and displacement keep their mesh."""
+    rng = np.random.default_rng(11)
+    meshes = gpu.mesh_decls(scene, W, H, "auto")
+    for obj, decl in zip(scene.drawables(), meshes, strict=True):
+        params = decl.generator.kwargs()
+        dev = lod.sphere_deviation(params["divLongitude"], params["divLatitude"])
+        assert dev * measured_pixels_per_unit(scene, obj, rng) <= 0.25, obj.name
+        gen = scene.meshes[obj.mesh].generator
+        n, m = (gen.kwargs().get(k, MESHES.get(gen.type).param(k).default)
+                for k in ("divLongitude", "divLatitude"))  # fmt: skip
+        slack = dev - lod.sphere_deviation(n, m)
+        if scene.material_of(obj).shader == "Ambient":
+            assert slack > 2e-4, obj.name  # only the silhouette bound applies
+        else:
+            assert slack <= 2e-4, obj.name
+    view, proj = scene.camera.view_matrix(), scene.camera.projection_matrix(W, H)
+    obj = scene.drawables()[0]
+    decl = scene.meshes[obj.mesh]
+    for shader in ("ReflectionMap", "DispMapped"):
+        material = dataclasses.replace(scene.material_of(obj), shader=shader)
+        assert lod.lod_mesh(decl, material, obj, view, proj, W, H) is decl, shader
 
 
 def _ray_distances(scene, obj):
@@ -251,16 +288,6 @@ def test_cli_lod_and_adapter(gpu, scenes_dir, tmp_path):
         "(adapters: llvmpipe"
     )
     assert not (tmp_path / "x.png").exists()
-
-
-def test_the_readme_states_the_bounds_the_code_uses():
-    from pathlib import Path
-
-    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
-    assert f"Silhouette: within {lod.LOD_PIXELS} px of the true surface" in readme
-    assert "at most 2·10⁻⁴" in readme and lod.LIT_SLACK == 2e-4
-    assert sorted(lod.UNLIT) == ["Ambient"]
-    assert sorted(lod.DECLARED_ONLY) == ["DispMapped", "ReflectionMap"]
 
 
 def test_the_adapter_is_chosen_before_the_device(gpu):

@@ -16,7 +16,7 @@ An object-space displacement ``δ`` moves the image of a point at depth ``z`` by
 ``δ·s·f·(1 + t)/z`` pixels, ``s`` the world matrix's largest stretch, ``f`` the focal length in
 pixels and ``t`` the tangent of the image corner's off-axis angle (the ``x·δz/z²`` term of a
 perspective division); with ``z`` the nearest depth of the object's bounding sphere this is a
-bound for the whole object.  Levels are the declared divisions times ``2^(−j/2)``; the coarsest
+bound for the whole object.  Levels are the declared divisions times ``2^(−j/4)``; the coarsest
 level meeting ``δ·scale ≤ LOD_PIXELS`` is used, and the declared mesh whenever the camera is
 inside or near the bounding sphere.  The coarser mesh deviates from the declared one by at most
 its own ``δ`` (both lie inside the surface, the declared one closer), so the rendered

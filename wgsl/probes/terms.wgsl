@@ -1,6 +1,6 @@
 // Shading-function probes: each entry point evaluates one term of the real
 // wgsl/chunks/lighting.wgsl (and math.wgsl) on float32 inputs read from `probe_in` (three vec4
-// per probe) and writes one vec4 per probe to `probe_out`.  a4wgpu/probes.py drives it and
+// per probe) and writes one vec4 per probe to `probe_out`.  a4wgpu/diagnostics/probes.py drives it and
 // compares with the float64 twins in a4wgpu/backends/numpy/shading.py evaluated on the *same*
 // float32 inputs, so the difference is the float32 evaluation error of the term itself.
 //
