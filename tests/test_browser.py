@@ -40,6 +40,7 @@ import base64
 import dataclasses
 import functools
 import http.server
+import itertools
 import re
 import threading
 import time
@@ -430,9 +431,26 @@ def test_tint_gate_every_package_module_and_the_controls(browser, tmp_path, gpu)
     for shader in ("Ambient", "Phong", "CookTorrance", "ReflectionMap", "Environment",
                    "NormalMapped", "DispMapped"):  # fmt: skip
         assert any(n.startswith(f"{shader}/wgsl [") for n in names), shader
-    assert sum(n.startswith("NormalMapped/wgsl [") and "+TANGENTS" in n for n in names) == 16
-    assert sum("+DISPLACED_NORMALS" in n for n in names) == 4 * 2  # x pre-guard lighting
-    assert sum(n.startswith("Phong/wgsl [") for n in names) == 4 * 2  # 2 slots, 2 lightings
+
+    # Every combination, by reason: each slot a shader calls is a texture or a constant, each
+    # lit module comes twice (the lighting chunk and the pre-guard one), TANGENTS doubles
+    # NormalMapped, DISPLACED_NORMALS needs a normal texture.
+    def combos(*slots):
+        kinds = itertools.product(("constant", "texture"), repeat=len(slots))
+        return {" ".join(f"{s}={k}" for s, k in zip(slots, ks, strict=True)) for ks in kinds}
+
+    def variants(prefix, suffix=""):
+        found = [
+            re.fullmatch(rf"{re.escape(prefix)} \[(.*)\]{re.escape(suffix)}", n) for n in names
+        ]
+        return sorted(m.group(1) for m in found if m)
+
+    for lighting in ("", " (pre-guard lighting)"):
+        assert variants("Phong/wgsl", lighting) == sorted(combos("diffuse", "specular"))
+        assert variants("NormalMapped/wgsl", " +TANGENTS" + lighting) == sorted(
+            combos("diffuse", "specular", "normal"))  # fmt: skip
+        displaced = [c for c in combos("diffuse", "specular", "normal") if "normal=texture" in c]
+        assert variants("DispMapped/wgsl", " +DISPLACED_NORMALS" + lighting) == sorted(displaced)
     assert any(n.startswith("probes") for n in names)
     assert any(n.startswith("stability probes") for n in names)
     assert any(n.startswith("window blit") for n in names)
