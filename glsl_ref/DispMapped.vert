@@ -29,7 +29,7 @@ varying vec3 worldPos;
 varying vec3 worldNormal;
 varying vec2 uv;
 
-// Height = mean of the map's rgb (the seed's rule).
+// Height = mean of the map's rgb (the assignment's rule).
 float height_at(vec2 uv) {
     return dot(getNormalColor(uv).rgb, vec3(1.0 / 3.0));
 }

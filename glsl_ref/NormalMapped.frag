@@ -1,5 +1,5 @@
 #version 120
-// Blinn-Phong with the normal read from the normal map (object space, as the seed;
+// Blinn-Phong with the normal read from the normal map (object space, as the assignment;
 // tangent space with the TANGENTS flag).
 
 // RenderCamera and lights input

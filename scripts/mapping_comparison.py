@@ -1,4 +1,4 @@
-"""Render docs/mapping_comparison.png: one height field, three ways (the seed's comparison).
+"""Render docs/mapping_comparison.png: one height field, three ways (the assignment's comparison).
 
     .venv/bin/python scripts/mapping_comparison.py [-o docs/mapping_comparison.png]
 

@@ -19,7 +19,7 @@ def read_png(path) -> np.ndarray:
 
 
 def disc_normal_map(resolution: int, radius: float, size: int) -> np.ndarray:
-    """The seed's Problem 3 from its definition, in float64, as (size, size, 3) uint8 with
+    """The assignment's Problem 3 from its definition, in float64, as (size, size, 3) uint8 with
     row 0 = v 0: at each texel centre, the sphere's normal at the nearest disc centre (cell
     centres of a resolution² grid) if that centre is within ``radius`` grid spacings, else the
     sphere's normal at the texel's own (u, v); stored as round((n + 1)/2 · 255)."""
@@ -45,7 +45,7 @@ def disc_normal_map(resolution: int, radius: float, size: int) -> np.ndarray:
     return np.floor((n + 1) / 2 * 255 + 0.5).astype(np.uint8)
 
 
-@pytest.mark.parametrize(("radius", "res"), [(0.5, 10), (0.25, 4)])  # the seed's Figures 7, 8
+@pytest.mark.parametrize(("radius", "res"), [(0.5, 10), (0.25, 4)])  # the assignment's Figures 7, 8
 def test_seed_figures_7_and_8(tmp_path, capsys, radius, res):
     out = tmp_path / "fig.png"
     argv = ["texgen", "TexGenSphereNormalMap", "--set", f"bumpRadius={radius}",

@@ -110,7 +110,7 @@ def test_decompression_bomb_is_refused(tmp_path, monkeypatch):
 
 
 def _expected_normal_texel(i: int, j: int, size: int, res: int, radius: float):
-    """The seed's rule, written out: nearest of all res² centres, disc test, sphere normal."""
+    """The assignment's rule, written out: nearest of all res² centres, disc test, sphere normal."""
     u, v = (i + 0.5) / size, (j + 0.5) / size
     best, best_d, within = None, math.inf, 0
     for k in range(res):

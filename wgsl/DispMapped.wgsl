@@ -16,13 +16,13 @@
 //             may be left- or right-handed), then mWorldIT as for any normal.
 // The term k·h·∂N/∂u of ∂P'/∂u is left out: exact on flat surfaces, on curved ones a relative
 // slope error of about k·h (0.1 for the planet).  Where P_u × P_v vanishes (P_u ∥ P_v or zero)
-// N stays.  The displacement itself is unchanged (the filtered getNormalColor, as the seed).
+// N stays.  The displacement itself is unchanged (the filtered getNormalColor, as the assignment).
 #include <interface>
 #include <providers>
 #include <surface>
 #include <phong_fragment>
 
-// Height = mean of the map's rgb (the seed's rule).
+// Height = mean of the map's rgb (the assignment's rule).
 fn height_at(uv: vec2<f32>) -> f32 {
     return dot(getNormalColor(uv).rgb, vec3<f32>(1.0 / 3.0));
 }

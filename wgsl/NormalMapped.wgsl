@@ -1,4 +1,4 @@
-// Blinn-Phong with the normal read from the normal map (object space, as the seed; tangent
+// Blinn-Phong with the normal read from the normal map (object space, as the assignment; tangent
 // space as an option).
 #include <interface>
 #include <providers>

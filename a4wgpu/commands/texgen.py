@@ -35,7 +35,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description="Run a registered texture generator (TexGen…) or cube-map generator "
         "(CubeGen…) and write its output as a PNG: textures in image order (v = 0 at the "
         "bottom), cube maps as a horizontal cross (+Y above, -X +Z +X -Z across, -Y below). "
-        "Example (the seed's Figure 7): a4wgpu texgen TexGenSphereNormalMap "
+        "Example (the assignment's Figure 7): a4wgpu texgen TexGenSphereNormalMap "
         "--set bumpRadius=0.5 --set resolution=10 -o f7.png",
     )  # fmt: skip
     p.add_argument(

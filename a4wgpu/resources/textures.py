@@ -152,7 +152,8 @@ def uv_grid(size: int) -> np.ndarray:
     _SIZE,
 )
 def sphere_normal_map(resolution: int, bumpRadius: float, size: int) -> np.ndarray:
-    """Object-space normal map of a unit sphere with flat discs (docs/design.md §5, seed Problem 3).
+    """Object-space normal map of a unit sphere with flat discs (the assignment's Problem 3;
+    docs/design.md §5).
 
     size×size texels at texel centres.  Disc centres are the cell centres
     ((k + 0.5)/resolution, (l + 0.5)/resolution) of a resolution × resolution grid in texture

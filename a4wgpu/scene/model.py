@@ -126,7 +126,7 @@ class MaterialDecl:
     shininess: float = 50.0
     roughness: float = 0.3
     disp_magnitude: float = 0.3
-    normal_space: str = "object"  # NormalMapped: "object" (the seed) or "tangent"
+    normal_space: str = "object"  # NormalMapped: "object" (the assignment) or "tangent"
     displaced_normals: bool = False  # DispMapped: recompute normals from the height gradient
     shader_file: Path | None = None  # a user shader (not built in), resolved at load
 

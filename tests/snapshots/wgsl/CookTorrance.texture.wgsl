@@ -106,7 +106,7 @@ fn view_direction(v: Varyings) -> vec3<f32> {
     return safe_normalize(frame.worldCam - v.worldPos);
 }
 
-// Every shader but Ambient multiplies its colour by the camera's exposure (the seed's rule).
+// Every shader but Ambient multiplies its colour by the camera's exposure (the assignment's rule).
 fn exposed(color: vec3<f32>) -> vec4<f32> {
     return vec4<f32>(frame.exposure * color, 1.0);
 }

@@ -16,7 +16,7 @@
 //             may be left- or right-handed), then mWorldIT as for any normal.
 // The term k·h·∂N/∂u of ∂P'/∂u is left out: exact on flat surfaces, on curved ones a relative
 // slope error of about k·h (0.1 for the planet).  Where P_u × P_v vanishes (P_u ∥ P_v or zero)
-// N stays.  The displacement itself is unchanged (the filtered getNormalColor, as the seed).
+// N stays.  The displacement itself is unchanged (the filtered getNormalColor, as the assignment).
 // The shader interface (docs/design.md §3), shared by every shader: the uniform blocks, generated
 // from a4wgpu/shaders/interface.py, and the vertex attributes.
 // Generated from UNIFORM_BLOCKS in a4wgpu/shaders/interface.py: edit them there.
@@ -121,7 +121,7 @@ fn view_direction(v: Varyings) -> vec3<f32> {
     return safe_normalize(frame.worldCam - v.worldPos);
 }
 
-// Every shader but Ambient multiplies its colour by the camera's exposure (the seed's rule).
+// Every shader but Ambient multiplies its colour by the camera's exposure (the assignment's rule).
 fn exposed(color: vec3<f32>) -> vec4<f32> {
     return vec4<f32>(frame.exposure * color, 1.0);
 }
@@ -227,7 +227,7 @@ fn phong_fragment(v: Varyings, N: vec3<f32>) -> vec4<f32> {
 }
 
 
-// Height = mean of the map's rgb (the seed's rule).
+// Height = mean of the map's rgb (the assignment's rule).
 fn height_at(uv: vec2<f32>) -> f32 {
     return dot(getNormalColor(uv).rgb, vec3<f32>(1.0 / 3.0));
 }

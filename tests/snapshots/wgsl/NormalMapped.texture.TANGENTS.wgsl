@@ -1,4 +1,4 @@
-// Blinn-Phong with the normal read from the normal map (object space, as the seed; tangent
+// Blinn-Phong with the normal read from the normal map (object space, as the assignment; tangent
 // space as an option).
 // The shader interface (docs/design.md §3), shared by every shader: the uniform blocks, generated
 // from a4wgpu/shaders/interface.py, and the vertex attributes.
@@ -118,7 +118,7 @@ fn view_direction(v: Varyings) -> vec3<f32> {
     return safe_normalize(frame.worldCam - v.worldPos);
 }
 
-// Every shader but Ambient multiplies its colour by the camera's exposure (the seed's rule).
+// Every shader but Ambient multiplies its colour by the camera's exposure (the assignment's rule).
 fn exposed(color: vec3<f32>) -> vec4<f32> {
     return vec4<f32>(frame.exposure * color, 1.0);
 }
