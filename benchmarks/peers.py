@@ -7,7 +7,8 @@
 
 The scene is the course's scenes/TestSceneCookTorrance.xml: two r=0.5 spheres at x=±0.5
 (Cook-Torrance, Blinn-Phong shininess 50), two r=0.1 light-marker spheres, every sphere
-MeshGenSphere 120×80 (≈ 77k triangles), camera at z=10 with a 28.07° vertical field of view.
+MeshGenSphere 120×80 (4 × 18,960 = 75,840 triangles), camera at z=10 with a 28.07° vertical
+field of view.
 pygfx draws the same geometry (``sphere_geometry(r, 120, 80)``), a MeshStandardMaterial
 (roughness 0.2) and a MeshPhongMaterial (shininess 50), MeshBasicMaterial markers, the same two
 point lights and ambient — the same work, not the same pixels (their shading models differ).
