@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import gc
 import os
+import time
 from pathlib import Path
 
 import numpy as np
@@ -145,3 +146,37 @@ def test_slot_cache_replaces_a_version_and_drops_the_least_recently_used():
     assert cache.get("a", 2, build("no")) == "a2"
     assert cache.get("b", 1, build("b1 rebuilt")) == "b1 rebuilt"
     assert built == ["a1", "a2", "b1", "c1", "b1 rebuilt"]
+
+
+@pytest.mark.parametrize("backend", ["wgsl", "glsl"])
+def test_an_unchanged_shader_is_not_assembled_again_and_an_edit_is_seen(
+    tmp_path, backend, gpu, monkeypatch
+):
+    """The pipeline's version is the sources' content: a second render of an unchanged scene
+    assembles (translates) nothing; an edit of the same size and modification time — two saves
+    within one timestamp tick — still gives the new image."""
+    from a4wgpu.backends import glsl, wgsl
+
+    calls = []
+    patched = ((wgsl, "assemble_wgsl"), (wgsl, "assemble_wgsl_mapped"), (glsl, "translate_variant"))
+    for module, name in patched:
+        real = getattr(module, name)
+        monkeypatch.setattr(
+            module, name, lambda *a, _real=real, **k: calls.append(1) or _real(*a, **k)
+        )
+    path = _write_scene(tmp_path)
+    red, green = (("vec3(1.0, 0.0, 0.0)", "vec3(0.0, 1.0, 0.0)") if backend == "glsl" else
+                  ("vec3<f32>(1.0, 0.0, 0.0)", "vec3<f32>(0.0, 1.0, 0.0)"))  # fmt: skip
+    _write_toon(tmp_path, backend, red)
+    shader = tmp_path / ("Toon.wgsl" if backend == "wgsl" else "Toon.frag")
+    stamp = time.time_ns()  # a save just now: within the file system's timestamp tick
+    os.utime(shader, ns=(stamp, stamp))
+    first = a4wgpu.render(a4wgpu.load_scene(path), (64, 32), backend=backend)
+    built = len(calls)
+    again = a4wgpu.render(a4wgpu.load_scene(path), (64, 32), backend=backend)
+    assert built > 0 and len(calls) == built  # nothing assembled or translated the second time
+    _write_toon(tmp_path, backend, green)
+    os.utime(shader, ns=(stamp, stamp))  # same size, same mtime: only the content differs
+    edited = a4wgpu.render(a4wgpu.load_scene(path), (64, 32), backend=backend)
+    assert _centres(first)[0] == _centres(again)[0] == (255, 0, 0)
+    assert _centres(edited)[0] == (0, 255, 0)

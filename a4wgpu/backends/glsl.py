@@ -12,13 +12,22 @@ import logging
 import re
 import sys
 import threading
+from collections.abc import Hashable
 from functools import cache, lru_cache
 from pathlib import Path
 from typing import Any
 
 from ..errors import ShaderError
-from ..shaders.glsl import Source, Translation, load_sources, scan_glsl, translate_program
+from ..shaders.glsl import (
+    Source,
+    Translation,
+    glsl_shader_paths,
+    load_sources,
+    scan_glsl,
+    translate_program,
+)
 from ..shaders.glsl.glslang import glslang_executable
+from ..shaders.sources import content_version
 from ..shaders.variants import Variant
 
 # wgpu-py takes a string as GLSL when it starts with '#version' and reads the stage from the
@@ -62,6 +71,12 @@ class GlslBackend:
 
     def scan_source(self, shader: str, shader_file: Path | None, flags: frozenset[str]) -> str:
         return scan_glsl(shader, shader_file, flags)
+
+    def source_version(self, variant: Variant) -> Hashable:
+        """What the variant's modules are built from, besides the variant: the contents of its
+        two files and the glslang that checks them (without translating them)."""
+        paths = glsl_shader_paths(variant.shader, variant.shader_file)
+        return (content_version(paths), glslang_executable())
 
     def source_text(self, variant: Variant) -> str:
         vs, fs = translate_variant(variant)

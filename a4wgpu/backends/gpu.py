@@ -2,15 +2,15 @@
 
 Draw state as the course framework: depth test less-equal with depth write, back-face culling,
 counter-clockwise front faces, clear to the scene background.  Pipelines are cached by variant
-key and the digest of the assembled shader source (an edited user shader is compiled again);
-meshes and textures are uploaded once per version of their file and only when a drawn object
-needs them.  Every cache is a bounded LRU with one slot per variant or file (``SlotCache``).
+and the content of the files their shader is built from (an edited user shader or chunk is
+compiled again; an unchanged one is neither assembled nor translated); meshes and textures
+are uploaded once per version of their declaration and only when a drawn object needs them.
+Every cache is a bounded LRU with one slot per variant or file (``SlotCache``).
 """
 
 from __future__ import annotations
 
 import dataclasses
-import hashlib
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -114,7 +114,7 @@ class GpuRenderer:
         self.shader_backends = dict(shader_backends or {})
         self.device = device or get_device()
         self.resources = resources or ResourceCache()
-        self.pipelines = SlotCache(GPU_SLOTS)  # variant -> (source digest, _Pipeline)
+        self.pipelines = SlotCache(GPU_SLOTS)  # variant -> (source_version, _Pipeline)
         self._buffers = SlotCache(GPU_SLOTS)  # mesh slot + attributes -> (buffers, index, count)
         self._textures = SlotCache(GPU_SLOTS)  # texture or cube map slot -> view
         u = wgpu.ShaderStage.VERTEX | wgpu.ShaderStage.FRAGMENT
@@ -216,10 +216,10 @@ class GpuRenderer:
     # -- GPU objects, cached
 
     def pipeline(self, variant: Variant) -> _Pipeline:
-        """The variant's pipeline, built again when its assembled source changed."""
-        source = self.shader_backend(variant.backend).source_text(variant)
-        digest = hashlib.blake2b(source.encode("utf-8"), digest_size=16).digest()
-        return self.pipelines.get(variant, digest, lambda: self._build_pipeline(variant))
+        """The variant's pipeline, built again when a source it is built from changed (by
+        content: the shader isn't assembled or translated to find out)."""
+        version = self.shader_backend(variant.backend).source_version(variant)
+        return self.pipelines.get(variant, version, lambda: self._build_pipeline(variant))
 
     def _build_pipeline(self, variant: Variant) -> _Pipeline:
         wgpu = self.wgpu
@@ -277,10 +277,12 @@ class GpuRenderer:
         self, decl: MeshDecl, attributes: tuple[str, ...]
     ) -> tuple[list[Any], Any, int]:
         """Vertex buffers (one per attribute, in ``attributes`` order) and the index buffer."""
-        slot, version = decl_slot(decl)
-        mesh = self.resources.mesh(decl, tangents="vTangent" in attributes)
+        slot, version = decl_slot(decl)  # the declaration's content: the mesh is built on a miss
+        tangents = "vTangent" in attributes
         return self._buffers.get(
-            (*slot, attributes), (version, id(mesh)), lambda: self._upload_mesh(mesh, attributes)
+            (*slot, attributes),
+            version,
+            lambda: self._upload_mesh(self.resources.mesh(decl, tangents=tangents), attributes),
         )
 
     def _upload_mesh(self, mesh: Mesh, attributes: tuple[str, ...]) -> tuple[list[Any], Any, int]:
@@ -297,18 +299,20 @@ class GpuRenderer:
         if slot == "environment":
             cube = scene.environment
             assert cube is not None
-            faces = self.resources.cubemap(cube)
             where, version = decl_slot(cube)
             return self._textures.get(
                 where,
-                (version, id(faces)),
-                lambda: self._upload(faces, layers=6).create_view(dimension="cube"),
+                version,
+                lambda: self._upload(self.resources.cubemap(cube), layers=6).create_view(
+                    dimension="cube"
+                ),
             )
         decl = scene.textures[material.inputs()[slot].texture]
-        pixels = self.resources.texture(decl)
         where, version = decl_slot(decl)
         return self._textures.get(
-            where, (version, id(pixels)), lambda: self._upload(pixels[None], layers=1).create_view()
+            where,
+            version,
+            lambda: self._upload(self.resources.texture(decl)[None], layers=1).create_view(),
         )
 
     def _upload(self, layers_pixels: np.ndarray, layers: int) -> Any:

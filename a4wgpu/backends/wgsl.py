@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import re
+from collections.abc import Hashable
 from pathlib import Path
 from typing import Any
 
 from ..errors import ShaderError
 from ..shaders.preprocess import Origin
+from ..shaders.sources import content_version, source_dir
 from ..shaders.variants import Variant
 from ..shaders.wgsl import assemble_wgsl, assemble_wgsl_mapped, scan_wgsl, wgsl_shader_path
 
@@ -27,6 +29,12 @@ class WgslBackend:
 
     def source_text(self, variant: Variant) -> str:
         return assemble_wgsl(variant)
+
+    def source_version(self, variant: Variant) -> Hashable:
+        """What the variant's module is built from, besides the variant: the contents of its
+        shader file and of the chunks it may include (without assembling them)."""
+        chunks = sorted((source_dir("wgsl") / "chunks").glob("*.wgsl"))
+        return content_version([wgsl_shader_path(variant.shader, variant.shader_file), *chunks])
 
     def create_modules(self, device: Any, variant: Variant) -> tuple[Any, str, Any, str]:
         code, origins = assemble_wgsl_mapped(variant)
