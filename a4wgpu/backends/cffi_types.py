@@ -18,6 +18,7 @@ parse with cffi's own full-prelude parse for every type string wgpu-py uses.
 from __future__ import annotations
 
 import re
+import weakref
 from typing import Any
 
 _IDENTIFIER = re.compile(r"[A-Za-z_]\w*")
@@ -52,16 +53,17 @@ def _parse_small(parser: Any, csource: str) -> Any:
     return ast, macros
 
 
-_TYPEDEFS: dict[int, tuple[int, frozenset[str]]] = {}
+#: Per parser (held weakly: a parser that goes does not leave its names, or an id, behind).
+_TYPEDEFS: weakref.WeakKeyDictionary[Any, tuple[int, frozenset[str]]] = weakref.WeakKeyDictionary()
 
 
 def _typedef_names(parser: Any) -> frozenset[str]:
     """The typedef names ``parser`` knows, recomputed when its declarations change in size."""
     size = len(parser._declarations)
-    cached = _TYPEDEFS.get(id(parser))
+    cached = _TYPEDEFS.get(parser)
     if cached is None or cached[0] != size:
         names = frozenset(k[8:] for k in parser._declarations if k.startswith("typedef "))
-        _TYPEDEFS[id(parser)] = cached = (size, names)
+        _TYPEDEFS[parser] = cached = (size, names)
     return cached[1]
 
 
