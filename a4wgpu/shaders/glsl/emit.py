@@ -15,7 +15,8 @@ from .around_main import (
     split_varying,
 )  # fmt: skip
 from .interface import LEGACY_TEXTURES, interface_blocks
-from .lexer import Token, significant, tok_error
+from .lexer import Token, next_significant, significant, split_args, tok_error
+from .naga_gaps import indexed_conditional, rewrite_naga_gap, struct_members, while_declaration
 from .names import (
     ALLOWED_BUILTINS,
     BITANGENT,
@@ -109,6 +110,14 @@ def emit(
                 continue
         pieces += ctx.rewrite(it.lead + it.body)
     prologue += initializers
+    warnings = list(st.warnings)
+    if st.stage == "vertex" and not any(
+        t.text == "gl_Position" for it in st.items for t in _all_tokens(it)
+    ):  # GL leaves it undefined; naga refuses a vertex stage without it: w = 0, nothing drawn
+        prologue.insert(0, Piece("    gl_Position = vec4(0.0);\n", None, False))
+        warnings.append(f"{st.source.name}: the vertex shader never writes gl_Position, so "
+                           "nothing it draws is visible; set it, e.g. gl_Position = mProj * "
+                           "mView * mWorld * vec4(vPosition, 1.0)")  # fmt: skip
     ctx.rename_main = bool(prologue or epilogue)
     provider_names = {it.name for it in st.provider_items if it.kind == "function"}
     helpers_at = len(pieces)
@@ -126,21 +135,25 @@ def emit(
         gen(f"    {PREFIX}main();\n")
         pieces += epilogue
         gen("}\n")
-    if ctx.helpers:  # genType built-ins on float, matrixCompMult: naga lacks these
+    if ctx.helpers or ctx.gap_helpers:  # built-ins and constructs naga lacks (naga_gaps.py)
         text = "\n".join(
-            matrix_comp_mult() if h == "matrixCompMult" else SCALAR_HELPERS[h]
-            for h in sorted(ctx.helpers)
-        )
+            [matrix_comp_mult() if h == "matrixCompMult" else SCALAR_HELPERS[h]
+             for h in sorted(ctx.helpers)] + list(ctx.gap_helpers.values())
+        )  # fmt: skip
         pieces[helpers_at:helpers_at] = [
             Piece(
                 f"\n// GLSL 1.20 built-ins naga lacks, of the same meaning\n{text}\n", None, False
             )
         ]
-    text = "".join(p.text for p in pieces)
+    # a byte of the file that is not UTF-8 can only be left in a comment (the lexer refuses it
+    # elsewhere): '?' for it, one character for one, so the source map's offsets hold
+    text = re.sub("[\udc80-\udcff]", "?", "".join(p.text for p in pieces))
     fn_tokens = {
         name: next(t for t in its[0].tokens if t.text == name) for name, its in functions.items()
     }
-    return Translation(st.stage, st.source, text, SourceMap(pieces), fn_tokens, tuple(st.warnings))
+    bodies = {name: its[0].tokens for name, its in functions.items()}
+    return Translation(st.stage, st.source, text, SourceMap(pieces), fn_tokens, tuple(warnings),
+                       bodies, dict(ctx.global_types), dict(ctx.returns))  # fmt: skip
 
 
 def _rewrite_decl(
@@ -293,12 +306,18 @@ class _Rewriter:
             self.global_types[var.name] = var.type + ("[]" if var.array is not None else "")
         self.shapes = Shapes(self.global_types, self.returns)
         self.as_float: set[int] = set()  # ids of int literals returned by a float function
+        globals_ = [t for it in st.items if it.kind == "decl" for t in it.tokens]
+        self.structs = struct_members(globals_)
+        self.gap_helpers: dict[str, str] = {}  # name → text, in the order they are needed
+        self.global_structs = self._struct_vars(globals_, {})
+        self.struct_vars = self.global_structs
 
     def enter_function(self, it: TopItem) -> None:
         """Typing context of a function: its parameters and locals, and ``return 0;`` in a
         float function (naga converts no returned int, GLSL 1.20 does)."""
         types = declared_types(it.tokens, dict(self.global_types))
         self.shapes = Shapes(types, self.returns)
+        self.struct_vars = self._struct_vars(it.tokens, dict(self.global_structs))
         if self.returns.get(it.name) != "float":
             return
         sig = significant(it.tokens)
@@ -323,6 +342,16 @@ class _Rewriter:
     def leave_function(self) -> None:
         self.shapes = Shapes(self.global_types, self.returns)
         self.as_float = set()
+        self.struct_vars = self.global_structs
+
+    def _struct_vars(self, toks: list[Token], into: dict[str, str]) -> dict[str, str]:
+        """``name → struct type`` of every ``S name`` (not an array) among ``toks``."""
+        sig = significant(toks)
+        for k in range(len(sig) - 2):
+            if sig[k].text in self.structs and sig[k + 1].kind == "id" and \
+                    sig[k + 2].text != "[" and (k == 0 or sig[k - 1].text != "struct"):  # fmt: skip
+                into[sig[k + 1].text] = sig[k].text
+        return into
 
     def trivia(self, items: list[Item]) -> list[Piece]:
         return self.rewrite(items)
@@ -383,6 +412,12 @@ class _Rewriter:
                 out.append(Piece(columns[id(t)], t, False))
                 i += 1
                 continue
+            if t.text == "(" and t.kind == "punct":
+                rewritten = indexed_conditional(self, toks, i)
+                if rewritten is not None:
+                    pieces, i = rewritten
+                    out += pieces
+                    continue
             if t.kind != "id":
                 if id(t) in self.as_float:
                     out.append(Piece(t.text + ".0", t, False))
@@ -391,8 +426,20 @@ class _Rewriter:
                 i += 1
                 continue
             name = t.text
-            nxt = _next_sig(toks, i + 1)
+            nxt = next_significant(toks, i + 1)
             is_call = nxt is not None and toks[nxt].text == "("
+            gap = rewrite_naga_gap(self, toks, i, nxt if is_call else None)
+            if gap is not None:
+                pieces, i = gap
+                out += pieces
+                continue
+            if name == "while" and is_call:
+                assert nxt is not None
+                rewritten = while_declaration(self, toks, i, nxt)
+                if rewritten is not None:
+                    pieces, i = rewritten
+                    out += pieces
+                    continue
             if name == "gl_FragColor":
                 if stage != "fragment":
                     raise tok_error(t, "gl_FragColor is only available in the fragment shader")
@@ -409,7 +456,7 @@ class _Rewriter:
                 continue
             elif (name in SCALAR_HELPERS or name == "matrixCompMult") and is_call:
                 assert nxt is not None
-                args, _ = _split_args(toks, nxt)
+                args, _ = split_args(toks, nxt)
                 looked = args if name == "dot" else args[:1]
                 if name == "matrixCompMult" or any(self.shapes.shape(a) == SCALAR for a in looked):
                     self.helpers.add(name)
@@ -418,7 +465,7 @@ class _Rewriter:
                     out.append(Piece(name, t, True))
             elif is_call and re.fullmatch(r"[ib]?vec[234]", name):
                 assert nxt is not None
-                self._check_constructor(t, _split_args(toks, nxt)[0])
+                self._check_constructor(t, split_args(toks, nxt)[0])
                 out.append(Piece(name, t, True))
             elif name == "main" and self.rename_main:
                 out.append(Piece(PREFIX + "main", t, False))
@@ -450,7 +497,7 @@ class _Rewriter:
     def _texture_call(self, toks: list[Token], i: int, open_i: int) -> tuple[list[Piece], int]:
         fn = toks[i]
         sampler_type, kind, want = TEXTURE_CALLS[fn.text]
-        args, close_i = _split_args(toks, open_i)
+        args, close_i = split_args(toks, open_i)
         bias = kind == "sample" and len(args) == 3
         if len(args) != want and not bias:
             raise tok_error(fn, f"{fn.text} takes {want} arguments, got {len(args)}")
@@ -497,6 +544,14 @@ class _Rewriter:
         return out, close_i + 1
 
 
+def _all_tokens(it: TopItem) -> list[Token]:
+    """An item's tokens, those of its directives (a #define's body) included."""
+    out: list[Token] = []
+    for x in it.body:
+        out += x.tokens if isinstance(x, Directive) else [x]
+    return out
+
+
 def _sig_indices(toks: list[Token], i: int, count: int) -> list[int]:
     """Indices of the next ``count`` significant tokens from ``i`` (fewer at the end)."""
     out = []
@@ -505,30 +560,3 @@ def _sig_indices(toks: list[Token], i: int, count: int) -> list[int]:
             out.append(i)
         i += 1
     return out
-
-
-def _next_sig(toks: list[Token], i: int) -> int | None:
-    while i < len(toks) and toks[i].trivia:
-        i += 1
-    return i if i < len(toks) else None
-
-
-def _split_args(toks: list[Token], open_i: int) -> tuple[list[list[Token]], int]:
-    """Arguments of the call whose '(' is at ``open_i``; returns them and the ')' index."""
-    args: list[list[Token]] = [[]]
-    depth = 0
-    for j in range(open_i, len(toks)):
-        t = toks[j]
-        if t.text in "([{":
-            depth += 1
-            if depth == 1:
-                continue
-        elif t.text in ")]}":
-            depth -= 1
-            if depth == 0:
-                return ([] if args == [[]] else args), j
-        elif t.text == "," and depth == 1:
-            args.append([])
-            continue
-        args[-1].append(t)
-    raise tok_error(toks[open_i], "missing ')'")
