@@ -294,11 +294,9 @@ class GpuRenderer:
     ) -> tuple[list[Any], Any, int]:
         """Vertex buffers (one per attribute, in ``attributes`` order) and the index buffer."""
         slot, version = decl_slot(decl)  # the declaration's content: the mesh is built on a miss
-        tangents = "vTangent" in attributes
+        mesh = lambda: self.resources.mesh(decl, tangents="vTangent" in attributes)  # noqa: E731
         return self._buffers.get(
-            (*slot, attributes),
-            version,
-            lambda: self._upload_mesh(self.resources.mesh(decl, tangents=tangents), attributes),
+            (*slot, attributes), version, lambda: self._upload_mesh(mesh(), attributes)
         )
 
     def _upload_mesh(self, mesh: Mesh, attributes: tuple[str, ...]) -> tuple[list[Any], Any, int]:
@@ -312,24 +310,17 @@ class GpuRenderer:
         return buffers, index_buffer, int(indices.size)
 
     def texture_view(self, scene: Scene, slot: str, material: MaterialDecl) -> Any:
+        """The view of a slot's texture, uploaded once per version of its declaration."""
         if slot == "environment":
             cube = scene.environment
             assert cube is not None
-            where, version = decl_slot(cube)
+            upload = lambda: self._upload(self.resources.cubemap(cube), layers=6)  # noqa: E731
             return self._textures.get(
-                where,
-                version,
-                lambda: self._upload(self.resources.cubemap(cube), layers=6).create_view(
-                    dimension="cube"
-                ),
+                *decl_slot(cube), lambda: upload().create_view(dimension="cube")
             )
         decl = scene.textures[material.inputs()[slot].texture]
-        where, version = decl_slot(decl)
-        return self._textures.get(
-            where,
-            version,
-            lambda: self._upload(self.resources.texture(decl)[None], layers=1).create_view(),
-        )
+        upload = lambda: self._upload(self.resources.texture(decl)[None], layers=1)  # noqa: E731
+        return self._textures.get(*decl_slot(decl), lambda: upload().create_view())
 
     def _upload(self, layers_pixels: np.ndarray, layers: int) -> Any:
         _, h, w, _ = layers_pixels.shape
