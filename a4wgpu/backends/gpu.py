@@ -11,7 +11,6 @@ one slot per variant or file (``SlotCache``).
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -20,10 +19,10 @@ import numpy as np
 
 from .. import limits
 from ..errors import A4Error
+from ..resources import culling
 from ..resources.loader import ResourceCache, SlotCache, decl_slot, located
 from ..resources.lod import scene_meshes
 from ..resources.mesh import Mesh
-from ..resources.uv_frame import uv_derivatives
 from ..scene import transforms
 from ..scene.model import MaterialDecl, MeshDecl, Scene, SceneObject
 from ..shaders import interface
@@ -31,21 +30,19 @@ from ..shaders.providers import MATERIAL_UNIFORM_BINDING, SAMPLER_BINDING, TEXTU
 from ..shaders.variants import Variant, derive_variant
 from . import ShaderBackend, shader_backend
 from .device import get_device
+from .in_view import InView
+from .layout import (
+    ATTRIBUTE_FORMATS,
+    DEPTH_FORMAT,
+    TARGET_FORMATS,
+    material_bindings,
+    material_layout_entries,
+    vertex_arrays,
+)
 
-DEPTH_FORMAT = "depth32float"
-TARGET_FORMATS = {
-    "rgba8unorm": (4, np.uint8),
-    "rgba16float": (8, np.float16),
-    "rgba32float": (16, np.float32),
-}
-ATTRIBUTE_FORMATS = {
-    "vPosition": ("float32x3", 12),
-    "vNormal": ("float32x3", 12),
-    "vUV": ("float32x2", 8),
-    "vTangent": ("float32x4", 16),
-    "vDPdu": ("float32x3", 12),  # DispMapped +DISPLACED_NORMALS: see resources/uv_frame.py
-    "vDPdv": ("float32x3", 12),
-}
+__all__ = ["ATTRIBUTE_FORMATS", "GpuRenderer", "PreparedFrame", "material_bindings", "renderer",
+           "vertex_arrays"]  # fmt: skip
+
 #: ``--lod``: the meshes as declared, or tessellated for their size on screen.
 LOD_MODES = ("declared", "auto")
 #: GPU objects kept per cache (pipelines, meshes, textures): the least recently used beyond go.
@@ -79,35 +76,7 @@ class _Draw:
     material_group: Any
     attributes: tuple[str, ...] = ()
     mesh: MeshDecl | None = None
-
-
-def vertex_arrays(mesh: Mesh, attributes: tuple[str, ...]) -> list[np.ndarray]:
-    """The contiguous float32 vertex arrays of ``attributes`` (a variant's vertex layout), in
-    that order: what the GPU backends upload and the exported web page carries."""
-    named = {
-        "vPosition": mesh.positions,
-        "vNormal": mesh.normals,
-        "vUV": mesh.uvs,
-        "vTangent": mesh.tangents,
-    }
-    if "vDPdu" in attributes:
-        named["vDPdu"], named["vDPdv"] = uv_derivatives(mesh)
-    return [np.ascontiguousarray(named[a], dtype=np.float32) for a in attributes]
-
-
-def material_bindings(variant: Variant) -> list[dict[str, Any]]:
-    """Group 2 of a variant as ``{"binding", "type"}`` entries: the uniform block, the sampler
-    when a texture is bound, and a ``2d``/``cube`` texture per textured slot — the layout of
-    the renderer's bind group and of the exported web page's."""
-    entries: list[dict[str, Any]] = [{"binding": MATERIAL_UNIFORM_BINDING, "type": "uniform"}]
-    if variant.texture_slots:
-        entries.append({"binding": SAMPLER_BINDING, "type": "sampler"})
-    for slot, kind in variant.providers:
-        if kind != "constant":
-            entries.append(
-                {"binding": TEXTURE_BINDINGS[slot], "type": "cube" if kind == "cube" else "2d"}
-            )
-    return entries
+    visible: bool = True  # inside the view frustum (``resources/culling.py``): drawn
 
 
 class GpuRenderer:
@@ -191,16 +160,17 @@ class GpuRenderer:
         target_format: str,
         sample_count: int,
         meshes: list[MeshDecl] | None = None,
+        objects: list[SceneObject] | None = None,
     ) -> list[Variant]:
         """Build every mesh, texture and cube map the frame draws and check them against the
         limits (``limits.py``) before any GPU object exists: a bad or oversized resource fails
         here, naming its file, not in a pipeline compile or a wgpu validation error.
-        ``meshes``: each drawable's mesh (default: as declared).
-        Returns each drawable's variant, in draw order."""
+        ``objects``: the objects drawn (default: every drawable), ``meshes``: each one's mesh
+        (default: as declared).  Returns each object's variant, in draw order."""
         max_side = self.device.limits["max-texture-dimension-2d"]
         max_buffer = self.device.limits["max-buffer-size"]
         variants = []
-        drawables = scene.drawables()
+        drawables = scene.drawables() if objects is None else objects
         if meshes is None:
             meshes = [scene.meshes[obj.mesh] for obj in drawables if obj.mesh is not None]
         for obj, decl in zip(drawables, meshes, strict=True):
@@ -240,7 +210,9 @@ class GpuRenderer:
             self.device, variant
         )
         material_layout = self.device.create_bind_group_layout(
-            entries=self._material_entries(variant)
+            entries=material_layout_entries(
+                variant, self.wgpu.ShaderStage.VERTEX | self.wgpu.ShaderStage.FRAGMENT
+            )
         )
         layout = self.device.create_pipeline_layout(
             bind_group_layouts=[self._uniform_layout, self._uniform_layout, material_layout]
@@ -275,19 +247,6 @@ class GpuRenderer:
             )
 
         return _Pipeline(build(wgpu.FrontFace.ccw), material_layout, build)
-
-    def _material_entries(self, variant: Variant) -> list[dict[str, Any]]:
-        stages = self.wgpu.ShaderStage.VERTEX | self.wgpu.ShaderStage.FRAGMENT
-        layouts = {
-            "uniform": {"buffer": {"type": "uniform"}},
-            "sampler": {"sampler": {"type": "filtering"}},
-            "2d": {"texture": {"sample_type": "float", "view_dimension": "2d"}},
-            "cube": {"texture": {"sample_type": "float", "view_dimension": "cube"}},
-        }
-        return [
-            {"binding": e["binding"], "visibility": stages, **layouts[e["type"]]}
-            for e in material_bindings(variant)
-        ]
 
     def mesh_buffers(
         self, decl: MeshDecl, attributes: tuple[str, ...]
@@ -369,15 +328,31 @@ class GpuRenderer:
             raise A4Error("rgba32float targets do not support multisampling; use rgba16float")
         self.check_size(width, height, TARGET_FORMATS[target_format][0])
         meshes = self.mesh_decls(scene, width, height, lod)
-        variants = self.preflight(scene, backend, target_format, sample_count, meshes)
+        shown = culling.visible(scene, width, height, self.resources)
         frame = interface.frame_values(scene, width, height)
-        draws = [
-            self._draw(scene, obj, variant, mesh, frame.origin)
-            for obj, variant, mesh in zip(scene.drawables(), variants, meshes, strict=True)
-        ]
-        return PreparedFrame(
-            self, scene, width, height, target_format, sample_count, draws, frame, lod
+        prepared = PreparedFrame(
+            self, scene, width, height, target_format, sample_count, frame, lod, backend
         )
+        prepared.build(list(scene.drawables()), meshes, shown)
+        return prepared
+
+    def build_draws(
+        self,
+        scene: Scene,
+        objects: list[SceneObject],
+        meshes: list[MeshDecl],
+        backend: str,
+        target_format: str,
+        sample_count: int,
+        origin: np.ndarray,
+    ) -> list[_Draw]:
+        """The draws of ``objects`` (with ``meshes``, their mWorld relative to the render
+        ``origin``), after their preflight."""
+        variants = self.preflight(scene, backend, target_format, sample_count, meshes, objects)
+        return [
+            self._draw(scene, obj, variant, mesh, origin)
+            for obj, variant, mesh in zip(objects, variants, meshes, strict=True)
+        ]
 
     def _draw(
         self, scene: Scene, obj: SceneObject, variant: Variant, mesh: MeshDecl, origin: np.ndarray
@@ -401,11 +376,11 @@ class GpuRenderer:
             assert texture is not None
             h, w = self.resources.texture(scene.textures[texture]).shape[:2]
             normal_size = (w, h)
-        packed = interface.pack_material(material, normal_size)
-        material_buffer = {"buffer": self.uniform_buffer(packed)}
-        entries: list[dict[str, Any]] = [
-            {"binding": MATERIAL_UNIFORM_BINDING, "resource": material_buffer},
-        ]
+        entries: list[dict[str, Any]] = []
+        if variant.material_uniform:
+            packed = interface.pack_material(material, normal_size)
+            material_buffer = {"buffer": self.uniform_buffer(packed)}
+            entries.append({"binding": MATERIAL_UNIFORM_BINDING, "resource": material_buffer})
         if variant.texture_slots:
             entries.append({"binding": SAMPLER_BINDING, "resource": self._sampler})
         for slot in variant.texture_slots:
@@ -419,8 +394,11 @@ class GpuRenderer:
         )  # fmt: skip
 
 
-class PreparedFrame:
-    """A scene ready to draw: call ``render()`` for an image, or ``encode()`` into a target."""
+class PreparedFrame(InView):
+    """A scene ready to draw: call ``render()`` for an image, or ``encode()`` into a target.
+
+    Objects outside the view frustum are not drawn, and nothing of theirs is built until a
+    moved camera (``update_lod``) brings them into view."""
 
     def __init__(
         self,
@@ -430,18 +408,18 @@ class PreparedFrame:
         height: int,
         target_format: str,
         sample_count: int,
-        draws: list[_Draw],
         frame: interface.FrameValues,
         lod: str = "declared",
+        backend: str = "wgsl",
     ):
         self.renderer = renderer
         self.lod = lod
+        self.backend = backend
         self.device = renderer.device
         self.scene = scene
         self.width, self.height = width, height
         self.target_format = target_format
         self.sample_count = sample_count
-        self.draws = draws
         # The render origin the objects' mWorld were packed relative to: set_frame's values
         # must use it too (a viewer's moved camera keeps it).
         self.origin = frame.origin
@@ -498,22 +476,6 @@ class PreparedFrame:
         assert np.array_equal(frame.origin, self.origin), "frame values of another origin"
         self.device.queue.write_buffer(self.frame_buffer, 0, interface.pack_frame(frame))
 
-    def update_lod(self, camera: Any) -> int:
-        """With ``lod="auto"``, re-choose each generated mesh's tessellation for ``camera``
-        (a viewer's moved camera); the meshes come from the renderer's caches.  Returns how
-        many draws changed mesh."""
-        if self.lod != "auto":
-            return 0
-        scene = dataclasses.replace(self.scene, camera=camera)
-        changed = 0
-        for draw, mesh in zip(self.draws, scene_meshes(scene, self.width, self.height)):
-            if mesh != draw.mesh:
-                buffers, index, count = self.renderer.mesh_buffers(mesh, draw.attributes)
-                draw.buffers, draw.index_buffer, draw.index_count = buffers, index, count
-                draw.mesh = mesh
-                changed += 1
-        return changed
-
     def encode(self, color_view: Any | None = None, *, read_back: bool = False) -> Any:
         """Record the frame into ``color_view`` (default: the offscreen target); with
         ``read_back``, also its copy into the read-back buffer (then call ``map_image``)."""
@@ -532,7 +494,7 @@ class PreparedFrame:
         )
         rpass.set_bind_group(0, self.frame_group)
         pipeline = None
-        for draw in self.draws:
+        for draw in self.draws:  # the objects in view
             if draw.pipeline is not pipeline:
                 pipeline = draw.pipeline
                 rpass.set_pipeline(pipeline)

@@ -8,7 +8,9 @@
 // The camera and exposure keys are those of `a4wgpu view` (a4wgpu/viewer/camera_control.py,
 // whose constants arrive in scene.controls).  For tools: window.a4wgpu.ready (resolved once the
 // first frame is drawn, rejected with the reason when the page cannot draw) and
-// window.a4wgpu.readPixels() -> {width, height, data: base64 RGBA, row 0 at the top}.
+// window.a4wgpu.readPixels() -> {width, height, data: base64 RGBA, row 0 at the top} (the
+// offscreen target), window.a4wgpu.readCanvas() -> the same of a frame drawn now, read from
+// the canvas's current texture (what the page hands the compositor).
 "use strict";
 
 (() => {
@@ -17,8 +19,9 @@
   api.ready = new Promise((resolve, reject) => { resolveReady = resolve; rejectReady = reject; });
   api.ready.catch(() => {});  // the message is on the page; awaiting callers still see it
   // Callable at once: they wait for the first frame (and fail as ready does).
-  let readPixels = null, redraw = null;
+  let readPixels = null, readCanvas = null, redraw = null;
   api.readPixels = async () => { await api.ready; return readPixels(); };
+  api.readCanvas = async () => { await api.ready; return readCanvas(); };
   api.draw = async () => { await api.ready; return redraw(); };
   window.a4wgpu = api;
 
@@ -40,17 +43,30 @@
     box.hidden = !text;
   }
 
-  // Headless Chromium with its default GL compositor cannot present a WebGPU canvas: the
-  // device is lost at the first getCurrentTexture() with this text.
-  const HEADLESS_HINT =
-    " (In headless Chromium a WebGPU canvas needs ANGLE on Vulkan: add " +
-    "--use-angle=vulkan --enable-features=Vulkan,VulkanFromANGLE.)";
+  // Browsers offer WebGPU only to secure contexts: served over plain HTTP from another
+  // machine, navigator.gpu is missing although the browser has WebGPU.
+  const INSECURE = () =>
+    `This page came over plain HTTP from ${location.host}, and browsers offer WebGPU only to ` +
+    "secure origins (https://, http://localhost or a file), so the scene cannot be drawn. " +
+    "Serve it over HTTPS, open it on the serving machine as http://localhost, or open " +
+    "index.html from disk.";
+
+  // Chromium on Linux (headless, or headed under X11/Wayland) with its default GL compositor
+  // cannot present a WebGPU canvas: the device is lost at the first getCurrentTexture() with
+  // this text.
+  const LINUX_HINT =
+    " (Chromium on Linux presents a WebGPU canvas through ANGLE on Vulkan: start it with " +
+    "--enable-unsafe-webgpu --use-angle=vulkan --enable-features=Vulkan,VulkanFromANGLE.)";
 
   function fail(message) {
-    if (/external Instance reference/.test(message) && navigator.userAgent.includes("Headless")) {
-      message += HEADLESS_HINT;
+    const ua = navigator.userAgent;
+    if (/external Instance reference|device was lost/.test(message) && ua.includes("Linux") &&
+        /Chrom(e|ium)\//.test(ua)) {
+      message += LINUX_HINT;
     }
     show(message, true);
+    const status = document.getElementById("status");
+    if (status) status.textContent = "stopped: the scene cannot be drawn (see above)";
     console.error("a4wgpu: " + message);
     if (!settled) { settled = true; rejectReady(new Error(message)); }
   }
@@ -119,6 +135,7 @@
       this.orbit = false;
       this.held = new Set();
       this.dragFrom = null;
+      this.beforeShift = null;
       this.reset();
     }
     reset() { this.world = this.homeWorld.slice(); this.exposure = this.homeExposure; }
@@ -133,7 +150,16 @@
     // Press `key`; returns the one-shot action it did, else null.
     keyDown(key) {
       key = key.toLowerCase();
+      const exposureKey = this.k.exposureUpKeys.includes(key) || this.k.exposureDownKeys.includes(key);
+      if (key in this.k.moveKeys || key in this.k.turnKeys) {
+        this.beforeShift = key === "shift" && !this.moving ? this.world.slice() : null;
+      }
       this.held.add(key);
+      // Shift held for "+" (Shift+=) is a modifier, not "down": back to where Shift began.
+      if (exposureKey && this.held.has("shift")) {
+        this.held.delete("shift");
+        if (this.beforeShift) { this.world = this.beforeShift; this.beforeShift = null; }
+      }
       if (key === "o") { this.orbit = true; return "orbit"; }
       if (key === "f") { this.orbit = false; return "fly"; }
       if (key === "r") { this.reset(); return "reset"; }
@@ -146,6 +172,7 @@
     pointerUp() { this.dragFrom = null; }
     pointerMove(x, y) {
       if (this.dragFrom === null) return;
+      this.beforeShift = null;
       const dx = x - this.dragFrom[0], dy = y - this.dragFrom[1];
       this.dragFrom = [x, y];
       const d = this.k.dragDegreesPerPixel;
@@ -153,6 +180,7 @@
     }
     // dy as the viewer's wheel: negative = scroll up = forward, wheelNotch per notch.
     wheel(dy) {
+      this.beforeShift = null;
       const notches = -dy / this.k.wheelNotch;
       this.translate([0, 0, -this.k.zoomStep * notches]);
     }
@@ -213,13 +241,15 @@
     if (!scene || typeof window.A4WGPU_DATA !== "string") {
       return fail("scene.js did not load: keep index.html, a4wgpu.js and scene.js together.");
     }
-    if (!navigator.gpu) return fail(NO_WEBGPU);
+    if (!navigator.gpu) return fail(window.isSecureContext === false ? INSECURE() : NO_WEBGPU);
     const adapter = await navigator.gpu.requestAdapter();
     if (!adapter) return fail(NO_ADAPTER);
     const device = await adapter.requestDevice();
     device.addEventListener("uncapturederror", (e) => fail("WebGPU error: " + e.error.message));
     device.lost.then((info) => { if (info.reason !== "destroyed") fail("the WebGPU device was lost: " + info.message); });
+    const timings = api.timings = { start: performance.now() };  // ms since navigation
     const data = await decodeData(window.A4WGPU_DATA);
+    timings.data = performance.now();
     const bytes = ([offset, length]) => data.subarray(offset, offset + length);
     const { width, height } = scene;
     const U = GPUBufferUsage, T = GPUTextureUsage, S = GPUShaderStage;
@@ -238,14 +268,19 @@
       addressModeU: "clamp-to-edge", addressModeV: "clamp-to-edge", addressModeW: "clamp-to-edge",
     });
 
-    // Pipelines: a compile error or warning is shown, not swallowed.
-    const pipelines = await Promise.all(scene.pipelines.map(async (p) => {
-      const module = device.createShaderModule({ label: p.key, code: p.code });
+    // Modules (one per WGSL variant, two per GLSL one): a compile error or warning is shown,
+    // not swallowed.
+    const modules = await Promise.all(scene.modules.map(async (m) => {
+      const module = device.createShaderModule({ label: m.name, code: m.code });
       const info = await module.getCompilationInfo();
-      const bad = info.messages.filter((m) => m.type !== "info");
+      const bad = info.messages.filter((x) => x.type !== "info");
       if (bad.length) {
-        throw new Error(`WGSL of ${p.key}: ` + bad.map((m) => `${m.type} at ${m.lineNum}:${m.linePos}: ${m.message}`).join("; "));
+        throw new Error(`WGSL of ${m.name}: ` + bad.map((x) => `${x.type} at line ${x.lineNum}:${x.linePos} of the module: ${x.message}`).join("; "));
       }
+      return module;
+    }));
+    timings.modules = performance.now();
+    const pipelines = await Promise.all(scene.pipelines.map(async (p) => {
       const materialLayout = device.createBindGroupLayout({
         entries: p.material.map((e) => {
           const entry = { binding: e.binding, visibility: S.VERTEX | S.FRAGMENT };
@@ -259,7 +294,7 @@
         label: p.key,
         layout: device.createPipelineLayout({ bindGroupLayouts: [uniformLayout, uniformLayout, materialLayout] }),
         vertex: {
-          module, entryPoint: "vs_main",
+          module: modules[p.vertex[0]], entryPoint: p.vertex[1],
           buffers: p.attributes.map((a, i) => ({
             arrayStride: a.stride, stepMode: "vertex",
             attributes: [{ format: a.format, offset: 0, shaderLocation: i }],
@@ -268,21 +303,58 @@
         primitive: { topology: "triangle-list", frontFace: p.frontFace, cullMode: "back" },
         depthStencil: { format: "depth32float", depthWriteEnabled: true, depthCompare: "less-equal" },
         multisample: { count: 1 },
-        fragment: { module, entryPoint: "fs_main", targets: [{ format: "rgba8unorm" }] },
+        fragment: { module: modules[p.fragment[0]], entryPoint: p.fragment[1], targets: [{ format: "rgba8unorm" }] },
       });
       return { pipeline, materialLayout };
     }));
 
-    const textures = scene.textures.map((t) => {
+    // Textures travel as PNG/JPEG files, decoded by the browser as stored: no colour-space
+    // conversion and no premultiplication (the texels are linear data, as in the renderer),
+    // 2D images flipped at upload (row 0 = v 0, the file's bottom row).  An opaque image goes
+    // through a 2-D canvas (exact: premultiplying alpha 255 changes nothing) and writeTexture;
+    // one with alpha through copyExternalImageToTexture, exact too but, on a software
+    // adapter, about ten times slower.
+    timings.pipelines = performance.now();
+    const scratch = new OffscreenCanvas(1, 1).getContext("2d", { willReadFrequently: true });
+    const textures = await Promise.all(scene.textures.map(async (t) => {
       const texture = device.createTexture({
         label: t.name, size: [t.width, t.height, t.layers], format: "rgba8unorm",
-        usage: T.TEXTURE_BINDING | T.COPY_DST,
+        usage: T.TEXTURE_BINDING | T.COPY_DST | T.RENDER_ATTACHMENT,
       });
-      device.queue.writeTexture({ texture }, bytes(t.data),
-        { offset: 0, bytesPerRow: t.width * 4, rowsPerImage: t.height }, [t.width, t.height, t.layers]);
+      const bitmaps = await Promise.all(t.images.map(([offset, length, type]) =>
+        createImageBitmap(new Blob([bytes([offset, length])], { type }),
+          { colorSpaceConversion: "none", premultiplyAlpha: "none" })));
+      bitmaps.forEach((bitmap, layer) => {
+        if (bitmap.width !== t.width || bitmap.height !== t.height) {
+          throw new Error(`texture ${t.name}: the browser decoded ${bitmap.width}×${bitmap.height}, not ${t.width}×${t.height}`);
+        }
+        const origin = [0, 0, layer], size = [t.width, t.height];
+        if (!t.images[layer][3]) {
+          device.queue.copyExternalImageToTexture({ source: bitmap, flipY: t.flipY },
+            { texture, origin, premultipliedAlpha: false }, size);
+        } else {
+          const canvas = scratch.canvas;
+          if (canvas.width !== t.width || canvas.height !== t.height) {
+            canvas.width = t.width;
+            canvas.height = t.height;
+          }
+          scratch.drawImage(bitmap, 0, 0);
+          let rgba = scratch.getImageData(0, 0, t.width, t.height).data;
+          if (t.flipY) {
+            const row = t.width * 4, flipped = new Uint8Array(rgba.length);
+            for (let y = 0; y < t.height; y++) {
+              flipped.set(rgba.subarray(y * row, (y + 1) * row), (t.height - 1 - y) * row);
+            }
+            rgba = flipped;
+          }
+          device.queue.writeTexture({ texture, origin }, rgba, { bytesPerRow: t.width * 4 }, size);
+        }
+        bitmap.close();
+      });
       return texture.createView({ dimension: t.cube ? "cube" : "2d" });
-    });
+    }));
 
+    timings.textures = performance.now();
     const vertexBuffers = new Map();  // shared ranges (a mesh drawn twice) upload once
     const vertexBuffer = (range, usage) => {
       const key = range.join(":");
@@ -291,7 +363,8 @@
     };
     const draws = scene.draws.map((d) => {
       const { pipeline, materialLayout } = pipelines[d.pipeline];
-      const material = [{ binding: 0, resource: { buffer: buffer(d.material, U.UNIFORM) } }];
+      // d.material: the Material block, null where the pipeline binds none
+      const material = d.material ? [{ binding: 0, resource: { buffer: buffer(d.material, U.UNIFORM) } }] : [];
       if (d.textures.length) material.push({ binding: 1, resource: sampler });
       for (const [binding, index] of d.textures) material.push({ binding, resource: textures[index] });
       return {
@@ -313,7 +386,7 @@
     canvas.width = width;
     canvas.height = height;
     const context = canvas.getContext("webgpu");
-    context.configure({ device, format: "rgba8unorm", usage: T.RENDER_ATTACHMENT | T.COPY_DST, alphaMode: "opaque" });
+    context.configure({ device, format: "rgba8unorm", usage: T.RENDER_ATTACHMENT | T.COPY_DST | T.COPY_SRC, alphaMode: "opaque" });
     const controller = new Controller(scene.frame.world, scene.frame.exposure, scene.controls);
 
     // The frame block for the controller's camera: the exported bytes at the scene's own
@@ -339,7 +412,8 @@
     }
 
     const [br, bg, bb] = scene.background;
-    function draw() {
+    // `also(encoder, canvasTexture)`: more commands in the frame's submission (readCanvas).
+    function draw(also) {
       device.queue.writeBuffer(frameBuffer, 0, frameFloats());
       const encoder = device.createCommandEncoder();
       const pass = encoder.beginRenderPass({
@@ -356,7 +430,9 @@
         pass.drawIndexed(d.count);
       }
       pass.end();
-      encoder.copyTextureToTexture({ texture: target }, { texture: context.getCurrentTexture() }, [width, height]);
+      const shown = context.getCurrentTexture();
+      encoder.copyTextureToTexture({ texture: target }, { texture: shown }, [width, height]);
+      if (also) also(encoder, shown);
       device.queue.submit([encoder.finish()]);
       status();
     }
@@ -385,8 +461,18 @@
     const handled = (key) => key in scene.controls.moveKeys || key in scene.controls.turnKeys ||
       ["o", "f", "r", "h"].includes(key) || scene.controls.exposureUpKeys.includes(key) ||
       scene.controls.exposureDownKeys.includes(key);
+    // Keys by physical key (KeyboardEvent.code), as the window viewer's: "=" is the key that
+    // Shift turns into "+", whatever the layout prints on it.
+    const keyName = (e) => {
+      const c = e.code;
+      if (/^Key[A-Z]$/.test(c)) return c.slice(3).toLowerCase();
+      if (c === "ShiftLeft" || c === "ShiftRight") return "shift";
+      return { Space: " ", Equal: "=", NumpadAdd: "+", Minus: "-", NumpadSubtract: "-",
+        ArrowUp: "arrowup", ArrowDown: "arrowdown", ArrowLeft: "arrowleft",
+        ArrowRight: "arrowright" }[c] ?? e.key.toLowerCase();
+    };
     window.addEventListener("keydown", (e) => {
-      const key = e.key.toLowerCase();
+      const key = keyName(e);
       if (!handled(key) || e.ctrlKey || e.metaKey || e.altKey) return;
       e.preventDefault();
       if (e.repeat) return;
@@ -394,7 +480,7 @@
       if (controller.keyDown(key)) draw();
       animate();
     });
-    window.addEventListener("keyup", (e) => controller.keyUp(e.key));
+    window.addEventListener("keyup", (e) => controller.keyUp(keyName(e)));
     window.addEventListener("blur", () => controller.held.clear());
     canvas.addEventListener("pointerdown", (e) => {
       if (e.button !== 0) return;
@@ -421,12 +507,11 @@
     api.frameUniforms = () => Array.from(frameFloats());
     // Draw now (after changing api.controller) and wait until the GPU has finished.
     redraw = async () => { draw(); await device.queue.onSubmittedWorkDone(); };
-    readPixels = async () => {
+    // RGBA rows of `texture` (row 0 at the top) copied by `copy(encoder, staging, bytesPerRow)`.
+    async function readBack(copy) {
       const bytesPerRow = Math.ceil(width * 4 / 256) * 256;
       const staging = device.createBuffer({ size: bytesPerRow * height, usage: U.COPY_DST | U.MAP_READ });
-      const encoder = device.createCommandEncoder();
-      encoder.copyTextureToBuffer({ texture: target }, { buffer: staging, bytesPerRow }, [width, height]);
-      device.queue.submit([encoder.finish()]);
+      copy(staging, bytesPerRow);
       await staging.mapAsync(GPUMapMode.READ);
       const padded = new Uint8Array(staging.getMappedRange());
       const rgba = new Uint8Array(width * height * 4);
@@ -435,10 +520,20 @@
       }
       staging.destroy();
       return { width, height, data: toBase64(rgba) };
-    };
+    }
+    readPixels = () => readBack((staging, bytesPerRow) => {
+      const encoder = device.createCommandEncoder();
+      encoder.copyTextureToBuffer({ texture: target }, { buffer: staging, bytesPerRow }, [width, height]);
+      device.queue.submit([encoder.finish()]);
+    });
+    // A frame drawn now, read from the canvas's own texture as handed to the compositor.
+    readCanvas = () => readBack((staging, bytesPerRow) => draw((encoder, shown) => {
+      encoder.copyTextureToBuffer({ texture: shown }, { buffer: staging, bytesPerRow }, [width, height]);
+    }));
 
     draw();
     await device.queue.onSubmittedWorkDone();
+    timings.firstFrame = performance.now();
     if (!settled) { settled = true; show("", false); resolveReady(); }
   }
 
