@@ -100,7 +100,7 @@ MUTATIONS = [
         (W, "Cook-Torrance ambient sign", LIGHT, "sum + frame.ambientLightIntensity * kd", "sum - frame.ambientLightIntensity * kd", 2),
         (W, "roughness floor", LIGHT, "const MIN_ROUGHNESS: f32 = 1e-3;", "const MIN_ROUGHNESS: f32 = 2e-3;", 1),
         (W, "exposure", "wgsl/chunks/fragment.wgsl", "frame.exposure * color", "(frame.exposure + 0.01) * color", 1),
-        (W, "Ambient colour", "wgsl/Ambient.wgsl", "getDiffuseColor(v.uv).rgb, 1.0", "getDiffuseColor(v.uv).rgb * 0.99, 1.0", 1),
+        (W, "Ambient colour", "wgsl/Ambient.wgsl", "getDiffuseColor(varying_uv(v)).rgb, 1.0", "getDiffuseColor(varying_uv(v)).rgb * 0.99, 1.0", 1),
         (W, "mirror direction sign", "wgsl/chunks/math.wgsl", "2.0 * dot(N, V) * N - V", "2.0 * dot(N, V) * N + V", 1),
         (W, "sky-box direction sign", "wgsl/Environment.wgsl", "v.worldPos - frame.worldCam", "frame.worldCam - v.worldPos", 1),
         (W, "normal-map decode", "wgsl/NormalMapped.wgsl", "2.0 * getNormalColor(v.uv).rgb - 1.0", "2.0 * getNormalColor(v.uv).rgb - 0.9", 1),
