@@ -721,8 +721,10 @@ def test_tint_gate_every_package_module_and_the_controls(browser, tmp_path, gpu)
         return {" ".join(f"{s}={k}" for s, k in zip(slots, ks, strict=True)) for ks in kinds}
 
     def variants(prefix, suffix=""):
+        # the light count and NO_UV (no texture read) ride along; they split nothing here
+        plain = [re.sub(r" \+NO_UV| lights=\d+", "", n) for n in names]
         found = [
-            re.fullmatch(rf"{re.escape(prefix)} \[(.*)\]{re.escape(suffix)}", n) for n in names
+            re.fullmatch(rf"{re.escape(prefix)} \[(.*)\]{re.escape(suffix)}", n) for n in plain
         ]
         return sorted(m.group(1) for m in found if m)
 

@@ -164,8 +164,8 @@ def test_default_tolerance_is_4_levels(tmp_path):
     assert main(["grade", str(sub.parent), "-o", str(report), "--workers", "1", *ARGS]) == 0
     results = json.loads((report / "results.json").read_text())
     (entry,) = [e for e in results["results"] if e["scene"]]
-    assert round(entry["max_abs"] * 255) in (7, 8) and entry["verdict"] == "differs"
-    assert results["meta"]["tolerance"] == 4 / 255
+    assert round(entry["max_abs"]) in (7, 8) and entry["verdict"] == "differs"  # in levels
+    assert results["meta"]["tolerance"] == 4  # levels of 1/255
 
 
 def test_dask_local_cluster_gives_the_same_report(graded, tmp_path):
