@@ -45,6 +45,7 @@ import base64
 import dataclasses
 import functools
 import http.server
+import itertools
 import json
 import os
 import re
@@ -343,6 +344,37 @@ def test_flag_variants_in_the_page(browser, tmp_path, flag_scene, monkeypatch):
     page, web = page_pixels(browser, html)
     page.close()
     check_against_offscreen(scene, web, monkeypatch)
+
+
+BACK_FACES = """<scene>
+  <material><name>White</name><data><type>Ambient</type>
+    <diffuse><color>255 255 255 255</color></diffuse></data></material>
+  <object><name>Facing</name><data><mesh>Plane</mesh><material>White</material>
+    <scale>0.4 0.4 0.4</scale><rotation>90 0 0</rotation><translation>-0.5 0 0</translation>
+  </data></object>
+  <object><name>Away</name><data><mesh>Plane</mesh><material>White</material>
+    <scale>0.4 0.4 0.4</scale><rotation>-90 0 0</rotation><translation>0.5 0 0</translation>
+  </data></object>
+  <object><name>Camera</name><data type="SceneCamera"><translation>0 0 6</translation>
+    <perspective>0.01 0.01</perspective><zPlanes>0.02 100</zPlanes></data></object>
+</scene>"""
+
+
+def test_back_faces_are_culled_in_the_page(browser, tmp_path):
+    """Two planes, one turned towards the camera and one away: the page, like the offscreen
+    render, draws the front face white and leaves the back face's square the background."""
+    (tmp_path / "back.xml").write_text(BACK_FACES)
+    scene = load_scene(tmp_path / "back.xml")
+    html = export_page(scene, tmp_path / "page", (64, 48))
+    page, web = page_pixels(browser, html)
+    page.close()
+    offscreen = render(scene, (64, 48))
+    for img in (offscreen, web):
+        white = (img[..., :3] == 255).all(-1)
+        black = (img[..., :3] == 0).all(-1)
+        assert white[:, :32].sum() > 50 and not white[:, 32:].any()  # the facing plane only
+        assert (white | black).mean() > 0.95  # nothing but the plane and the background
+    assert np.array_equal(web[..., :3] == 255, offscreen[..., :3] == 255)
 
 
 def test_page_from_a_static_server_and_as_one_file(browser, tmp_path):
@@ -680,9 +712,28 @@ def test_tint_gate_every_package_module_and_the_controls(browser, tmp_path, gpu)
     for shader in ("Ambient", "Phong", "CookTorrance", "ReflectionMap", "Environment",
                    "NormalMapped", "DispMapped"):  # fmt: skip
         assert any(n.startswith(f"{shader}/wgsl [") for n in names), shader
-    assert sum(n.startswith("NormalMapped/wgsl [") and "+TANGENTS" in n for n in names) == 16
-    assert sum("+DISPLACED_NORMALS" in n for n in names) == 4 * 2  # x pre-guard lighting
-    assert sum(n.startswith("Phong/wgsl [") for n in names) == 4 * 2  # 2 slots, 2 lightings
+
+    # Every combination, by reason: each slot a shader calls is a texture or a constant, each
+    # lit module comes twice (the lighting chunk and the pre-guard one), TANGENTS doubles
+    # NormalMapped, DISPLACED_NORMALS needs a normal texture.
+    def combos(*slots):
+        kinds = itertools.product(("constant", "texture"), repeat=len(slots))
+        return {" ".join(f"{s}={k}" for s, k in zip(slots, ks, strict=True)) for ks in kinds}
+
+    def variants(prefix, suffix=""):
+        # the light count and NO_UV (no texture read) ride along; they split nothing here
+        plain = [re.sub(r" \+NO_UV| lights=\d+", "", n) for n in names]
+        found = [
+            re.fullmatch(rf"{re.escape(prefix)} \[(.*)\]{re.escape(suffix)}", n) for n in plain
+        ]
+        return sorted(m.group(1) for m in found if m)
+
+    for lighting in ("", " (pre-guard lighting)"):
+        assert variants("Phong/wgsl", lighting) == sorted(combos("diffuse", "specular"))
+        assert variants("NormalMapped/wgsl", " +TANGENTS" + lighting) == sorted(
+            combos("diffuse", "specular", "normal"))  # fmt: skip
+        displaced = [c for c in combos("diffuse", "specular", "normal") if "normal=texture" in c]
+        assert variants("DispMapped/wgsl", " +DISPLACED_NORMALS" + lighting) == sorted(displaced)
     assert any(n.startswith("probes") for n in names)
     assert any(n.startswith("stability probes") for n in names)
     assert any(n.startswith("window blit") for n in names)

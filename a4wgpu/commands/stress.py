@@ -14,7 +14,6 @@ loads, another case that is refused).
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -63,8 +62,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    "--size) and .png (clamped) and stress.txt (the table) there")  # fmt: skip
     p.add_argument(
         "--backends", default=",".join(STRESS_BACKENDS), metavar="LIST",
-        help=f"comma-separated backends (default: {','.join(STRESS_BACKENDS)}; those not "
-        "installed are skipped with a note)",
+        help=f"comma-separated backends (default: {','.join(STRESS_BACKENDS)})",
     )  # fmt: skip
     p.add_argument("--size", type=parse_sizes, default=DEFAULT_SIZES, metavar="WxH[,WxH]",
                    help="image sizes, comma-separated (default 64x48,161x121: the bounds "
@@ -99,21 +97,14 @@ def case_paths(names: list[str]) -> list[Path]:
     return paths
 
 
-def available_backends(requested: list[str]) -> tuple[list[str], list[str]]:
-    """(usable backends, notes about the skipped ones)."""
-    usable, notes = [], []
+def requested_backends(requested: list[str]) -> list[str]:
+    """The ``--backends`` list, each name checked (all of them ship with the package)."""
     for name in requested:
         if name not in STRESS_BACKENDS:
             raise A4Error(
                 f"unknown backend {name!r} in --backends; choose from {', '.join(STRESS_BACKENDS)}"
             )
-        module = {"wgsl": "a4wgpu.backends.wgsl", "glsl": "a4wgpu.backends.glsl",
-                  "numpy": "a4wgpu.backends.numpy"}[name]  # fmt: skip
-        if importlib.util.find_spec(module) is None:
-            notes.append(f"backend {name} is not available in this installation; skipped")
-        else:
-            usable.append(name)
-    return usable, notes
+    return requested
 
 
 @dataclass
@@ -165,10 +156,11 @@ def run(args: argparse.Namespace) -> int:
     if args.invariance:
         from . import stress_invariance
 
-        usable, _ = available_backends([b for b in args.backends.split(",") if b])
+        usable = requested_backends([b for b in args.backends.split(",") if b])
         return stress_invariance.run(args, usable)
     paths = case_paths(args.cases)
-    backends, notes = available_backends([b for b in args.backends.split(",") if b])
+    backends = requested_backends([b for b in args.backends.split(",") if b])
+    notes = []
     if "numpy" not in backends:
         notes.append("no numpy reference: the Δnumpy columns are left empty")
     sizes = args.size if isinstance(args.size, list) else [args.size]

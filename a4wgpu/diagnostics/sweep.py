@@ -494,14 +494,6 @@ def prepare_point(
     result = PointResult(scene.name, knob, value, s, uncertainty=ref.uncertainty)
     # Collect the previous points' renderers now, not in the middle of this point's timing.
     gc.collect()
-    if s.backend == "glsl":
-        try:
-            from ..backends import shader_backend
-
-            shader_backend("glsl")
-        except Exception as exc:  # the glsl backend may not be installed/ready
-            result.note = f"skipped: glsl backend unavailable ({exc})"
-            return result, None
     variant_scene = with_knobs(scene, s.divisions, s.texture_scale)
     try:
         prepare = _prepare_numpy if s.backend == "numpy" else _prepare_gpu
