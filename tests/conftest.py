@@ -10,11 +10,6 @@ import pytest
 
 # Never let anything open a window or abort on a missing display during tests.
 os.environ.setdefault("RENDERCANVAS_FORCE_OFFSCREEN", "1")
-# Mesa's on-disk shader cache made lavapipe's bits depend on what earlier processes compiled:
-# with it, glsl-vs-wgsl bit-for-bit checks failed by 1 pixel only after the browser and CLI
-# tests had run (never alone, never with the cache off). The suite's renders must not depend
-# on its order, so every process of the session (subprocesses inherit this) compiles afresh.
-os.environ["MESA_SHADER_CACHE_DISABLE"] = "true"
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENES = ROOT / "scenes"
