@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from a4wgpu.diagnostics.compare import render_backend
+from a4wgpu.diagnostics.compare import NOISE_FLOOR, coverage, float_difference, render_backend
 from a4wgpu.errors import A4Error
 from a4wgpu.scene.parser import load_scene
 
@@ -117,11 +117,22 @@ def assert_identical(scene) -> None:
     assert wgsl.covered.any() != (scene.name in EMPTY), "drawn where nothing should be, or not"
     mismatch = int((wgsl.covered != glsl.covered).sum())
     assert mismatch == 0, f"{mismatch} pixels covered by one backend only"
-    diff = np.abs(wgsl.rgba32.astype(np.float64) - glsl.rgba32)
+    diff = float_difference(wgsl.rgba32, glsl.rgba32)  # the same bits above NOISE_FLOOR
     assert np.isfinite(diff).all() and diff.max() == 0.0, (
         f"float32 max |GLSL − WGSL| = {diff.max()}"
     )
     np.testing.assert_array_equal(wgsl.rgba8, glsl.rgba8)
+
+
+def test_only_values_under_the_noise_floor_count_as_equal():
+    """The two values one lavapipe pixel took in two renders of one scene count as the same;
+    the smallest difference a background change or any output format shows does not."""
+    twice = np.array([[[9.30639935e-32, 0.1, 1.2e-38]]], np.float32)
+    again = np.array([[[9.30639994e-32, 0.1, 0.0]]], np.float32)
+    assert coverage(twice, again).all() and float_difference(twice, again).max() == 0.0
+    visible = again + np.float32(2.0**-24)  # under one rgba16float step, far over the floor
+    assert not coverage(twice, visible).any() and float_difference(twice, visible).max() > 0
+    assert float(np.finfo(np.float16).smallest_subnormal) > NOISE_FLOOR * 1e20  # invisible
 
 
 @pytest.mark.parametrize("path", RENDERABLE, ids=[p.stem for p in RENDERABLE])

@@ -144,11 +144,23 @@ def render_backend(
     return Renders(backend, rgba8, rgba32, covered, seconds, drawable, terms)
 
 
+# Below this magnitude lavapipe does not reproduce its own bits: two renders of one scene in one
+# process gave 9.30639935e-32 and 9.30639994e-32 at a pixel (and 1.2e-38 against 0 elsewhere)
+# once earlier work had run in the process. Two values both below it count as equal; nothing
+# this small survives into any output format (rgba8, rgba16float).
+NOISE_FLOOR = 1e-30
+
+
+def _both_below_floor(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    with np.errstate(invalid="ignore"):
+        return (np.abs(a) < NOISE_FLOOR) & (np.abs(b) < NOISE_FLOOR)
+
+
 def coverage(image: np.ndarray, other_background_image: np.ndarray) -> np.ndarray:
     """(H, W) bool: pixels whose value does not change with the background colour."""
     a = image[..., :3]
     b = other_background_image[..., :3]
-    same = (a == b) | (np.isnan(a) & np.isnan(b))
+    same = (a == b) | (np.isnan(a) & np.isnan(b)) | _both_below_floor(a, b)
     return same.all(axis=-1)
 
 
@@ -183,7 +195,7 @@ def compare_pair(a: Renders, b: Renders) -> PairMetrics:
                                    both))  # fmt: skip
     d8 = np.abs(a.rgba8[..., :3].astype(np.int32) - b.rgba8[..., :3].astype(np.int32))[both]
     d8 = d8.astype(np.float64) / 255.0
-    df = _float_difference(a.rgba32[..., :3][both], b.rgba32[..., :3][both])
+    df = float_difference(a.rgba32[..., :3][both], b.rgba32[..., :3][both])
     return PairMetrics(
         a=a.backend,
         b=b.backend,
@@ -237,13 +249,14 @@ def flip_image(a: Renders, b: Renders) -> np.ndarray:
     return out
 
 
-def _float_difference(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """|a − b| in float64; NaN or ±Inf on one side only counts as an infinite difference."""
+def float_difference(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """|a − b| in float64; NaN or ±Inf on one side only counts as an infinite difference, and
+    two values both under ``NOISE_FLOOR`` as none."""
     a64, b64 = a.astype(np.float64), b.astype(np.float64)
     with np.errstate(invalid="ignore"):
         d = np.abs(a64 - b64)
     same_special = (np.isnan(a64) & np.isnan(b64)) | (np.isinf(a64) & (a64 == b64))
-    d[same_special] = 0.0
+    d[same_special | _both_below_floor(a64, b64)] = 0.0
     d[np.isnan(d)] = np.inf
     return d
 
