@@ -14,7 +14,7 @@ import subprocess
 import sys
 import tempfile
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -170,15 +170,20 @@ def declared_divisions(scene: Scene) -> int | None:
     return None
 
 
-def _division_meshes(scene: Scene) -> list[str]:
+def _drawn_generated_meshes(scene: Scene, types: Collection[str]) -> list[str]:
+    """The drawn meshes made by a generator of one of ``types``."""
     used = {obj.mesh for obj in scene.drawables()}
     return [
         name
         for name, decl in scene.meshes.items()
         if name in used
         and decl.generator is not None
-        and short_type_name(decl.generator.type) in DIVISION_MESHES
+        and short_type_name(decl.generator.type) in types
     ]
+
+
+def _division_meshes(scene: Scene) -> list[str]:
+    return _drawn_generated_meshes(scene, DIVISION_MESHES)
 
 
 def _sized_textures(scene: Scene) -> list[str]:
@@ -240,14 +245,7 @@ def with_knobs(
 
 
 def _patch_meshes(scene: Scene) -> list[str]:
-    used = {obj.mesh for obj in scene.drawables()}
-    return [
-        name
-        for name, decl in scene.meshes.items()
-        if name in used
-        and decl.generator is not None
-        and short_type_name(decl.generator.type) in PATCH_MESHES
-    ]
+    return _drawn_generated_meshes(scene, PATCH_MESHES)
 
 
 def exact_meshes(scene: Scene) -> list[str]:
