@@ -35,6 +35,42 @@ def gpu():
 
 
 @pytest.fixture(scope="session")
+def browser():
+    """The session's one headless Chromium (a start costs seconds: every test that needs a
+    browser shares this one; tests/test_browser.py tests the page in it)."""
+    from a4wgpu.web import chromium
+
+    with chromium.Browser() as b:
+        yield b
+
+
+@pytest.fixture
+def commands_share_the_browser(browser, monkeypatch):
+    """Commands that start a browser (export's Tint check, check-wgsl, export --screenshot)
+    get the session's instead; how a command finds and starts Chromium (find_chromium, its
+    errors) still runs as the user meets it."""
+    from a4wgpu.web import chromium
+
+    class Shared:
+        def __init__(self):
+            self.version = browser.version
+
+        def __enter__(self):
+            return browser
+
+        def __exit__(self, *exc):
+            return None
+
+        def __getattr__(self, name):
+            return getattr(browser, name)
+
+        def close(self):
+            return None
+
+    monkeypatch.setattr(chromium, "Browser", Shared)
+
+
+@pytest.fixture(scope="session")
 def scenes_dir() -> Path:
     return SCENES
 

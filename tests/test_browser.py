@@ -77,36 +77,7 @@ DEPTH_STEP = 4.0  # a depth difference this many times both neighbours' is a ste
 SWIFTSHADER_SUBPIXEL = 16  # 4 sub-pixel bits
 
 
-@pytest.fixture(scope="module")
-def browser():
-    """The session's one headless Chromium."""
-    start = time.perf_counter()
-    with chromium.Browser() as b:
-        b.started_in = time.perf_counter() - start
-        yield b
-
-
-@pytest.fixture
-def commands_share_the_browser(browser, monkeypatch):
-    """Commands that start a browser (check-wgsl, export --screenshot) get the session's."""
-
-    class Shared:
-        def __init__(self):
-            self.version = browser.version
-
-        def __enter__(self):
-            return browser
-
-        def __exit__(self, *exc):
-            return None
-
-        def __getattr__(self, name):
-            return getattr(browser, name)
-
-        def close(self):
-            return None
-
-    monkeypatch.setattr(chromium, "Browser", Shared)
+# ``browser`` (the session's one Chromium) and ``commands_share_the_browser``: tests/conftest.py
 
 
 def page_pixels(browser, html: Path | str, init: str | None = None):

@@ -29,15 +29,6 @@ BUNDLED = sorted(p.stem for p in SCENES.glob("*.xml"))
 FOLDER_HINT = "a folder (an existing one, or a name ending in '/' to create it)"
 
 
-def command(
-    *argv: str, cwd: Path, env: dict | None = None, **kwargs
-) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "a4wgpu", *argv], cwd=cwd, capture_output=True, text=True,
-        env={**os.environ, **(env or {})}, **kwargs,
-    )  # fmt: skip
-
-
 # --- file modes ---------------------------------------------------------------------------------
 
 
@@ -245,7 +236,9 @@ def test_scene_warnings_reach_api_users(tmp_path):
     ],
     ids=lambda argv: argv[0],
 )
-def test_scene_warnings_print_once_on_the_command_line(gpu, capsys, tmp_path, command):
+def test_scene_warnings_print_once_on_the_command_line(gpu, capsys, tmp_path, command, request):
+    if command[0] == "export":
+        request.getfixturevalue("commands_share_the_browser")
     text = PHONG.read_text().replace("</scene>", (
         '<object><name>Cam2</name><data type="SceneCamera"><translation>0 0 9</translation>'
         "</data></object></scene>"))  # fmt: skip
@@ -307,13 +300,16 @@ def test_render_is_safe_from_two_threads(gpu, monkeypatch):
 # --- bundled scenes by name, the listing, --version -----------------------------------------------
 
 
-def test_bundled_scenes_by_name_from_another_folder(tmp_path):
+def test_bundled_scenes_by_name_from_another_folder(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # in-process: the lookup reads the working folder, not sys.argv
     for name in ("TestScenePhong.xml", "scenes/TestScenePhong.xml", "TestScenePhong"):
-        done = command("render", name, "--size", "8x8", "--backend", "numpy", "-o", "x.png",
-                       cwd=tmp_path)  # fmt: skip
-        assert done.returncode == 0, done.stderr
-    done = command("plan", "TestScenePhong", cwd=tmp_path)
-    assert done.returncode == 0 and "TestScenePhong.xml" in done.stdout
+        (tmp_path / "x.png").unlink(missing_ok=True)
+        code, _, err = run_cli(capsys, "render", name, "--size", "8x8", "--backend", "numpy",
+                               "-o", "x.png")  # fmt: skip
+        assert code == 0, err
+        assert (tmp_path / "x.png").is_file()
+    code, out, err = run_cli(capsys, "plan", "TestScenePhong")
+    assert code == 0 and "TestScenePhong.xml" in out, err
 
 
 def test_a_folder_renders_its_scenes(capsys, tmp_path):

@@ -216,6 +216,7 @@ def test_compare_columns_fit_long_backend_names(capsys, tmp_path):
         assert row[column - 4 : column] == "/255", row
 
 
+@pytest.mark.usefixtures("commands_share_the_browser")
 def test_single_file_export_gives_its_url_and_no_server(capsys, tmp_path):
     page = tmp_path / "p.html"
     code, out, _ = run_cli(capsys, "export", "TestScenePhong", "-o", str(page), "--size", "8x8")

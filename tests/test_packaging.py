@@ -13,8 +13,11 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_wheel_ships_shaders_and_scenes_and_works_elsewhere(tmp_path):
+    # The test extra has the build backend: no isolated build env to install it into each run
+    # (make setup's editable install builds in one, so a wrong build-system table fails there).
     subprocess.run(
-        [sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", str(tmp_path), str(ROOT)],
+        [sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation", "-w",
+         str(tmp_path), str(ROOT)],
         check=True, capture_output=True,
     )  # fmt: skip
     (wheel,) = tmp_path.glob("a4wgpu-*.whl")
@@ -43,19 +46,14 @@ def test_wheel_ships_shaders_and_scenes_and_works_elsewhere(tmp_path):
     rendered = sorted(p.name for p in (elsewhere / "out").glob("*.png"))
     bundled = sorted(f"{p.stem}.png" for p in (ROOT / "scenes").glob("*.xml"))
     assert rendered == bundled
-    # It ran the installed copy, not the checkout.
-    check = subprocess.run(
-        [sys.executable, "-c", "import a4wgpu; print(a4wgpu.__file__)"],
-        cwd=elsewhere, env=env, capture_output=True, text=True, check=True,
-    )  # fmt: skip
-    assert check.stdout.strip().startswith(str(site))
-
     # The library API takes the bundled names there too, and a material changes validated.
     api = subprocess.run(
         [sys.executable, "-c", API_SCRIPT], cwd=elsewhere, env=env, capture_output=True, text=True
     )
     assert api.returncode == 0, api.stderr
-    assert api.stdout.splitlines() == [
+    installed, *lines = api.stdout.splitlines()
+    assert installed.startswith(str(site))  # it ran the installed copy, not the checkout
+    assert lines == [
         f"{site / 'a4wgpu' / 'scenes' / 'TestSceneCookTorrance.xml'} 0.2",
         "(48, 64, 4) uint8 True",
         "0.05",
@@ -66,6 +64,7 @@ def test_wheel_ships_shaders_and_scenes_and_works_elsewhere(tmp_path):
 
 API_SCRIPT = """
 import a4wgpu
+print(a4wgpu.__file__)
 scene = a4wgpu.load_scene("TestSceneCookTorrance")
 print(scene.path, scene.materials["CookTorranceMaterial"].roughness)
 image = a4wgpu.render("TestScenePhong", (64, 48))

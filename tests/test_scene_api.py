@@ -203,6 +203,7 @@ def folders(tmp_path):
     return one, two
 
 
+@pytest.mark.usefixtures("commands_share_the_browser")
 def test_plan_and_export_take_a_folder_of_one_scene(capsys, folders, tmp_path):
     one, _ = folders
     code, out, err = run_cli(capsys, "plan", str(one))
