@@ -552,34 +552,70 @@ def _when_drawn(viewer, then, timeout=10.0):
     return thread
 
 
-def test_idle_window_draws_nothing_and_uses_no_cpu(open_viewer):
-    """Idle for 2 s: no frame and (nearly) no CPU; a held key animates, its release stops."""
+def _until(condition, timeout=30.0) -> bool:
+    """Poll ``condition`` until it holds (True) or ``timeout`` seconds pass (False)."""
+    end = time.perf_counter() + timeout
+    while not condition():
+        if time.perf_counter() > end:
+            return False
+        time.sleep(0.005)
+    return True
+
+
+def test_idle_window_draws_nothing_and_uses_no_cpu(open_viewer, monkeypatch):
+    """Idle for 2 s: no frame and (nearly) no CPU; a held key animates, its release stops.
+    Frames are counted as the loop starts and ends them, never by how many fit in a stretch of
+    wall-clock time (a loaded machine draws slower, not less)."""
     viewer = open_viewer(watch_interval=0.25)
+    draws = {"started": 0, "finished": 0}
+    real_draw = viewer.canvas.force_draw
+
+    def counted_draw():
+        draws["started"] += 1
+        try:
+            real_draw()
+        finally:
+            draws["finished"] += 1
+
+    monkeypatch.setattr(viewer.canvas, "force_draw", counted_draw)
+
+    def quiet() -> bool:
+        """Nothing to draw and no frame in flight, seen twice with no frame started between
+        (the loop clears its flag just before it starts a frame)."""
+        for i in range(2):
+            n = draws["started"]
+            if viewer._dirty or viewer.controller.moving or draws["finished"] != n:
+                return False
+            if i == 0:
+                time.sleep(0.02)
+        return draws["started"] == n
+
     seen = {}
 
     def measure():
-        time.sleep(0.3)  # the first frame's work is over
-        frames, cpu = viewer.frames, time.process_time()
+        seen["quiet_at_start"] = _until(quiet)
+        time.sleep(0.3)  # the first frame's GPU work is over
+        frames, cpu = draws["started"], time.process_time()
         time.sleep(2.0)
-        seen["idle_frames"] = viewer.frames - frames
+        seen["idle_frames"] = draws["started"] - frames
         seen["idle_cpu"] = time.process_time() - cpu
+        held = draws["started"]
         key(viewer, "w")  # held: the camera moves, so the window draws continuously
-        time.sleep(0.5)
-        seen["held_frames"] = viewer.frames - frames - seen["idle_frames"]
+        seen["held_animates"] = _until(lambda: draws["started"] - held >= 5)
         key(viewer, "w", down=False)
-        time.sleep(0.2)
-        after = viewer.frames
+        seen["quiet_after_release"] = _until(quiet)  # the release's own frame is drawn
+        after = draws["started"]
         time.sleep(0.5)
-        seen["after_release"] = viewer.frames - after
+        seen["after_release"] = draws["started"] - after
         viewer.stop()
 
     thread = _when_drawn(viewer, measure)
     viewer.run()
     thread.join()
-    assert seen["idle_frames"] == 0, seen
+    assert seen["quiet_at_start"] and seen["idle_frames"] == 0, seen
     assert seen["idle_cpu"] < 0.1, seen  # was a whole core: 200 frames in 4 s
-    assert seen["held_frames"] >= 5, seen
-    assert seen["after_release"] == 0, seen
+    assert seen["held_animates"], seen  # 5 frames with no event after the key press
+    assert seen["quiet_after_release"] and seen["after_release"] == 0, seen
     assert viewer.closed
 
 
