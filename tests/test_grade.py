@@ -3,6 +3,7 @@ sandbox processes and on a Dask LocalCluster of two workers, and resumed after a
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import re
@@ -82,7 +83,7 @@ def test_every_submission_gets_its_verdict(graded):
     assert got["heidi_links", "Environment", ""]["verdict"] == "missing"  # shaders/ is a link
     assert ("alice_correct", "Environment", "") not in got  # present, but no scene given uses it
     rows = {e["submission"] for e in results["results"]}
-    assert len(rows) == 16
+    assert len(rows) == len(os.listdir(graded[0]))  # one per entry: links and odd names too
     # the loop watchdog's pixels, and which objects of each scene use the shader
     walt = got["walt_while_loop", "CookTorrance", "TestSceneCookTorrance"]
     assert walt["stopped_pixels"] > 0 and "a loop did not end in" in walt["error"]
@@ -90,7 +91,7 @@ def test_every_submission_gets_its_verdict(graded):
 
 
 def test_metrics_and_messages(graded):
-    _, report, results = graded
+    klass, report, results = graded
     got = {(e["submission"], e["shader"]): e for e in results["results"] if e["scene"]}
     alice = got["alice_correct", "CookTorrance"]  # the reference GLSL: bit-identical to WGSL
     assert (alice["max_abs"], alice["rmse"], alice["share_over_4"], alice["flip_mean"]) == (
@@ -125,7 +126,7 @@ def test_metrics_and_messages(graded):
     )
     # the report: a row per submission, thumbnails that exist, errors escaped, each error once
     page = (report / "index.html").read_text()
-    assert page.count("<tr><td data-k=") == 16 and "nadia_latin1_\ufffd" in page
+    assert page.count("<tr><td data-k=") == len(os.listdir(klass)) and "nadia_latin1_\ufffd" in page
     for e in results["results"]:
         for rel in e["images"].values():
             assert (report / rel).is_file() and f"src='{rel}'" in page
@@ -230,7 +231,6 @@ def test_ctrl_c_keeps_the_results_and_resume_finishes(tmp_path):
     import signal
     import subprocess
     import sys
-    import time
 
     klass = tmp_path / "class"
     for i in range(6):
@@ -245,7 +245,22 @@ def test_ctrl_c_keeps_the_results_and_resume_finishes(tmp_path):
     cmd = [sys.executable, "-m", "a4wgpu", "grade", str(klass), "-o", str(report),
            "--workers", "1", *ARGS, "--time-limit", "600"]  # fmt: skip
     env = {**os.environ, "A4WGPU_TEST_BLOCK": BLOCK}
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+                            start_new_session=True)  # fmt: skip
+    try:
+        _interrupt_and_resume(proc, cmd, report)
+    finally:  # a failure leaves no grade and no blocked sandbox behind
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+
+
+def _interrupt_and_resume(proc, cmd: list[str], report: Path) -> None:
+    import ctypes
+    import signal
+    import subprocess
+    import time
+
     journal = report / "results.jsonl"
     deadline = time.monotonic() + 120  # a safety net only: s1 blocks until the signal
     while time.monotonic() < deadline and proc.poll() is None:
@@ -253,7 +268,17 @@ def test_ctrl_c_keeps_the_results_and_resume_finishes(tmp_path):
             break
         time.sleep(0.05)
     assert proc.poll() is None, proc.communicate()
-    proc.send_signal(signal.SIGINT)
+    # The hardest moment for it: the main thread asleep waiting for results, and the signal
+    # taken by another thread (a terminal's Ctrl-C goes to the process; the kernel may hand
+    # it to any thread).  A plain queue.get() there slept through it until a result came.
+    main_thread = Path(f"/proc/{proc.pid}/task/{proc.pid}/wchan")
+    asleep = 0  # checks in a row that found it in a futex wait: 20 = a second, not the GIL
+    while time.monotonic() < deadline and asleep < 20:
+        asleep = asleep + 1 if "futex" in main_thread.read_text() else 0
+        time.sleep(0.05)
+    others = [int(t) for t in os.listdir(f"/proc/{proc.pid}/task") if int(t) != proc.pid]
+    tgkill = ctypes.CDLL(None, use_errno=True).tgkill
+    assert asleep == 20 and others and tgkill(proc.pid, others[0], signal.SIGINT) == 0
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 130 and "run the same command with --resume to go on" in err
     assert journal.read_text().count('"verdict": "ok"') == 1  # s0, and nothing after it

@@ -57,7 +57,7 @@ def run_local(
     finished = False
     try:
         for _ in range(len(tasks)):
-            on_result(done.get())
+            on_result(_next(done))
         finished = True
     finally:
         stop.set()
@@ -66,6 +66,17 @@ def run_local(
         for t in threads:
             t.join(timeout=5)
     return sum(b.replaced for b in boxes)
+
+
+def _next(results: queue.Queue) -> Any:
+    """The next result, waited for in short slices: Ctrl-C is acted on in the main thread, and
+    a plain ``get()`` sleeps through a SIGINT that the kernel handed to another thread (a
+    worker waiting on its sandbox), until a result arrives — never, while a render hangs."""
+    while True:
+        try:
+            return results.get(timeout=0.2)
+        except queue.Empty:
+            continue
 
 
 def connect(address: str) -> Any:
