@@ -433,11 +433,16 @@ def test_a_broken_backend_is_an_error_not_a_fallback(open_viewer, monkeypatch):
 
 def test_real_event_loop_draws_and_closes(open_viewer):
     viewer = open_viewer(max_fps=200)
-    threading.Timer(0.4, key, (viewer, "Escape")).start()  # delivered by the loop: closes
+    # Escape once two frames are drawn (not after a fixed 0.4 s: a loaded machine may not
+    # have drawn them yet); delivered by the loop, it closes the window.
+    drawn = threading.Thread(target=lambda: (_until(lambda: viewer.frames >= 2),
+                                             key(viewer, "Escape")), daemon=True)  # fmt: skip
+    drawn.start()
     start = time.perf_counter()
     viewer.run()
+    drawn.join()
     assert viewer.closed and viewer.frames >= 2
-    assert time.perf_counter() - start < 10
+    assert time.perf_counter() - start < 40
 
 
 @pytest.fixture
