@@ -97,7 +97,9 @@ def test_editing_a_user_shader_between_renders_gives_the_new_image(tmp_path, bac
     # an unchanged source reuses its pipeline: one per variant, not one per render
     again = a4wgpu.render(a4wgpu.load_scene(path), (64, 32), backend=backend)
     assert _centres(again)[0] == (0, 255, 0)
-    toon = [v for v in gpu.pipelines._items if v.shader == "Toon" and v.backend == backend]
+    # this test's Toon only: the session's renderer also keeps other tests' Toon shaders
+    toon = [v for v in gpu.pipelines._items if v.shader == "Toon" and v.backend == backend
+            and v.shader_file is not None and v.shader_file.parent == tmp_path]  # fmt: skip
     assert len(toon) == 1
 
 
