@@ -1,4 +1,5 @@
-"""Shared fixtures: one wgpu device and renderer for the whole test session (docs/design.md §8)."""
+"""Shared fixtures: one wgpu device and renderer, and one headless Chromium, for the whole test
+session (docs/design.md §8)."""
 
 from __future__ import annotations
 
