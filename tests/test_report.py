@@ -66,7 +66,8 @@ def test_pareto_front_and_resampling():
     mark_pareto(pts)
     assert [p.pareto for p in pts] == [True, True, False, True, True]
 
-    # With spreads: a point is beaten only beyond them.
+    # With spreads: a point is beaten only by one better beyond the tolerance AND faster
+    # beyond both interquartile ranges.
     def spread(knob, times, e):
         p = PointResult("s", knob, "v", Settings(), rmse=e)
         p.set_times(times)
@@ -77,17 +78,66 @@ def test_pareto_front_and_resampling():
     fast = spread("divisions", [1.0, 1.1, 1.2, 1.3], 3.9)  # faster beyond both spreads
     assert (base.steady_q1_s, base.steady_q3_s) == pytest.approx((5.15, 7.3))
     mark_pareto([base, f32, fast], tolerance=0.285)
-    assert not base.pareto and not f32.pareto  # both beaten by the fast one within 0.285
-    assert fast.pareto and f32.indistinguishable and fast.indistinguishable
-    mark_pareto([base, f32])  # no tolerance: 0.001 better, and not slower beyond the spread
-    assert f32.pareto and not base.pareto
-    mark_pareto([base, f32], tolerance=0.285)  # within the reference's uncertainty: a tie
-    assert base.pareto and f32.pareto
+    # The reference cannot rank them (0.06 apart, uncertainty 0.285): all three tie.
+    assert base.pareto and f32.pareto and fast.pareto
+    assert base.tie == f32.tie == fast.tie == "A"
+    assert f32.indistinguishable and fast.indistinguishable and not base.indistinguishable
+    mark_pareto([base, f32])  # no tolerance: 0.001 better, but not faster beyond the spreads
+    assert f32.pareto and base.pareto and base.tie == f32.tie == ""  # and ranked: no tie
+    good = spread("msaa", [1.4, 1.5, 1.6, 1.7], 1.0)  # better beyond 0.285 and faster: beats
+    mark_pareto([base, f32, fast, good], tolerance=0.285)
+    assert [p.pareto for p in (base, f32, fast, good)] == [False, False, True, True]
+    assert fast.tie == good.tie == ""  # alone in their groups
     image = np.arange(16, dtype=float).reshape(4, 4, 1)
     assert resample(image, (2, 2))[..., 0].tolist() == [[2.5, 4.5], [10.5, 12.5]]
     assert resample(image, (4, 4)) is image
     up = resample(np.ones((2, 2, 3)), (5, 3))
     assert up.shape == (3, 5, 3) and np.allclose(up, 1.0)
+
+
+#: TestScenePhong's --quick points as measured on a loaded machine: (knob, value, median ms,
+#: RMSE in levels); the reference's uncertainty there was 1.464 levels.
+PHONG_QUICK = (
+    ("baseline", "as declared", 6.0, 3.901), ("divisions", "8", 1.8, 4.216),
+    ("size", "80x60", 5.0, 4.479), ("texture", "×0.5", 6.0, 3.884),
+    ("filtering", "numpy exact", 33.0, 3.900), ("filtering", "numpy unorm8", 35.0, 3.901),
+    ("format", "rgba16float", 6.0, 3.901), ("format", "rgba32float", 6.3, 3.901),
+    ("msaa", "4x", 14.0, 2.244), ("backend", "glsl", 6.6, 3.901), ("lod", "auto", 3.4, 3.901),
+    ("msaa×lod", "4x auto", 6.4, 2.379),
+)  # fmt: skip
+
+
+def _noisy_draw(seed):
+    """One report's steady frames of PHONG_QUICK under load, as time_interleaved takes them:
+    15 rounds (numpy 3), each round slowed by a load shared by its frames (1 + an exponential
+    of mean 0.5), each frame by its own noise (up to ~2×) and one frame in six by a slow spell
+    of 1.5–4× more.  Load only slows a frame down: none is faster than its median here."""
+    rng = np.random.default_rng(seed)
+    load = 1.0 + rng.exponential(0.5, 15)
+    points = []
+    for knob, value, ms, levels in PHONG_QUICK:
+        n = 3 if "numpy" in value else 15
+        frame = np.exp(np.abs(rng.normal(0.0, 0.3, n))) * np.where(
+            rng.random(n) < 1 / 6, rng.uniform(1.5, 4.0, n), 1.0
+        )
+        p = PointResult("s", knob, value, Settings(), rmse=levels / 255)
+        p.set_times(list(ms / 1e3 * load[:n] * frame))
+        points.append(p)
+    mark_pareto(points, tolerance=1.464 / 255)
+    return {(p.knob, p.value): (p.pareto, p.tie) for p in points}
+
+
+def test_the_front_is_the_same_for_every_draw_of_the_noise():
+    """The same measurements with the noise drawn again give the same front and ties.  (The
+    rule before, beaten when faster beyond the min–max spreads or better without being
+    slower beyond them, put msaa 4x and divisions 8 on or off the front from draw to draw:
+    whether two min–max ranges overlap depends on a few slow frames.)"""
+    draws = [_noisy_draw(seed) for seed in range(20)]
+    expected = {(k, v): (True, "A" if "4x" in v else "B") for k, v, _, _ in PHONG_QUICK}
+    # numpy is beaten: MSAA is better beyond the uncertainty and faster beyond the spreads.
+    expected["filtering", "numpy exact"] = expected["filtering", "numpy unorm8"] = (False, "")
+    assert all(draw == draws[0] for draw in draws)
+    assert draws[0] == expected
 
 
 def test_quick_report_end_to_end(gpu, scenes_dir, tmp_path, capsys):

@@ -46,9 +46,11 @@ target formats).
 **Run time**: *steady* = repeated frames of a prepared scene (draw + read back), the repeats
 interleaved across the scene's points (one frame of each point per round, so a slow spell of
 the machine falls on all alike), given as the median, the interquartile range and the min–max;
-a point is on the *Pareto front* unless another is faster beyond both min–max spreads without
-being worse beyond the reference's uncertainty, or better beyond that uncertainty without
-being slower beyond the spreads.  *First frame* = a fresh renderer on the process's device
+a point is on the *Pareto front* unless another is both better in RMSE beyond the reference's
+uncertainty and faster beyond both interquartile ranges; front points within that uncertainty
+of each other are *tied* (lettered groups): the reference cannot rank them
+(``sweep.mark_pareto`` says why both conditions, and why quartiles).  *First frame* = a fresh
+renderer on the process's device
 (fresh pipelines, meshes and textures generated and uploaded) to the first image read back,
 after a warm-up render has paid the process's one-time costs; *cold* = ``a4wgpu render`` of
 the scene as declared in a fresh process with Mesa's shader cache empty.  The numpy backend has
@@ -57,8 +59,8 @@ frames reuse them.
 
 Outputs: ``report.md`` (a table per scene and one of the interior RMSE per object),
 ``report.csv`` (one row per point, the columns in ``CSV_COLUMNS``) and ``plots/SCENE.png``
-(RMSE against steady time, log–log, one colour per knob, the min–max as bars, the Pareto front
-joined).
+(RMSE against steady time, log–log, one colour per knob, the interquartile range as bars, the
+Pareto front circled).
 
 This module runs the sweep and writes the files; ``sweep.py`` moves the knobs and measures each
 point, ``report_files.py`` writes the tables and draws the plots.

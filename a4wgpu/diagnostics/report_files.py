@@ -46,10 +46,13 @@ def markdown(report: Report) -> str:
         "interleaved across the points; first = fresh renderer to first image in a warm "
         "process; cold = a fresh "
         "process with an empty shader cache (`a4wgpu render`, the baseline). **P** = on the "
-        "Pareto front (time × RMSE), beaten by no point faster beyond both min–max spreads "
-        "or better beyond the reference's uncertainty; **≈** = within the reference's "
-        "uncertainty of the baseline's RMSE. FLIP = mean NVIDIA FLIP error against the "
-        "reference (0 = no visible difference).",
+        "Pareto front (time × RMSE): no point is both better in RMSE by more than the "
+        "reference's uncertainty and faster by more than both interquartile ranges (its "
+        "upper quartile below this one's lower); **P·A**, **P·B**, … = tied on the front: "
+        "front points within the reference's uncertainty of each other's RMSE (grouped "
+        "from the lowest RMSE up), which the reference cannot rank, so between them only "
+        "time decides; **≈** = within the reference's uncertainty of the baseline's RMSE. "
+        "FLIP = mean NVIDIA FLIP error against the reference (0 = no visible difference).",
         "",
         f"Total {report.seconds:.1f} s.",
     ]
@@ -87,7 +90,7 @@ def markdown(report: Report) -> str:
                 _fmt(r.interior_max_abs * 255, ".1f", "/255"),
                 _fmt(r.share_off * 100, ".2f", " %"), _fmt(r.flip, ".4f"), spread,
                 _fmt(r.first_s * 1e3, ".0f"), _fmt(r.cold_s * 1e3, ".0f"),
-                "P" if r.pareto else "", "≈" if r.indistinguishable else "", r.note,
+                _front_mark(r), "≈" if r.indistinguishable else "", r.note,
             ]  # fmt: skip
             lines.append("| " + " | ".join(cells) + " |")
         names = list(dict.fromkeys(n for r in rows for n in r.objects))
@@ -99,6 +102,12 @@ def markdown(report: Report) -> str:
                 cells = [_fmt(r.objects.get(n, float("nan")) * 255, ".3f") for n in names]
                 lines.append(f"| {r.knob} | {r.value} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
+
+
+def _front_mark(r: PointResult) -> str:
+    if not r.pareto:
+        return ""
+    return f"P·{r.tie}" if r.tie else "P"
 
 
 def _fmt(x: float, spec: str, unit: str = "") -> str:
@@ -162,9 +171,9 @@ def plot_figure(scene: str, results: Sequence[PointResult]) -> Any:
         if not sel:
             continue
         xs = np.array([r.steady_s * 1e3 for r in sel])
-        lo = np.array([r.steady_min_s * 1e3 if np.isfinite(r.steady_min_s) else x
+        lo = np.array([r.steady_q1_s * 1e3 if np.isfinite(r.steady_q1_s) else x
                        for r, x in zip(sel, xs)])  # fmt: skip
-        hi = np.array([r.steady_max_s * 1e3 if np.isfinite(r.steady_max_s) else x
+        hi = np.array([r.steady_q3_s * 1e3 if np.isfinite(r.steady_q3_s) else x
                        for r, x in zip(sel, xs)])  # fmt: skip
         ax.errorbar(xs, [r.rmse * 255 for r in sel], xerr=[xs - lo, hi - xs], fmt="none",
                     ecolor=color, elinewidth=0.8, alpha=0.6, zorder=2)  # fmt: skip
@@ -172,12 +181,15 @@ def plot_figure(scene: str, results: Sequence[PointResult]) -> Any:
         labelled += [(r, color) for r in sel]
     front = sorted((r for r in pts if r.pareto), key=lambda r: r.steady_s)
     if front:
-        ax.plot([r.steady_s * 1e3 for r in front], [r.rmse * 255 for r in front], "k--",
-                lw=1, label="Pareto front", zorder=2)  # fmt: skip
+        # Circle every front point (ties included); join the staircase of the medians: each
+        # front point that has a lower RMSE than every faster one.
+        stairs = [r for i, r in enumerate(front) if all(r.rmse < o.rmse for o in front[:i])]
+        ax.plot([r.steady_s * 1e3 for r in stairs], [r.rmse * 255 for r in stairs], "k--",
+                lw=1, label="Pareto front (circled; ties too)", zorder=2)  # fmt: skip
         ax.scatter([r.steady_s * 1e3 for r in front], [r.rmse * 255 for r in front],
                    facecolors="none", edgecolors="k", s=110, zorder=4)  # fmt: skip
     plain_log_axes(ax)
-    ax.set_xlabel("steady frame time (ms, median; bars: min–max)")
+    ax.set_xlabel("steady frame time (ms, median; bars: interquartile range)")
     ax.set_ylabel("RMSE vs reference (1/255 levels)")
     ax.set_title(f"{scene}: error against run time")
     ax.grid(True, which="both", alpha=0.3)

@@ -37,7 +37,7 @@ CSV_COLUMNS = (
     "interior_max_abs", "interior_rmse", "edge_rmse", "objects_interior_rmse",
     "reference_uncertainty", "indistinguishable_from_baseline", "first_frame_s",
     "cold_first_frame_s", "steady_median_s", "steady_q1_s", "steady_q3_s", "steady_min_s",
-    "steady_max_s", "steady_frames", "pareto", "note", "flip",
+    "steady_max_s", "steady_frames", "pareto", "note", "flip", "tie_group",
 )  # fmt: skip
 
 
@@ -107,12 +107,13 @@ class PointResult:
     first_s: float = float("nan")
     cold_s: float = float("nan")  # a fresh process with an empty shader cache (baseline)
     steady_s: float = float("nan")  # median
-    steady_q1_s: float = float("nan")  # the interquartile range: the spread of the repeats
+    steady_q1_s: float = float("nan")  # the interquartile range: the spread the front must beat
     steady_q3_s: float = float("nan")
-    steady_min_s: float = float("nan")  # min–max: the spread the Pareto front must beat
+    steady_min_s: float = float("nan")  # min–max: the outliers, shown, not ranked on
     steady_max_s: float = float("nan")
     frames: int = 0
     pareto: bool = False
+    tie: str = ""  # the letter of its tie group on the front ("": none)
     note: str = ""
     times: list[float] = field(default_factory=list, repr=False)
 
@@ -139,6 +140,7 @@ class PointResult:
             "steady_q3_s": _num(self.steady_q3_s), "steady_min_s": _num(self.steady_min_s),
             "steady_max_s": _num(self.steady_max_s), "steady_frames": self.frames,
             "pareto": int(self.pareto), "note": self.note, "flip": _num(self.flip),
+            "tie_group": self.tie,
         }  # fmt: skip
 
     def set_times(self, times: Sequence[float]) -> None:
@@ -554,30 +556,49 @@ def warm_up(scene: Scene) -> None:
         fresh.prepare(scene, 8, 8, target_format=fmt, sample_count=samples).render()
 
 
+def clearly_faster(o: PointResult, r: PointResult) -> bool:
+    """``o`` is faster than ``r`` by more than both spreads: its upper quartile lies below
+    ``r``'s lower quartile (points without quartiles: their medians).  Quartiles, not the
+    min–max: one slow frame under load moves a maximum, not a quartile."""
+
+    def q(x: float, median: float) -> float:
+        return x if np.isfinite(x) else median
+
+    return q(o.steady_q3_s, o.steady_s) < q(r.steady_q1_s, r.steady_s)
+
+
 def mark_pareto(results: Sequence[PointResult], tolerance: float = 0.0) -> None:
-    """Mark the points no other point beats beyond the spread: a point is beaten by one whose
-    frame times (min–max of the interleaved repeats) lie wholly below its own and whose RMSE is
-    not higher by more than ``tolerance`` (the reference's uncertainty), or by one whose RMSE is
-    lower by more than ``tolerance`` and whose times are not wholly above its own.  Points
-    closer than both spreads are indistinguishable: neither beats the other.  (The min–max, not
-    the interquartile range: on a loaded machine the quartiles of two runs still cross.)"""
+    """Mark the Pareto front and its ties.  A point is *dominated* only by one that is better
+    in RMSE by more than ``tolerance`` (the reference's uncertainty) **and** faster by more
+    than both spreads (:func:`clearly_faster`); every other point is on the front.  Both
+    conditions must hold because either alone flips with the noise: "not slower" between two
+    points whose times overlap, or "faster" between two whose errors the reference cannot
+    tell apart, is decided by a few slow frames.  The RMSE is a deterministic function of the
+    render, so the only noisy test left compares points far apart in error, whose times
+    differ by more than the spreads or not at all.
+
+    Front points within ``tolerance`` of each other's RMSE are *tied*: the reference cannot
+    rank them, so between them only time decides (see their medians and quartiles).  Ties are
+    grouped from the lowest RMSE up — each group is the front points within ``tolerance`` of
+    its best one — and lettered A, B, …; a point alone in its group gets no letter.  The
+    groups depend on the RMSEs alone, so they are as repeatable as the front."""
     pts = [r for r in results if r.ok and np.isfinite(r.steady_s) and np.isfinite(r.rmse)]
-
-    def low(r: PointResult) -> float:
-        return r.steady_min_s if np.isfinite(r.steady_min_s) else r.steady_s
-
-    def high(r: PointResult) -> float:
-        return r.steady_max_s if np.isfinite(r.steady_max_s) else r.steady_s
-
-    def beats(o: PointResult, r: PointResult) -> bool:
-        faster = high(o) < low(r)  # without a spread: the medians
-        not_slower = low(o) <= high(r)
-        better = o.rmse < r.rmse - tolerance
-        not_worse = o.rmse <= r.rmse + tolerance
-        return (faster and not_worse) or (better and not_slower)
-
+    for r in results:
+        r.pareto, r.tie = False, ""
     for r in pts:
-        r.pareto = not any(beats(o, r) for o in pts if o is not r)
+        r.pareto = not any(
+            o.rmse < r.rmse - tolerance and clearly_faster(o, r) for o in pts if o is not r
+        )
+    left = sorted((r for r in pts if r.pareto), key=lambda r: r.rmse)
+    letters = iter("ABCDEFGHIJKLMNOPQRSTUVWXYZ")
+    while left:
+        best = left[0]
+        group = [r for r in left if r.rmse <= best.rmse + tolerance]
+        left = [r for r in left if r.rmse > best.rmse + tolerance]
+        if len(group) > 1:
+            letter = next(letters, "Z")
+            for r in group:
+                r.tie = letter
     base = next((r for r in pts if r.knob == "baseline"), None)
     for r in pts:
         r.indistinguishable = (
