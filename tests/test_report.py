@@ -140,10 +140,37 @@ def test_the_front_is_the_same_for_every_draw_of_the_noise():
     assert draws[0] == expected
 
 
+def test_per_object_fronts_say_which_settings_are_best_for_each_object():
+    from a4wgpu.diagnostics.sweep import Reference, mark_object_fronts
+
+    def point(knob, times, earth, box):
+        p = PointResult("s", knob, "v", Settings(), objects={"Earth": earth, "Box": box})
+        p.set_times(times)
+        return p
+
+    fast = point("divisions", [1.0, 1.1, 1.2], 5.0 / 255, 0.30 / 255)
+    good = point("msaa", [2.0, 2.1, 2.2], 2.0 / 255, 0.31 / 255)
+    slow = point("size", [4.0, 4.1, 4.2], 5.1 / 255, 0.30 / 255)  # beaten by msaa on Earth
+    near = point("texture", [4.0, 4.1, 4.2], 2.2 / 255, 0.30 / 255)  # within 0.5 of the best
+    ids = np.zeros((2, 2), int)
+    ref = Reference(np.zeros((2, 2, 3)), ids, ["Earth", "Box"], np.ones((2, 2), bool),
+                    object_uncertainty={"Earth": 0.5 / 255, "Box": 0.05 / 255})  # fmt: skip
+    lines = mark_object_fronts([fast, good, slow, near], ref)
+    assert [p.object_fronts for p in (fast, good, slow, near)] == [["Earth"], ["Earth"], [],
+                                                                   ["Earth"]]  # fmt: skip
+    assert lines["Earth"] == (
+        "best 2.000/255: msaa v (and 1 more within the uncertainty 0.500/255 of it)"
+    )
+    # The box's errors lie within its uncertainty: no front, no P marks.
+    assert lines["Box"] == "no point moves it beyond the reference's uncertainty (0.050/255)"
+    assert good.row()["objects_pareto"] == "Earth" and slow.row()["objects_pareto"] == ""
+
+
 def test_quick_report_end_to_end(gpu, scenes_dir, tmp_path, capsys):
     out = tmp_path / "rep"
+    # The adapter knob on a second device of lavapipe's adapter (here its only one), by name.
     code = main(["report", str(scenes_dir / "TestSceneCookTorrance.xml"), "-o", str(out),
-                 "--quick"])  # fmt: skip
+                 "--quick", "--adapters", "lavapipe,llvmpipe"])  # fmt: skip
     assert code == 0
     printed = capsys.readouterr()
     assert str(out / "report.csv") in printed.out and str(out / "report.md") in printed.out
@@ -186,6 +213,14 @@ def test_quick_report_end_to_end(gpu, scenes_dir, tmp_path, capsys):
     gpu_rows = [r for r in measured if r["backend"] != "numpy"]
     assert gpu_rows and all(int(r["steady_frames"]) >= 15 for r in gpu_rows)
     assert all(0 <= float(r["flip"]) < 1 for r in measured)
+    # The adapter knob: the baseline again, on the other device; the same adapter renders
+    # the same pixels, timed like every point.
+    on = by["adapter", "llvmpipe"]
+    assert (on["adapter"], on["backend"], base["adapter"]) == ("llvmpipe", "wgsl", "lavapipe")
+    assert (on["rmse"], on["max_abs"], on["interior_rmse"]) == (
+        base["rmse"], base["max_abs"], base["interior_rmse"])  # fmt: skip
+    assert int(on["steady_frames"]) >= 15 and float(on["steady_median_s"]) > 0
+    assert {r["adapter"] for r in rows if r["backend"] == "numpy"} == {""}
     # lod=auto: within a level of the declared tessellation's error against the reference
     lod_row = next(r for r in rows if r["knob"] == "lod")
     base_row = next(r for r in rows if r["knob"] == "baseline")
@@ -198,8 +233,41 @@ def test_quick_report_end_to_end(gpu, scenes_dir, tmp_path, capsys):
     assert "Reference: numpy float64" in md and "TestSceneCookTorrance" in md
     assert "| " + " | ".join(TABLE_COLUMNS) + " |" in md
     assert "Reference uncertainty: RMSE " in md and "Interior RMSE per object" in md
+    assert "GPU points on the adapter lavapipe = llvmpipe (LLVM" in md
+    assert "the adapter knob: llvmpipe = llvmpipe (LLVM" in md
     with Image.open(out / "plots" / "TestSceneCookTorrance.png") as plot:  # matplotlib: test extra
         assert plot.format == "PNG" and min(plot.size) >= 300
+
+
+def test_each_adapter_point_renders_on_its_own_device(gpu, scenes_dir):
+    """The adapter knob's point runs on a device of its adapter (here a second one of
+    lavapipe's, chosen by name); the other points on the process's device."""
+    from a4wgpu.backends.device import device_for
+    from a4wgpu.diagnostics.sweep import _prepare_gpu
+
+    scene = load_scene(scenes_dir / "TwoSpheresPhong.xml")
+    render, image, _ = _prepare_gpu(scene, Settings(size=(16, 12), adapter="llvmpipe"))
+    assert render.__self__.device is device_for("llvmpipe")
+    assert device_for("llvmpipe") is not gpu.device
+    base_render, base_image, _ = _prepare_gpu(scene, Settings(size=(16, 12)))
+    assert base_render.__self__.device is gpu.device
+    assert np.array_equal(image, base_image)  # one adapter: the same pixels
+
+
+def test_a_missing_adapter_is_named_before_anything_is_measured(gpu, scenes_dir, tmp_path,
+                                                                capsys):  # fmt: skip
+    out = tmp_path / "rep"
+    scene = str(scenes_dir / "TwoSpheresPhong.xml")
+    assert main(["report", scene, "-o", str(out), "--adapters", "lavapipe,NoSuchCard"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(
+        "a4wgpu: error: --adapters NoSuchCard: no Vulkan adapter's name contains 'NoSuchCard' "
+        "(adapters: llvmpipe"
+    )
+    assert err.rstrip().endswith("use lavapipe, gpu or part of one of these names")
+    assert main(["report", scene, "-o", str(out), "--adapters", "lavapipe,,gpu"]) == 2
+    assert "--adapters 'lavapipe,,gpu': an empty name in the list" in capsys.readouterr().err
+    assert not out.exists()  # nothing written
 
 
 def _clustered_points():
@@ -255,3 +323,9 @@ def test_the_docs_report_is_the_tools_output():
     assert len(tables) >= 5 and all(line == header for line in tables)
     assert text.count("Reference uncertainty: RMSE ") == len(tables)
     assert (root / "docs" / "report_phong.png").stat().st_size > 10_000
+    # The adapters section (scripts/report_docs.py --adapters gpu,lavapipe) ends the page as
+    # written, its tables in the same columns, both adapters measured.
+    section = (root / "docs" / "report_adapters.md").read_text(encoding="utf-8")
+    assert text.endswith("\n\n" + section) and text.count(section) == 1
+    assert "## On other adapters" in section and "| adapter | lavapipe | wgsl |" in section
+    assert "GPU points on the adapter gpu = NVIDIA" in section

@@ -81,11 +81,25 @@ def get_device() -> Any:
     Vulkan is forced because without it wgpu silently falls back to OpenGL (llvmpipe), where
     rgba32float targets and window presentation fail.
     """
-    with _runtime_dir_for_vulkan():
-        return _request_device()
+    return device_for(_adapter_choice)
 
 
-def _request_device() -> Any:
+_DEVICES: dict[str, Any] = {}
+
+
+def device_for(choice: str, option: str = "--adapter") -> Any:
+    """A ``wgpu.GPUDevice`` on the adapter ``choice`` (what ``--adapter`` takes: lavapipe, gpu
+    or part of a name), one per choice in the process, the process's own device among them:
+    wgpu holds devices of several adapters side by side, so ``a4wgpu report --adapters``
+    measures them in one process.  ``option`` names the option in the error for a missing
+    adapter."""
+    if choice not in _DEVICES:
+        with _runtime_dir_for_vulkan():
+            _DEVICES[choice] = _request_device(choice, option)
+    return _DEVICES[choice]
+
+
+def _request_device(choice: str, option: str = "--adapter") -> Any:
     import wgpu
     from wgpu.backends.wgpu_native._ffi import ffi
     from wgpu.backends.wgpu_native.extras import set_instance_extras
@@ -97,7 +111,7 @@ def _request_device() -> Any:
     # Fails only when the instance exists already (an adapter was requested before us).
     with contextlib.suppress(Exception):
         set_instance_extras(backends=["Vulkan"])
-    adapter = _choose_adapter(wgpu, _adapter_choice)
+    adapter = _choose_adapter(wgpu, choice, option)
     backend = adapter.info.get("backend_type", "")
     if backend != "Vulkan":
         raise DeviceError(
@@ -108,7 +122,7 @@ def _request_device() -> Any:
     return adapter.request_device_sync(required_limits={})
 
 
-def _choose_adapter(wgpu: Any, choice: str) -> Any:
+def _choose_adapter(wgpu: Any, choice: str, option: str = "--adapter") -> Any:
     try:
         if choice == "lavapipe":  # wgpu's fallback adapter is the CPU one
             adapter = wgpu.gpu.request_adapter_sync(
@@ -129,8 +143,8 @@ def _choose_adapter(wgpu: Any, choice: str) -> Any:
         if adapter is not None and adapter.info.get("adapter_type") != "CPU":
             return adapter
         raise DeviceError(
-            f"--adapter gpu: no hardware Vulkan adapter found (adapters: {_names(wgpu)}); install "
-            "the GPU's Vulkan driver, or use --adapter lavapipe"
+            f"{option} gpu: no hardware Vulkan adapter found (adapters: {_names(wgpu)}); "
+            f"install the GPU's Vulkan driver, or use {option} lavapipe"
         )
     for candidate in wgpu.gpu.enumerate_adapters_sync():
         info = candidate.info
@@ -138,7 +152,7 @@ def _choose_adapter(wgpu: Any, choice: str) -> Any:
         if choice.lower() in text.lower() and info.get("backend_type") == "Vulkan":
             return candidate
     raise DeviceError(
-        f"--adapter {choice}: no Vulkan adapter's name contains {choice!r} (adapters: "
+        f"{option} {choice}: no Vulkan adapter's name contains {choice!r} (adapters: "
         f"{_names(wgpu)}); use lavapipe, gpu or part of one of these names"
     )
 
@@ -151,9 +165,10 @@ def _names(wgpu: Any) -> str:
     return "; ".join(found) or "none"
 
 
-def adapter_description() -> str:
-    """One line naming the adapter, e.g. 'llvmpipe (LLVM 15.0.6, 256 bits) (Vulkan)'."""
-    info = get_device().adapter.info
+def adapter_description(device: Any | None = None) -> str:
+    """One line naming the adapter of ``device`` (default: the process's), e.g. 'llvmpipe
+    (LLVM 15.0.6, 256 bits) (Vulkan)'."""
+    info = (device or get_device()).adapter.info
     return f"{info.get('device', '?')} ({info.get('backend_type', '?')})"
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 
+from ..errors import A4Error
 from ..io.files import check_writable, folder_option
 from . import add_scene_options, load, scene_paths
 
@@ -12,8 +13,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser(
         "report", help="sweep quality knobs: error against a float64 reference vs run time",
         description="For each SCENE (default: the bundled scenes) sweep mesh divisions, render "
-        "size, generated-texture size, texture filtering, render-target format, MSAA, backend "
-        "and LOD, one knob at a time around the scene as declared, and MSAA x LOD as a grid; "
+        "size, generated-texture size, texture filtering, render-target format, MSAA, backend, "
+        "LOD and (with --adapters) the Vulkan adapter, one knob at a time around the scene as "
+        "declared, and MSAA x LOD as a grid; "
         "measure each point's error against a supersampled, finely tessellated numpy float64 "
         "reference (whose own uncertainty is given) over all pixels, the interior and the edges "
         "and per object, and its run time (steady median and interquartile range, repeats "
@@ -29,8 +31,25 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="a tiny sweep of the same shape (160x120, two values per knob, 15 steady frames "
         "a point), under a minute",
     )  # fmt: skip
+    p.add_argument(
+        "--adapters", metavar="LIST", default="lavapipe",
+        help="comma-separated Vulkan adapters, each as --adapter takes it (lavapipe, gpu or "
+        "part of an adapter's name): every GPU point runs on the first, and the baseline "
+        "again on each of the others (default: lavapipe), e.g. --adapters lavapipe,gpu",
+    )  # fmt: skip
     add_scene_options(p)
     p.set_defaults(run=run)
+
+
+def adapter_list(text: str) -> list[str]:
+    """``--adapters``' comma-separated choices, in order, each once."""
+    names = [name.strip() for name in text.split(",")]
+    if not all(names):
+        raise A4Error(
+            f"--adapters {text!r}: an empty name in the list; give comma-separated adapters, "
+            "each lavapipe, gpu or part of an adapter's name (e.g. --adapters lavapipe,gpu)"
+        )
+    return list(dict.fromkeys(names))
 
 
 def run(args: argparse.Namespace) -> int:
@@ -42,7 +61,7 @@ def run(args: argparse.Namespace) -> int:
     for path in scene_paths(args.scenes):
         scene = load(path, args)
         scenes.append(scene)
-    report = run_report(scenes, out, quick=args.quick)
+    report = run_report(scenes, out, quick=args.quick, adapters=adapter_list(args.adapters))
     points = len(report.results)
     skipped = [r for r in report.results if not r.ok]
     print(f"{points} points over {len(scenes)} scenes in {report.seconds:.1f} s"

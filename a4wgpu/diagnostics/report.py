@@ -19,7 +19,11 @@ rendered through ``wgsl`` into rgba8unorm at the report size without MSAA):
 * ``msaa×lod`` — the two knobs that interact (MSAA smooths the silhouettes LOD moves), as a
   grid: 1 and 4 samples × declared and auto.
 
-The adapter is chosen for the whole run (``--adapter``, as for ``render``).  Knobs change
+* ``adapter`` — with ``--adapters A,B,…``: every GPU point runs on the first (default:
+  lavapipe), and the baseline again on each of the others (one wgpu device per adapter in
+  the process, each warmed up alike).
+
+Knobs change
 **copies** of the scene's declarations (``dataclasses.replace``); the parsed scene is never
 mutated.
 
@@ -57,6 +61,11 @@ the scene as declared in a fresh process with Mesa's shader cache empty.  The nu
 no separate preparation: its first frame includes generating meshes and textures, its steady
 frames reuse them.
 
+**Per object**: the same front on each object's interior RMSE (tolerance: the reference's
+interior uncertainty on that object), marked P in the per-object table where it leaves some
+point out, and a line per object: its best point and how many more are within that
+uncertainty of it, or that no point moves its error beyond it.
+
 Outputs: ``report.md`` (a table per scene and one of the interior RMSE per object),
 ``report.csv`` (one row per point, the columns in ``CSV_COLUMNS``) and ``plots/SCENE.png``
 (RMSE against steady time, log–log, one colour per knob, the interquartile range as bars, the
@@ -82,6 +91,7 @@ from .sweep import (
     SweepConfig,
     cold_first_frame,
     make_reference,
+    mark_object_fronts,
     mark_pareto,
     prepare_point,
     sweep_points,
@@ -119,6 +129,8 @@ class Report:
     config: SweepConfig
     files: list[Path] = field(default_factory=list)
     references: dict[str, Reference] = field(default_factory=dict)  # by scene name
+    adapters: dict[str, str] = field(default_factory=dict)  # --adapters choice: its device
+    objects: dict[str, dict[str, str]] = field(default_factory=dict)  # scene: object: best
 
 
 def run_report(
@@ -127,18 +139,28 @@ def run_report(
     *,
     quick: bool = False,
     progress: Callable[[int], Progress] | None = None,
+    adapters: Sequence[str] = ("lavapipe",),
 ) -> Report:
-    """Sweep every scene, write report.md, report.csv and plots/SCENE.png into ``out_dir``."""
+    """Sweep every scene, write report.md, report.csv and plots/SCENE.png into ``out_dir``.
+    ``adapters``: the GPU points' adapter first, then those the ``adapter`` knob moves the
+    baseline to (as ``--adapter`` takes them); a missing one raises ``DeviceError`` before
+    anything is measured."""
+    from ..backends.device import adapter_description, device_for
     from ..io.files import write_atomic, write_text
 
+    adapters = tuple(dict.fromkeys(adapters)) or ("lavapipe",)
+    # Every device first: a missing adapter fails now, not after minutes of sweeping.
+    described = {a: adapter_description(device_for(a, "--adapters")) for a in adapters}
     config = SweepConfig.quick() if quick else SweepConfig.full()
-    plans = [(scene, sweep_points(scene, config)) for scene in scenes]
+    plans = [(scene, sweep_points(scene, config, adapters)) for scene in scenes]
     bar = (progress or Progress)(sum(len(points) + 1 for _, points in plans))
     start = time.perf_counter()
     if plans:
-        warm_up(plans[0][0])
+        for adapter in adapters:
+            warm_up(plans[0][0], adapter)
     results: list[PointResult] = []
     references = {}
+    object_lines: dict[str, dict[str, str]] = {}
     try:
         for scene, points in plans:
             reference = make_reference(scene, config)
@@ -152,12 +174,14 @@ def run_report(
             scene_results = [result for result, _ in prepared]
             del prepared  # the frames' GPU objects
             if config.cold and scene_results and scene_results[0].ok:
-                scene_results[0].cold_s = cold_first_frame(scene, config.size)
+                scene_results[0].cold_s = cold_first_frame(scene, config.size, adapters[0])
             mark_pareto(scene_results, reference.uncertainty)
+            object_lines[scene.name] = mark_object_fronts(scene_results, reference)
             results += scene_results
     finally:
         bar.close()
-    report = Report(results, time.perf_counter() - start, config, references=references)
+    report = Report(results, time.perf_counter() - start, config, references=references,
+                    adapters=described, objects=object_lines)  # fmt: skip
     out = Path(out_dir)
     report.files.append(write_text(out / "report.md", markdown(report)))
     report.files.append(write_text(out / "report.csv", csv_text(results)))

@@ -54,7 +54,7 @@ def markdown(report: Report) -> str:
         "time decides; **≈** = within the reference's uncertainty of the baseline's RMSE. "
         "FLIP = mean NVIDIA FLIP error against the reference (0 = no visible difference).",
         "",
-        f"Total {report.seconds:.1f} s.",
+        f"Total {report.seconds:.1f} s. {_adapters_line(report.adapters)}",
     ]
     scenes = list(dict.fromkeys(r.scene for r in report.results))
     header = "| " + " | ".join(TABLE_COLUMNS) + " |"
@@ -95,13 +95,30 @@ def markdown(report: Report) -> str:
             lines.append("| " + " | ".join(cells) + " |")
         names = list(dict.fromkeys(n for r in rows for n in r.objects))
         if names:
-            lines += ["", "Interior RMSE per object (1/255):", ""]
+            lines += ["", "Interior RMSE per object (1/255; P = on that object's front, the "
+                      "rule above with the reference's interior uncertainty on the object):",
+                      ""]  # fmt: skip
             lines.append("| knob | value | " + " | ".join(names) + " |")
             lines.append("|---|---|" + "---:|" * len(names))
             for r in rows:
-                cells = [_fmt(r.objects.get(n, float("nan")) * 255, ".3f") for n in names]
+                cells = [_fmt(r.objects.get(n, float("nan")) * 255, ".3f")
+                         + (" P" if n in r.object_fronts else "") for n in names]  # fmt: skip
                 lines.append(f"| {r.knob} | {r.value} | " + " | ".join(cells) + " |")
+            best = report.objects.get(scene, {})
+            if best:
+                lines += [""] + [f"- **{n}**: {best[n]}" for n in names if n in best]
     return "\n".join(lines) + "\n"
+
+
+def _adapters_line(adapters: dict[str, str]) -> str:
+    """Which adapter the GPU points ran on, and the ``adapter`` knob's others."""
+    if not adapters:
+        return ""
+    (first, device), *others = adapters.items()
+    line = f"GPU points on the adapter {first} = {device}"
+    if others:
+        line += "; the adapter knob: " + ", ".join(f"{a} = {d}" for a, d in others)
+    return line + "."
 
 
 def _front_mark(r: PointResult) -> str:
@@ -126,7 +143,7 @@ def csv_text(results: Sequence[PointResult]) -> str:
 KNOB_COLORS = {
     "baseline": "black", "divisions": "tab:blue", "size": "tab:orange", "texture": "tab:green",
     "format": "tab:red", "msaa": "tab:purple", "backend": "tab:brown", "lod": "tab:pink",
-    "filtering": "tab:olive", "msaa×lod": "tab:cyan",
+    "filtering": "tab:olive", "msaa×lod": "tab:cyan", "adapter": "tab:gray",
 }  # fmt: skip
 
 

@@ -37,7 +37,8 @@ CSV_COLUMNS = (
     "interior_max_abs", "interior_rmse", "edge_rmse", "objects_interior_rmse",
     "reference_uncertainty", "indistinguishable_from_baseline", "first_frame_s",
     "cold_first_frame_s", "steady_median_s", "steady_q1_s", "steady_q3_s", "steady_min_s",
-    "steady_max_s", "steady_frames", "pareto", "note", "flip", "tie_group",
+    "steady_max_s", "steady_frames", "pareto", "note", "flip", "tie_group", "adapter",
+    "objects_pareto",
 )  # fmt: skip
 
 
@@ -53,6 +54,7 @@ class Settings:
     samples: int = 1
     lod: str = "declared"
     filtering: str = "exact"  # 2D texture filtering of the numpy backend (the GPU's is 8-bit)
+    adapter: str = "lavapipe"  # the Vulkan adapter of the GPU backends, as --adapter takes it
 
 
 @dataclass(frozen=True)
@@ -114,6 +116,7 @@ class PointResult:
     frames: int = 0
     pareto: bool = False
     tie: str = ""  # the letter of its tie group on the front ("": none)
+    object_fronts: list[str] = field(default_factory=list)  # objects whose front it is on
     note: str = ""
     times: list[float] = field(default_factory=list, repr=False)
 
@@ -140,7 +143,8 @@ class PointResult:
             "steady_q3_s": _num(self.steady_q3_s), "steady_min_s": _num(self.steady_min_s),
             "steady_max_s": _num(self.steady_max_s), "steady_frames": self.frames,
             "pareto": int(self.pareto), "note": self.note, "flip": _num(self.flip),
-            "tie_group": self.tie,
+            "tie_group": self.tie, "objects_pareto": ";".join(self.object_fronts),
+            "adapter": "" if s.backend == "numpy" else s.adapter,
         }  # fmt: skip
 
     def set_times(self, times: Sequence[float]) -> None:
@@ -261,9 +265,13 @@ def exact_meshes(scene: Scene) -> list[str]:
 # The sweep
 
 
-def sweep_points(scene: Scene, config: SweepConfig) -> list[tuple[str, str, Settings]]:
-    """(knob, value label, settings) of every point, the baseline first, duplicates removed."""
-    base = Settings(size=config.size)
+def sweep_points(
+    scene: Scene, config: SweepConfig, adapters: Sequence[str] = ("lavapipe",)
+) -> list[tuple[str, str, Settings]]:
+    """(knob, value label, settings) of every point, the baseline first, duplicates removed.
+    Every GPU point runs on ``adapters[0]``; the ``adapter`` knob moves the baseline onto each
+    of the others."""
+    base = Settings(size=config.size, adapter=adapters[0])
     points: list[tuple[str, str, Settings]] = [("baseline", "as declared", base)]
     declared = declared_divisions(scene)
     if declared is not None:
@@ -290,6 +298,8 @@ def sweep_points(scene: Scene, config: SweepConfig) -> list[tuple[str, str, Sett
         points.append(("msaa", f"{n}x", dataclasses.replace(base, samples=n)))
     for b in BACKENDS:
         points.append(("backend", b, dataclasses.replace(base, backend=b)))
+    for a in adapters[1:]:
+        points.append(("adapter", a, dataclasses.replace(base, adapter=a)))
     points.append(("lod", "auto", dataclasses.replace(base, lod="auto")))
     # Knobs that interact, as a grid: MSAA smooths the silhouettes LOD moves.
     for n in (1, 4):
@@ -327,6 +337,7 @@ class Reference:
     interior: np.ndarray  # (H, W) bool: more than two pixels from any edge between objects
     uncertainty: float = float("nan")  # RMSE between this and a once more refined reference
     interior_uncertainty: float = float("nan")  # the same over the interior pixels
+    object_uncertainty: dict[str, float] = field(default_factory=dict)  # interior, per object
     exact: list[str] = field(default_factory=list)  # meshes not refined (exact as declared)
 
 
@@ -382,6 +393,10 @@ def make_reference(scene: Scene, config: SweepConfig) -> Reference:
     ref.uncertainty = float(np.sqrt(np.mean(sq)))
     if ref.interior.any():
         ref.interior_uncertainty = float(np.sqrt(np.mean(sq[ref.interior])))
+    for index, name in enumerate(names):
+        where = ref.interior & (ids == index)
+        if where.any():
+            ref.object_uncertainty[name] = float(np.sqrt(np.mean(sq[where])))
     return ref
 
 
@@ -458,11 +473,12 @@ Frame = Callable[[], np.ndarray]
 
 
 def _prepare_gpu(scene: Scene, s: Settings) -> tuple[Frame, np.ndarray, float]:
-    from ..backends.gpu import GpuRenderer, renderer
+    from ..backends.device import device_for
+    from ..backends.gpu import GpuRenderer
 
-    shared = renderer()
+    device = device_for(s.adapter, "--adapters")
     start = time.perf_counter()
-    fresh = GpuRenderer(device=shared.device)  # new pipelines, meshes, textures
+    fresh = GpuRenderer(device=device)  # new pipelines, meshes, textures
     frame = fresh.prepare(
         scene, *s.size, backend=s.backend, target_format=s.target_format, sample_count=s.samples,
         lod=s.lod,
@@ -531,26 +547,29 @@ def time_interleaved(
             result.set_times(out)
 
 
-def cold_first_frame(scene: Scene, size: tuple[int, int]) -> float:
-    """Seconds of ``a4wgpu render SCENE`` in a fresh process with Mesa's shader cache empty
-    (every pipeline compiled by LLVM again): what a user's first render costs."""
+def cold_first_frame(scene: Scene, size: tuple[int, int], adapter: str = "lavapipe") -> float:
+    """Seconds of ``a4wgpu render SCENE --adapter ADAPTER`` in a fresh process with Mesa's
+    shader cache empty (every pipeline compiled by LLVM again): what a user's first render
+    costs."""
     with tempfile.TemporaryDirectory() as tmp:
         env = {**os.environ, "MESA_SHADER_CACHE_DIR": tmp, "MESA_SHADER_CACHE_DISABLE": "true"}
         argv = [sys.executable, "-m", "a4wgpu", "render", str(scene.path),
-                "--size", f"{size[0]}x{size[1]}", "-o", os.path.join(tmp, "cold.png")]  # fmt: skip
+                "--size", f"{size[0]}x{size[1]}", "--adapter", adapter,
+                "-o", os.path.join(tmp, "cold.png")]  # fmt: skip
         start = time.perf_counter()
         done = subprocess.run(argv, env=env, capture_output=True, text=True, check=False)
         seconds = time.perf_counter() - start
     return seconds if done.returncode == 0 else float("nan")
 
 
-def warm_up(scene: Scene) -> None:
-    """Pay the one-time costs of the process (device, wgpu's C type parsing, the first LLVM
-    JIT) before anything is timed, so "first frame" means a fresh renderer, not a fresh
-    process (that one is ``cold_first_frame``)."""
-    from ..backends.gpu import GpuRenderer, renderer
+def warm_up(scene: Scene, adapter: str = "lavapipe") -> None:
+    """Pay the one-time costs of the process on ``adapter`` (device, wgpu's C type parsing,
+    the first LLVM JIT) before anything is timed, so "first frame" means a fresh renderer, not
+    a fresh process (that one is ``cold_first_frame``)."""
+    from ..backends.device import device_for
+    from ..backends.gpu import GpuRenderer
 
-    fresh = GpuRenderer(device=renderer().device)
+    fresh = GpuRenderer(device=device_for(adapter, "--adapters"))
     for fmt, samples in (("rgba8unorm", 1), ("rgba16float", 1), ("rgba32float", 1),
                          ("rgba8unorm", 4)):  # fmt: skip
         fresh.prepare(scene, 8, 8, target_format=fmt, sample_count=samples).render()
@@ -565,6 +584,60 @@ def clearly_faster(o: PointResult, r: PointResult) -> bool:
         return x if np.isfinite(x) else median
 
     return q(o.steady_q3_s, o.steady_s) < q(r.steady_q1_s, r.steady_s)
+
+
+def front_of(
+    points: Sequence[PointResult], error: Callable[[PointResult], float], tolerance: float
+) -> list[PointResult]:
+    """The points (with a finite ``error``) that no other beats both in ``error`` by more than
+    ``tolerance`` and in time beyond both spreads (the rule of :func:`mark_pareto`)."""
+    pts = [r for r in points if np.isfinite(error(r))]
+    return [
+        r
+        for r in pts
+        if not any(
+            error(o) < error(r) - tolerance and clearly_faster(o, r) for o in pts if o is not r
+        )
+    ]
+
+
+def mark_object_fronts(results: Sequence[PointResult], ref: Reference) -> dict[str, str]:
+    """Per object, the same front on its interior RMSE (tolerance: the reference's interior
+    uncertainty on that object): each point's ``object_fronts`` lists the objects it is on
+    the front of, where that front leaves some point out.  Returns, per object, one line:
+    nothing moves its error beyond the uncertainty, or its best point and how many more are
+    within the uncertainty of it (as repeatable as the errors)."""
+    pts = [r for r in results if r.ok and np.isfinite(r.steady_s)]
+    for r in results:
+        r.object_fronts = []
+    lines = {}
+    for name in dict.fromkeys(ref.names):
+
+        def err(r: PointResult, name: str = name) -> float:
+            return r.objects.get(name, float("nan"))
+
+        have = [r for r in pts if np.isfinite(err(r))]
+        if not have:
+            continue
+        tol = ref.object_uncertainty.get(name, 0.0)
+        errs = [err(r) for r in have]
+        if max(errs) - min(errs) <= tol:
+            lines[name] = (f"no point moves it beyond the reference's uncertainty "
+                           f"({tol * 255:.3f}/255)")  # fmt: skip
+            continue
+        front = front_of(have, err, tol)
+        if len(front) < len(have):  # a front that tells points apart: marked per point
+            for r in front:
+                r.object_fronts.append(name)
+        ranked = sorted(have, key=err)
+        near = sum(1 for r in ranked[1:] if err(r) <= err(ranked[0]) + tol)
+        line = f"best {err(ranked[0]) * 255:.3f}/255: {ranked[0].knob} {ranked[0].value}"
+        if near:
+            line += f" (and {near} more within the uncertainty {tol * 255:.3f}/255 of it)"
+        if len(front) == len(have):
+            line += "; every point is on its front"
+        lines[name] = line
+    return lines
 
 
 def mark_pareto(results: Sequence[PointResult], tolerance: float = 0.0) -> None:
@@ -585,10 +658,8 @@ def mark_pareto(results: Sequence[PointResult], tolerance: float = 0.0) -> None:
     pts = [r for r in results if r.ok and np.isfinite(r.steady_s) and np.isfinite(r.rmse)]
     for r in results:
         r.pareto, r.tie = False, ""
-    for r in pts:
-        r.pareto = not any(
-            o.rmse < r.rmse - tolerance and clearly_faster(o, r) for o in pts if o is not r
-        )
+    for r in front_of(pts, lambda r: r.rmse, tolerance):
+        r.pareto = True
     left = sorted((r for r in pts if r.pareto), key=lambda r: r.rmse)
     letters = iter("ABCDEFGHIJKLMNOPQRSTUVWXYZ")
     while left:
