@@ -1,5 +1,6 @@
-"""The one wgpu device of the process: on the Vulkan lavapipe adapter by default, or on a
-hardware Vulkan adapter chosen with ``--adapter gpu|NAME`` (``set_adapter``)."""
+"""The wgpu device of the process: on the Vulkan lavapipe adapter by default, or on a
+hardware Vulkan adapter chosen with ``--adapter gpu|NAME`` (``set_adapter``); and, for
+``report --adapters``, one device per further adapter beside it (``device_for``)."""
 
 from __future__ import annotations
 
