@@ -82,10 +82,11 @@ def get_device() -> Any:
     Vulkan is forced because without it wgpu silently falls back to OpenGL (llvmpipe), where
     rgba32float targets and window presentation fail.
     """
-    return device_for(_adapter_choice)
+    with _runtime_dir_for_vulkan():
+        return _request_device(_adapter_choice)
 
 
-_DEVICES: dict[str, Any] = {}
+_DEVICES: dict[str, Any] = {}  # device_for's, but the process's own (get_device's cache)
 
 
 def device_for(choice: str, option: str = "--adapter") -> Any:
@@ -94,6 +95,8 @@ def device_for(choice: str, option: str = "--adapter") -> Any:
     wgpu holds devices of several adapters side by side, so ``a4wgpu report --adapters``
     measures them in one process.  ``option`` names the option in the error for a missing
     adapter."""
+    if choice == _adapter_choice:
+        return get_device()
     if choice not in _DEVICES:
         with _runtime_dir_for_vulkan():
             _DEVICES[choice] = _request_device(choice, option)
