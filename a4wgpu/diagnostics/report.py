@@ -17,15 +17,13 @@ rendered through ``wgsl`` into rgba8unorm at the report size without MSAA):
 * ``lod`` — ``auto``: generated meshes tessellated for their size on screen
   (a4wgpu/resources/lod.py), against the declared tessellation of the baseline;
 * ``msaa×lod`` — the two knobs that interact (MSAA smooths the silhouettes LOD moves), as a
-  grid: 1 and 4 samples × declared and auto.
-
+  grid: 1 and 4 samples × declared and auto;
 * ``adapter`` — with ``--adapters A,B,…``: every GPU point runs on the first (default:
   lavapipe), and the baseline again on each of the others (one wgpu device per adapter in
   the process, each warmed up alike).
 
-Knobs change
-**copies** of the scene's declarations (``dataclasses.replace``); the parsed scene is never
-mutated.
+Knobs change **copies** of the scene's declarations (``dataclasses.replace``); the parsed
+scene is never mutated.
 
 **The reference** each point is measured against: the numpy float64 backend, with every sphere
 and plane at 4× the declared divLatitude (the top of the divisions sweep), every teapot at 4×
@@ -34,8 +32,8 @@ size with 4×4 jittered samples per pixel, each sample clamped to [0, 1] and the
 box-filtered, anti-aliased image of the display values.  OBJ meshes and boxes are exact as
 declared (the report names them).  Its own *uncertainty* is the RMSE between it and a reference
 refined once more (6×6 samples, 8× divisions); points whose RMSE is within it of the
-baseline's are marked indistinguishable, and the Pareto front does not separate points closer
-than it.  ``--quick``: 2× divisions, textures as declared, 2×2 samples (refined: 3×3, 3×), at
+baseline's are marked indistinguishable, and no point beats another in error by less than
+it.  ``--quick``: 2× divisions, textures as declared, 2×2 samples (refined: 3×3, 3×), at
 160×120.
 
 **Errors**, in display units ([0, 1], 1/255 = one rgba8 level), of every render as an 8-bit
@@ -54,9 +52,9 @@ a point is on the *Pareto front* unless another is both better in RMSE beyond th
 uncertainty and faster beyond both interquartile ranges; front points within that uncertainty
 of each other are *tied* (lettered groups): the reference cannot rank them
 (``sweep.mark_pareto`` says why both conditions, and why quartiles).  *First frame* = a fresh
-renderer on the process's device
-(fresh pipelines, meshes and textures generated and uploaded) to the first image read back,
-after a warm-up render has paid the process's one-time costs; *cold* = ``a4wgpu render`` of
+renderer on the point's device (fresh pipelines, meshes and textures generated and uploaded)
+to the first image read back, after a warm-up render on each adapter has paid the process's
+one-time costs; *cold* = ``a4wgpu render`` of
 the scene as declared in a fresh process with Mesa's shader cache empty.  The numpy backend has
 no separate preparation: its first frame includes generating meshes and textures, its steady
 frames reuse them.
