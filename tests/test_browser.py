@@ -286,6 +286,36 @@ def course_assets(tmp_path_factory):
     return course_assets.make_course_assets(tmp_path_factory.mktemp("course-assets"))
 
 
+IMAGE_SCRIPT = re.compile(r'window\.A4WGPU_IMAGE\((\d+), "([A-Za-z0-9+/=]*)"\);')
+
+
+def image_scripts(folder: Path) -> dict[str, bytes]:
+    """The image bytes each ``images/*.js`` of an exported folder hands the page, by name."""
+    out = {}
+    for path in sorted((folder / "images").glob("*.js")):
+        index, data = IMAGE_SCRIPT.search(path.read_text()).groups()
+        assert path.name.startswith(f"{index}-")
+        out[path.name] = base64.b64decode(data)
+    return out
+
+
+def assert_page_files(folder: Path, scene) -> None:
+    """The folder holds the page, its two scripts and one script per texture image (each cube
+    face, each 2D texture a shader reads): a file's own bytes where it came from a JPEG, a PNG
+    the browser decodes otherwise."""
+    images = image_scripts(folder)
+    assert sorted(p.name for p in folder.iterdir()) == sorted(
+        ["a4wgpu.js", "index.html", "scene.js", *(["images"] if images else [])]
+    )
+    files = {t.file.read_bytes() for t in scene.textures.values() if t.file}
+    if scene.environment is not None and scene.environment.directory:
+        files |= {f.read_bytes() for f in scene.environment.directory.iterdir()}
+    for name, data in images.items():
+        assert data in files or data.startswith(b"\x89PNG\r\n\x1a\n"), name
+        if name.endswith((".jpg.js", ".jpeg.js")):
+            assert data in files, f"{name} is not the file's own bytes"
+
+
 @pytest.mark.parametrize("case", CASES, ids=[f"{w}x{h}-{t}" for w, h, t in CASES])
 @pytest.mark.parametrize("path", SCENES, ids=[p.stem for p in SCENES])
 def test_exported_page_matches_the_offscreen_render(
@@ -295,7 +325,7 @@ def test_exported_page_matches_the_offscreen_render(
     assets = [request.getfixturevalue("course_assets")] if textures == "files" else []
     scene = load_scene(path, asset_path=assets)
     html = export_page(scene, tmp_path / "page", (width, height))
-    assert sorted(p.name for p in html.parent.iterdir()) == ["a4wgpu.js", "index.html", "scene.js"]
+    assert_page_files(html.parent, scene)
     page, web = page_pixels(browser, html)
     try:
         info = page.evaluate("window.a4wgpu.info")
@@ -402,7 +432,10 @@ def test_page_from_a_static_server_and_as_one_file(browser, tmp_path):
     finally:
         server.shutdown()
         server.server_close()
-    assert sorted(requested) == ["/", "/a4wgpu.js", "/scene.js"]  # no favicon request
+    # No favicon request; the six generated faces as PNG scripts, loaded by the page.
+    faces = [f"/images/{i}-EnvMap-{i}.js" for i in range(6)]
+    assert sorted(requested) == sorted(["/", "/a4wgpu.js", "/scene.js", *faces])
+    assert all(data.startswith(b"\x89PNG") for data in image_scripts(folder.parent).values())
     canvas = np.frombuffer(base64.b64decode(shown), np.uint8).reshape(pixels.shape)
     assert np.array_equal(canvas, pixels)
     one, same = page_pixels(browser, single)
@@ -890,3 +923,36 @@ def test_glsl_page_without_naga_wasm_says_how_to_get_it(tmp_path, capsys, monkey
         "A4WGPU_NAGA_WASM at its folder)\n"
     )
     assert not (tmp_path / "web").exists()
+
+
+def test_page_names_a_missing_image_script(browser, tmp_path):
+    """A folder copied without its images/ says which file is missing and what to keep."""
+    scene = load_scene(ROOT / "scenes" / "TestSceneReflection.xml")
+    html = export_page(scene, tmp_path / "page", (32, 24))
+    (tmp_path / "page" / "images" / "3-EnvMap-3.js").unlink()
+    page = browser.new_page()
+    page.goto(html.as_uri())
+    with pytest.raises(chromium.BrowserError) as info:
+        page.evaluate("window.a4wgpu.ready")
+    shown = page.evaluate("document.getElementById('message').textContent")
+    page.close()
+    expected = (
+        "images/3-EnvMap-3.js did not load: keep the images folder next to index.html, "
+        "a4wgpu.js and scene.js"
+    )
+    assert shown == expected and expected in str(info.value)
+
+
+def test_export_into_the_same_folder_keeps_only_its_images(tmp_path):
+    """A second export into a folder removes the first one's image scripts (a copy of the
+    folder would carry them, unread) and keeps the ones its scene.js names."""
+    folder = tmp_path / "page"
+    export_page(load_scene(ROOT / "scenes" / "TestSceneReflection.xml"), folder, (16, 12))
+    assert len(image_scripts(folder)) == 6
+    (folder / "images" / "notes.txt").write_text("mine")
+    export_page(load_scene(ROOT / "scenes" / "TestScenePhong.xml"), folder, (16, 12))
+    named = json.loads(
+        re.search(r"window\.A4WGPU_IMAGE_FILES = (.*);", (folder / "scene.js").read_text())[1]
+    )
+    assert named and sorted(f"images/{n}" for n in image_scripts(folder)) == sorted(named)
+    assert (folder / "images" / "notes.txt").read_text() == "mine"

@@ -16,7 +16,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "and cube maps, and the viewer's camera and exposure keys. Every module is compiled by "
         "Chromium's Tint first when Chromium is found (an error stops the export at your file's "
         "line, exit 2, nothing written). -o DIR writes "
-        "DIR/index.html, DIR/a4wgpu.js and DIR/scene.js; -o FILE.html writes one file. Open it "
+        "DIR/index.html, DIR/a4wgpu.js, DIR/scene.js and DIR/images/ (a script per texture "
+        "image); -o FILE.html writes one file. Open it "
         "from disk or any static server; no build step. Needs no GPU to export.",
     )  # fmt: skip
     p.add_argument("scene", metavar="SCENE", help="scene XML file")
@@ -43,7 +44,7 @@ def run(args: argparse.Namespace) -> int:
     from ..errors import A4Error
     from ..web.bundle import build_bundle
     from ..web.chromium import Browser, BrowserError, find_chromium
-    from ..web.export import check_modules, write_page
+    from ..web.export import check_modules, page_files, write_page
 
     scene = load(args.scene, args)
     width, height = args.size
@@ -64,7 +65,7 @@ def run(args: argparse.Namespace) -> int:
         if browser is not None:
             verdict = check_modules(bundle, browser)
         page = write_page(bundle, scene, args.output)
-        size = sum(f.stat().st_size for f in _written(page)) / 1e6
+        size = sum(f.stat().st_size for f in page_files(page)) / 1e6
         print(f"WGSL: {verdict}")
         print(f"{page}  ({width}x{height}, {args.backend}, {size:.1f} MB); {open_hint(page)}")
         if args.screenshot:
@@ -87,9 +88,3 @@ def open_hint(page: Path) -> str:
         return f"open it in a WebGPU browser: {url} (one file: no server needed)"
     return (f"open it in a WebGPU browser: {url}, or serve the folder: python3 -m http.server "
             f"-d {page.parent} and open http://localhost:8000/")  # fmt: skip
-
-
-def _written(page: Path) -> list[Path]:
-    if page.name != "index.html":
-        return [page]
-    return [page.parent / name for name in ("index.html", "a4wgpu.js", "scene.js")]

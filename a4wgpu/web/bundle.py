@@ -50,7 +50,7 @@ FRAME_FLOATS = {
     for slot in interface.block_layout(interface.FRAME)[0]
     if slot.field.name in ("mView", "mProj", "mViewProjection", "worldCam", "exposure")
 }
-FORMAT_VERSION = 2
+FORMAT_VERSION = 3
 _EXIF_ORIENTATION = 0x0112
 GLSL_DIAGNOSTIC = "diagnostic(off, derivative_uniformity);\n"
 
@@ -82,6 +82,10 @@ class Bundle:
     description: dict[str, Any]
     data: bytes
     modules: list[WgslModule] = field(default_factory=list)  # for the Tint gate
+    # The image files (PNG/JPEG bytes) that the textures' "images" entries index, each with a
+    # label naming its texture and source file (no folder): not in ``data``, so the page can
+    # load and decode them in parallel, each in its own file.
+    images: list[tuple[bytes, str]] = field(default_factory=list)
 
     @property
     def data_base64(self) -> str:
@@ -123,14 +127,14 @@ def _file_image(path: Path) -> tuple[bytes, str] | None:
 
 
 def _images(files: list[Path | None], layers: np.ndarray) -> list[list[Any]]:
-    """Per layer (file order, row 0 = top): [offset, length] in the blob to come, the MIME
-    type and whether every texel is opaque — the file's own bytes where a browser decodes
-    them alike, else a PNG of the decoded pixels."""
+    """Per layer (file order, row 0 = top): the image bytes, the MIME type, whether every
+    texel is opaque and the file's name (None if generated) — the file's own bytes where a
+    browser decodes them alike, else a PNG of the decoded pixels."""
     out = []
     for file, pixels in zip(files, layers):
         own = _file_image(file) if file is not None else None
         data, mime = own or (png_bytes(pixels), "image/png")
-        out.append([data, mime, bool((pixels[..., 3] == 255).all())])
+        out.append([data, mime, bool((pixels[..., 3] == 255).all()), file and file.name])
     return out
 
 
@@ -207,6 +211,11 @@ def build_bundle(
     blob = _Blob()
     textures: dict[tuple[Any, ...], int] = {}
     texture_list: list[dict[str, Any]] = []
+    image_list: list[tuple[bytes, str]] = []
+
+    def image(data: bytes, label: str) -> int:
+        image_list.append((data, label))
+        return len(image_list) - 1
 
     def texture(slot: str, material: Any) -> int:
         if slot == "environment":
@@ -239,7 +248,15 @@ def build_bundle(
                     "cube": slot == "environment",
                     # 2D textures have row 0 = v 0 (the file's bottom row): flipped at upload.
                     "flipY": slot != "environment",
-                    "images": [[*blob.add(data), mime, opaque] for data, mime, opaque in images],
+                    # [index into Bundle.images, MIME type, opaque]
+                    "images": [
+                        [
+                            image(data, f"{decl.name} {layer}" + (f" ({file})" if file else "")),
+                            mime,
+                            opaque,
+                        ]
+                        for layer, (data, mime, opaque, file) in enumerate(images)
+                    ],
                 }
             )
         return textures[key]
@@ -356,4 +373,4 @@ def build_bundle(
         "textures": texture_list,
         "draws": draws,
     }
-    return Bundle(description, blob.bytes(), modules)
+    return Bundle(description, blob.bytes(), modules, image_list)

@@ -1,16 +1,22 @@
 """Writes the static WebGPU page of a scene (``a4wgpu export``).
 
 Two forms, both opened straight from disk (``file://``) or from any static server, with no
-build step: a folder (``index.html`` + ``a4wgpu.js``, the renderer + ``scene.js``, the data)
-or one ``.html`` file with both scripts inlined.  The data travels as a script that sets
-``window.A4WGPU_SCENE`` (JSON) and ``window.A4WGPU_DATA`` (the blob, base64), not as files
-fetched at run time: browsers refuse ``fetch()`` of ``file://`` URLs.
+build step: a folder (``index.html`` + ``a4wgpu.js``, the renderer + ``scene.js``, the data +
+``images/``, one script per texture image) or one ``.html`` file with every script inlined.
+The data travels as scripts — ``scene.js`` sets ``window.A4WGPU_SCENE`` (JSON) and
+``window.A4WGPU_DATA`` (the blob of meshes and uniforms, base64); each ``images/N-….js``
+calls ``window.A4WGPU_IMAGE(N, base64)`` with one PNG/JPEG file's bytes — not as files
+fetched at run time: browsers refuse ``fetch()`` of ``file://`` URLs, and an ``<img>`` of
+one is cross-origin there, so WebGPU refuses to copy it.  One script per image lets the page
+load, decode and upload them in parallel (and in parallel with its GPU device and pipelines),
+where one script holding them all would block the page while the browser reads it.
 """
 
 from __future__ import annotations
 
 import base64
 import json
+import re
 from pathlib import Path
 from string import Template
 from typing import Any
@@ -30,15 +36,42 @@ def page_file(name: str) -> str:
     return (PAGE_DIR / name).read_text(encoding="utf-8")
 
 
-def scene_script(bundle: Bundle, source: str) -> str:
-    """``scene.js``: the description and the blob of ``bundle`` as two globals."""
+def scene_script(bundle: Bundle, source: str, image_files: list[str] | None = None) -> str:
+    """``scene.js``: the description and the blob of ``bundle`` as two globals, and where the
+    images are: ``image_files`` (scripts beside the page), else inline as base64 strings."""
     description = _readable_json(bundle.description)
+    if image_files is None:
+        images = ",\n".join(f'  "{_base64(data)}"' for data, _ in bundle.images)
+        where = f"window.A4WGPU_IMAGES = [\n{images}\n];\n"
+    else:
+        where = f"window.A4WGPU_IMAGE_FILES = {json.dumps(image_files)};\n"
     return (
         f"// Written by `a4wgpu export` from {source}: the scene's pipelines (assembled WGSL),\n"
         "// meshes, uniform blocks and textures, described in a4wgpu/web/bundle.py.\n"
         f"window.A4WGPU_SCENE = {description};\n"
-        f'window.A4WGPU_DATA = "{bundle.data_base64}";\n'
+        f'window.A4WGPU_DATA = "{bundle.data_base64}";\n' + where
     )
+
+
+IMAGE_NAME = re.compile(r"\d+-[A-Za-z0-9_.-]*\.js")
+
+
+def image_file_name(index: int, label: str) -> str:
+    """The page-relative name of image ``index``'s script: its number and label, in the
+    characters every file system and URL keep."""
+    return f"images/{index}-{re.sub(r'[^A-Za-z0-9_.-]+', '-', label).strip('-')}.js"
+
+
+def image_script(index: int, data: bytes, label: str) -> str:
+    """One image's script: its file's bytes handed to the page's loader."""
+    return (
+        f"// Written by `a4wgpu export`: image {index} of the page, {label}, base64.\n"
+        f'window.A4WGPU_IMAGE({index}, "{_base64(data)}");\n'
+    )
+
+
+def _base64(data: bytes) -> str:
+    return base64.b64encode(data).decode("ascii")
 
 
 def _readable_json(value: dict[str, Any]) -> str:
@@ -94,9 +127,9 @@ def export_page(
     """Write the page of ``scene`` at ``size`` (width, height) and return the HTML file.
 
     ``output`` ending in ``.html`` gets one self-contained file; anything else is a folder
-    that receives ``index.html``, ``a4wgpu.js`` and ``scene.js`` (each written atomically,
-    the page last, so a reader never finds a page without its scripts).  ``backend`` picks
-    the built-in shaders (:func:`.bundle.build_bundle`).  With a ``browser``
+    that receives ``index.html``, ``a4wgpu.js``, ``scene.js`` and ``images/`` (each written
+    atomically, the page last, so a reader never finds a page without its scripts).
+    ``backend`` picks the built-in shaders (:func:`.bundle.build_bundle`).  With a ``browser``
     (:class:`.chromium.Browser`) every module is compiled first (:func:`check_modules`) and
     nothing is written if one fails.
     """
@@ -110,14 +143,17 @@ def export_page(
 def write_page(bundle: Bundle, scene: Scene, output: str | Path) -> Path:
     """Write ``bundle`` as the page of ``scene`` (see :func:`export_page`)."""
     output = Path(output)
-    data = scene_script(bundle, scene.path.name)
     renderer = page_file("a4wgpu.js")
     single = output.suffix.lower() in (".html", ".htm")
     if single:
+        data = scene_script(bundle, scene.path.name)
         scripts = _inline(data) + "\n" + _inline(renderer)
         page = output
     else:
-        write_text(output / "scene.js", data)
+        names = [image_file_name(i, label) for i, (_, label) in enumerate(bundle.images)]
+        for i, ((image, label), name) in enumerate(zip(bundle.images, names)):
+            write_text(output / name, image_script(i, image, label))
+        write_text(output / "scene.js", scene_script(bundle, scene.path.name, names))
         write_text(output / "a4wgpu.js", renderer)
         scripts = '<script src="scene.js"></script>\n<script src="a4wgpu.js"></script>'
         page = output / "index.html"
@@ -127,7 +163,22 @@ def write_page(bundle: Bundle, scene: Scene, output: str | Path) -> Path:
         height=bundle.description["height"],
         scripts=scripts,
     )
-    return write_text(page, html)
+    written = write_text(page, html)
+    if not single:  # image scripts of an earlier export into this folder would only mislead
+        for old in page_files(written)[3:]:
+            if old.relative_to(output).as_posix() not in names:
+                old.unlink()
+    return written
+
+
+def page_files(page: Path) -> list[Path]:
+    """The files of the exported page ``page``: itself, or a folder's ``index.html``,
+    ``a4wgpu.js``, ``scene.js`` and its image scripts."""
+    if page.name != "index.html":
+        return [page]
+    folder = page.parent
+    images = sorted(p for p in (folder / "images").glob("*.js") if IMAGE_NAME.fullmatch(p.name))
+    return [folder / name for name in ("index.html", "a4wgpu.js", "scene.js")] + images
 
 
 def read_page_pixels(html: Path, browser: Any | None = None) -> np.ndarray:

@@ -225,6 +225,32 @@
     return new Uint8Array(await response.arrayBuffer());
   }
 
+  // Image i's file bytes: inline in a single-file page (window.A4WGPU_IMAGES), else from its
+  // script beside the page (images/…js calls window.A4WGPU_IMAGE(i, base64)).  Scripts, not
+  // fetch(): a page opened from disk may not fetch files, nor copy an <img> of one to WebGPU.
+  const imageWaiting = new Map();
+  window.A4WGPU_IMAGE = (index, text) => {
+    const waiting = imageWaiting.get(index);
+    if (waiting) { imageWaiting.delete(index); waiting.resolve(text); }
+  };
+  function imageBytes(index) {
+    if (window.A4WGPU_IMAGES) return decodeData(window.A4WGPU_IMAGES[index]);
+    const src = window.A4WGPU_IMAGE_FILES[index];
+    const text = new Promise((resolve, reject) => {
+      imageWaiting.set(index, { resolve });
+      const script = document.createElement("script");
+      script.src = src;
+      script.async = true;
+      script.onload = () => {
+        script.remove();
+        if (imageWaiting.has(index)) reject(new Error(`${src} did not hand over its image: export the page again`));
+      };
+      script.onerror = () => reject(new Error(`${src} did not load: keep the images folder next to index.html, a4wgpu.js and scene.js`));
+      document.head.appendChild(script);
+    });
+    return text.then(decodeData);
+  }
+
   function toBase64(bytes) {
     if (bytes.toBase64) return bytes.toBase64();
     let s = "";
@@ -242,12 +268,21 @@
       return fail("scene.js did not load: keep index.html, a4wgpu.js and scene.js together.");
     }
     if (!navigator.gpu) return fail(window.isSecureContext === false ? INSECURE() : NO_WEBGPU);
+    const timings = api.timings = { start: performance.now() };  // ms since navigation
+    // Every image is loaded and decoded at once, in parallel and off the main thread
+    // (createImageBitmap of a Blob), while the device, modules and pipelines are made.
+    // Decoded as stored: no colour-space conversion and no premultiplication (the texels are
+    // linear data, as in the renderer).
+    const bitmaps = scene.textures.map((t) => t.images.map(([index, type]) =>
+      imageBytes(index).then((bytes) => createImageBitmap(new Blob([bytes], { type }),
+        { colorSpaceConversion: "none", premultiplyAlpha: "none" }))));
+    bitmaps.flat().forEach((p) => p.catch(() => {}));  // reported where awaited
     const adapter = await navigator.gpu.requestAdapter();
     if (!adapter) return fail(NO_ADAPTER);
     const device = await adapter.requestDevice();
     device.addEventListener("uncapturederror", (e) => fail("WebGPU error: " + e.error.message));
     device.lost.then((info) => { if (info.reason !== "destroyed") fail("the WebGPU device was lost: " + info.message); });
-    const timings = api.timings = { start: performance.now() };  // ms since navigation
+    timings.device = performance.now();
     const data = await decodeData(window.A4WGPU_DATA);
     timings.data = performance.now();
     const bytes = ([offset, length]) => data.subarray(offset, offset + length);
@@ -280,7 +315,7 @@
       return module;
     }));
     timings.modules = performance.now();
-    const pipelines = await Promise.all(scene.pipelines.map(async (p) => {
+    const pipelinesMade = Promise.all(scene.pipelines.map(async (p) => {
       const materialLayout = device.createBindGroupLayout({
         entries: p.material.map((e) => {
           const entry = { binding: e.binding, visibility: S.VERTEX | S.FRAGMENT };
@@ -308,28 +343,26 @@
       return { pipeline, materialLayout };
     }));
 
-    // Textures travel as PNG/JPEG files, decoded by the browser as stored: no colour-space
-    // conversion and no premultiplication (the texels are linear data, as in the renderer),
-    // 2D images flipped at upload (row 0 = v 0, the file's bottom row).  An opaque image goes
-    // through a 2-D canvas (exact: premultiplying alpha 255 changes nothing) and writeTexture;
-    // one with alpha through copyExternalImageToTexture, exact too but, on a software
-    // adapter, about ten times slower.
-    timings.pipelines = performance.now();
+    pipelinesMade.then(() => { timings.pipelines = performance.now(); }, () => {});
+
+    // Textures travel as PNG/JPEG files (decoded above), each uploaded as soon as it is
+    // decoded; 2D images flipped at upload (row 0 = v 0, the file's bottom row).  An opaque
+    // image goes through a 2-D canvas (exact: premultiplying alpha 255 changes nothing) and
+    // writeTexture; one with alpha through copyExternalImageToTexture, exact too but, on a
+    // software adapter, about ten times slower.
     const scratch = new OffscreenCanvas(1, 1).getContext("2d", { willReadFrequently: true });
-    const textures = await Promise.all(scene.textures.map(async (t) => {
+    const texturesMade = Promise.all(scene.textures.map(async (t, index) => {
       const texture = device.createTexture({
         label: t.name, size: [t.width, t.height, t.layers], format: "rgba8unorm",
         usage: T.TEXTURE_BINDING | T.COPY_DST | T.RENDER_ATTACHMENT,
       });
-      const bitmaps = await Promise.all(t.images.map(([offset, length, type]) =>
-        createImageBitmap(new Blob([bytes([offset, length])], { type }),
-          { colorSpaceConversion: "none", premultiplyAlpha: "none" })));
-      bitmaps.forEach((bitmap, layer) => {
+      await Promise.all(bitmaps[index].map(async (decoded, layer) => {
+        const bitmap = await decoded;
         if (bitmap.width !== t.width || bitmap.height !== t.height) {
           throw new Error(`texture ${t.name}: the browser decoded ${bitmap.width}×${bitmap.height}, not ${t.width}×${t.height}`);
         }
         const origin = [0, 0, layer], size = [t.width, t.height];
-        if (!t.images[layer][3]) {
+        if (!t.images[layer][2]) {
           device.queue.copyExternalImageToTexture({ source: bitmap, flipY: t.flipY },
             { texture, origin, premultipliedAlpha: false }, size);
         } else {
@@ -350,11 +383,12 @@
           device.queue.writeTexture({ texture, origin }, rgba, { bytesPerRow: t.width * 4 }, size);
         }
         bitmap.close();
-      });
+      }));
       return texture.createView({ dimension: t.cube ? "cube" : "2d" });
     }));
+    texturesMade.then(() => { timings.textures = performance.now(); }, () => {});
+    const [pipelines, textures] = await Promise.all([pipelinesMade, texturesMade]);
 
-    timings.textures = performance.now();
     const vertexBuffers = new Map();  // shared ranges (a mesh drawn twice) upload once
     const vertexBuffer = (range, usage) => {
       const key = range.join(":");
