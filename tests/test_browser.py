@@ -956,3 +956,48 @@ def test_export_into_the_same_folder_keeps_only_its_images(tmp_path):
     )
     assert named and sorted(f"images/{n}" for n in image_scripts(folder)) == sorted(named)
     assert (folder / "images" / "notes.txt").read_text() == "mine"
+
+
+BEHIND = """<scene>
+  <material><name>White</name><data><type>Ambient</type>
+    <diffuse><color>255 255 255 255</color></diffuse></data></material>
+  <object><name>Ahead</name><data><mesh>Sphere</mesh><material>White</material></data></object>
+  <object><name>Behind</name><data><mesh>Sphere</mesh><material>White</material>
+    <translation>0.5 0 12</translation></data></object>
+  <object><name>Camera</name><data type="SceneCamera"><translation>0 0 6</translation>
+    <perspective>0.01 0.01</perspective><zPlanes>0.02 100</zPlanes></data></object>
+</scene>"""
+
+
+def test_page_leaves_out_objects_outside_the_view(browser, tmp_path):
+    """A sphere behind the camera is not drawn (the rule of resources/culling.py, from the
+    bundle's bounding spheres), and the frame is the same as with every object drawn; turned
+    round, the camera sees and draws it, and leaves out the one now behind it."""
+    from a4wgpu.resources.culling import visible
+    from a4wgpu.resources.loader import ResourceCache
+
+    (tmp_path / "behind.xml").write_text(BEHIND)
+    scene = load_scene(tmp_path / "behind.xml")
+    html = export_page(scene, tmp_path / "page", (64, 48))
+    page, home = page_pixels(browser, html)
+    try:
+        viewer = CameraController(scene.camera)
+        for turn in (None, [0.0, 180.0, 0.0]):
+            if turn is not None:
+                viewer.rotate(np.array(turn))
+                page.evaluate(f"window.a4wgpu.controller.rotate({turn})")
+                page.evaluate("window.a4wgpu.draw()")
+            moved = dataclasses.replace(scene, camera=viewer.camera())
+            shown = visible(moved, 64, 48, ResourceCache())
+            expected = [o.name for o, v in zip(scene.drawables(), shown) if v]
+            assert expected == (["Ahead"] if turn is None else ["Behind"])
+            assert page.evaluate("window.a4wgpu.drawnObjects") == expected
+            culled = read_pixels(page)
+            assert (culled[24, 32, :3] == 255).all()  # the sphere in view, at the centre
+            page.evaluate("window.a4wgpu.culling = false; window.a4wgpu.draw()")
+            assert page.evaluate("window.a4wgpu.drawnObjects") == ["Ahead", "Behind"]
+            assert np.array_equal(read_pixels(page), culled)
+            page.evaluate("window.a4wgpu.culling = true")
+        assert np.array_equal(home, render(scene, (64, 48)))
+    finally:
+        page.close()

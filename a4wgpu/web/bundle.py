@@ -28,6 +28,7 @@ from ..backends.gpu import ATTRIBUTE_FORMATS, material_bindings, vertex_arrays
 from ..errors import A4Error, ShaderError
 from ..io.files import png_bytes
 from ..resources.cubemaps import face_files
+from ..resources.culling import object_sphere
 from ..resources.loader import ResourceCache, decl_key, located
 from ..scene import transforms
 from ..scene.model import Scene
@@ -334,9 +335,14 @@ def build_bundle(
                 "index": blob.add(indices.tobytes()),
                 "count": int(indices.size),
             }
+        # The bounding sphere that resources/culling.py tests against the view frustum
+        # (displacement included), relative to the render origin as the frame block's
+        # positions are: the page leaves the object out of frames where it lies outside.
+        centre, radius = object_sphere(scene, obj, decl, resources)
         draws.append(
             {
                 "name": obj.name,
+                "sphere": [*(float(c) for c in centre - origin), float(radius)],
                 "pipeline": pipelines[variant, mirrored],
                 **meshes[mesh_key],
                 "object": blob.add(interface.pack_object(obj, origin)),

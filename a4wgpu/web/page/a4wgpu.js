@@ -10,7 +10,9 @@
 // first frame is drawn, rejected with the reason when the page cannot draw) and
 // window.a4wgpu.readPixels() -> {width, height, data: base64 RGBA, row 0 at the top} (the
 // offscreen target), window.a4wgpu.readCanvas() -> the same of a frame drawn now, read from
-// the canvas's current texture (what the page hands the compositor).
+// the canvas's current texture (what the page hands the compositor), window.a4wgpu.drawnObjects
+// (the names of the objects the last frame drew: those outside the view frustum are left out,
+// as the offscreen renderer leaves them out; window.a4wgpu.culling = false draws them all).
 "use strict";
 
 (() => {
@@ -402,6 +404,8 @@
       if (d.textures.length) material.push({ binding: 1, resource: sampler });
       for (const [binding, index] of d.textures) material.push({ binding, resource: textures[index] });
       return {
+        name: d.name,
+        sphere: d.sphere,
         pipeline,
         vertex: d.vertex.map((r) => vertexBuffer(r, U.VERTEX)),
         index: vertexBuffer(d.index, U.INDEX),
@@ -423,17 +427,22 @@
     context.configure({ device, format: "rgba8unorm", usage: T.RENDER_ATTACHMENT | T.COPY_DST | T.COPY_SRC, alphaMode: "opaque" });
     const controller = new Controller(scene.frame.world, scene.frame.exposure, scene.controls);
 
+    // The controller's camera: eye (camera-to-world), view and projection·view, with
+    // positions relative to the exported render origin (interface.FrameValues).
+    function cameraMatrices() {
+      const eye = controller.world.slice();
+      for (let r = 0; r < 3; r++) eye[r * 4 + 3] -= scene.frame.origin[r];
+      const view = mat.inverse(eye);
+      return { eye, view, vp: mat.mul(scene.frame.proj, view) };
+    }
+
     // The frame block for the controller's camera: the exported bytes at the scene's own
     // camera, else those bytes with view, projection·view, eye and exposure recomputed.
     function frameFloats() {
       const f = homeFrame.slice();
       if (controller.atHome) return f;
       const at = scene.frame.floats;
-      // Positions are relative to the exported render origin (interface.FrameValues).
-      const eye = controller.world.slice();
-      for (let r = 0; r < 3; r++) eye[r * 4 + 3] -= scene.frame.origin[r];
-      const view = mat.inverse(eye);
-      const vp = mat.mul(scene.frame.proj, view);
+      const { eye, view, vp } = cameraMatrices();
       for (let c = 0; c < 4; c++) {
         for (let r = 0; r < 4; r++) {  // WGSL matrices are column-major
           f[at.mView + c * 4 + r] = view[r * 4 + c];
@@ -445,6 +454,19 @@
       return f;
     }
 
+    // Frustum culling as resources/culling.py: an object whose bounding sphere (d.sphere, from
+    // the bundle) lies entirely outside one of the six clip planes of projection·view
+    // (Gribb–Hartmann, WebGPU's depth range 0..1, unit normals) covers no sample; left out.
+    function inView() {
+      const m = cameraMatrices().vp, row = (r) => m.slice(r * 4, r * 4 + 4);
+      const [r0, r1, r2, r3] = [0, 1, 2, 3].map(row);
+      const planes = [r3.map((v, i) => v + r0[i]), r3.map((v, i) => v - r0[i]),
+        r3.map((v, i) => v + r1[i]), r3.map((v, i) => v - r1[i]), r2, r3.map((v, i) => v - r2[i])]
+        .map((p) => { const n = Math.hypot(p[0], p[1], p[2]) || 1; return p.map((v) => v / n); });
+      return (s) => !api.culling || !planes.some((p) => p[0] * s[0] + p[1] * s[1] + p[2] * s[2] + p[3] < -s[3]);
+    }
+    api.culling = true;  // tools may turn it off to see that culled objects draw nothing
+
     const [br, bg, bb] = scene.background;
     // `also(encoder, canvasTexture)`: more commands in the frame's submission (readCanvas).
     function draw(also) {
@@ -455,7 +477,11 @@
         depthStencilAttachment: { view: depth.createView(), depthClearValue: 1, depthLoadOp: "clear", depthStoreOp: "store" },
       });
       pass.setBindGroup(0, frameGroup);
+      const shows = inView();
+      api.drawnObjects = [];
       for (const d of draws) {
+        if (!shows(d.sphere)) continue;
+        api.drawnObjects.push(d.name);
         pass.setPipeline(d.pipeline);
         pass.setBindGroup(1, d.object);
         pass.setBindGroup(2, d.material);
