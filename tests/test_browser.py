@@ -1001,3 +1001,81 @@ def test_page_leaves_out_objects_outside_the_view(browser, tmp_path):
         assert np.array_equal(home, render(scene, (64, 48)))
     finally:
         page.close()
+
+
+SLIPPED_WGSL = "    let a4_not_an_int: i32 = 1.5;"
+
+
+def test_tint_error_in_a_glsl_page_names_the_glsl_file_and_function(
+    browser, tmp_path, capsys, monkeypatch
+):
+    """Tint refusing naga's WGSL of a student's GLSL (a statement slipped into the WGSL of
+    the fragment shader's main, as a naga translation Tint refuses would be): export says
+    that the line is one of naga's WGSL of that GLSL file, shows it, and points at the GLSL
+    function that holds it; exit 2, nothing written."""
+    from a4wgpu.web import bundle
+
+    real = bundle.glsl_to_wgsl
+
+    def slipped(stages, naga=None):
+        out = real(stages, naga)
+        return [
+            code.replace("fn main_1() {\n", "fn main_1() {\n" + SLIPPED_WGSL + "\n", 1)
+            if stage == "fragment" and isinstance(code, str)
+            else code
+            for code, (_, stage) in zip(out, stages)
+        ]
+
+    monkeypatch.setattr(bundle, "glsl_to_wgsl", slipped)
+    monkeypatch.setattr(chromium, "Browser", lambda: browser)
+    monkeypatch.setattr(browser, "close", lambda: None)
+    shaders = _student_pair(tmp_path / "student", slip=False)
+    frag = shaders / "CookTorrance.frag"
+    main_line = 1 + frag.read_text().splitlines().index("void main() {")
+    scene = ROOT / "scenes" / "TestSceneCookTorrance.xml"
+    argv = ["export", str(scene), "--shader-dir", str(shaders), "-o", str(tmp_path / "web")]
+    assert main([*argv, "--size", "32x24"]) == 2
+    err = capsys.readouterr().err
+    found = re.match(
+        rf"a4wgpu: error: {re.escape(str(frag))}:{main_line}: error: (.+?) — Tint's error at "
+        rf"line (\d+):(\d+) of naga's WGSL translation of {re.escape(str(frag))}, not at a line "
+        rf"of the GLSL; that WGSL line is `{re.escape(SLIPPED_WGSL.strip())}`, in function main "
+        rf"\(line {main_line} of {re.escape(str(frag))} is where it starts\); change what naga "
+        r"translated so in main; a browser would refuse this page's module CookTorrance.frag "
+        r"as naga's WGSL \(CookTorrance/glsl \(CookTorrance.vert\) .*\); nothing was written\n$",
+        err,
+    )
+    assert found, err
+    assert "i32" in found[1] and int(found[3]) >= 5
+    assert not (tmp_path / "web").exists()
+
+
+def test_tint_error_message_outside_the_students_functions():
+    """The same message for a WGSL line in a function a4wgpu generates (a provider) and for
+    one between functions: no GLSL line is claimed."""
+    from a4wgpu.web.bundle import NagaSource
+    from a4wgpu.web.export import naga_tint_error
+    from a4wgpu.web.tint import Message
+
+    code = (
+        "struct S {\n    x: f32,\n}\n\nfn getDiffuseColor(uv: vec2<f32>) -> vec4<f32> {\n"
+        "    return vec4(bad);\n}\n\nconst k = bad2;\n\nfn main_1() {\n    return;\n}\n"
+    )
+    source = NagaSource("s/Phong.frag", (("main", 12), ("a4_wd_main", 12)))
+    module = WgslModule("Phong.frag as naga's WGSL (Phong/glsl)", code)
+    provider = naga_tint_error(source, module, Message("error", "m", 6, 17, "unresolved 'bad'"))
+    assert str(provider) == (
+        "s/Phong.frag: error: unresolved 'bad' — Tint's error at line 6:17 of naga's WGSL "
+        "translation of s/Phong.frag, not at a line of the GLSL; that WGSL line is "
+        "`return vec4(bad);`, in getDiffuseColor, which a4wgpu adds around your shader (a bug "
+        "to report); a browser would refuse this page's module Phong.frag as naga's WGSL "
+        "(Phong/glsl); nothing was written"
+    )
+    between = naga_tint_error(source, module, Message("error", "m", 9, 11, "no 'bad2'"), " (+1)")
+    assert str(between).startswith(
+        "s/Phong.frag: error: no 'bad2' (+1) — Tint's error at line 9:11 of naga's WGSL "
+        "translation of s/Phong.frag, not at a line of the GLSL; that WGSL line is "
+        "`const k = bad2;`; a browser would refuse"
+    )
+    inside = naga_tint_error(source, module, Message("error", "m", 12, 5, "x"))
+    assert inside.line == 12 and "in function main (line 12 of s/Phong.frag" in str(inside)

@@ -15,6 +15,7 @@ the keymap have one source.
 from __future__ import annotations
 
 import base64
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -54,6 +55,8 @@ FRAME_FLOATS = {
 FORMAT_VERSION = 3
 _EXIF_ORIENTATION = 0x0112
 GLSL_DIAGNOSTIC = "diagnostic(off, derivative_uniformity);\n"
+_WGSL_FN = re.compile(r"fn\s+([A-Za-z_]\w*)\s*\(")
+WATCHDOG_PREFIX = "a4_wd_"  # the translation's watchdog renames the user's main a4_wd_main
 
 
 @dataclass
@@ -76,6 +79,35 @@ class _Blob:
         return b"".join(self.parts)
 
 
+@dataclass(frozen=True)
+class NagaSource:
+    """Where a module naga made of a GLSL stage came from, for Tint's messages (which name
+    lines of naga's WGSL): the GLSL file as shown and the line of each function defined in it."""
+
+    file: str
+    functions: tuple[tuple[str, int], ...]  # (GLSL function name, its line in ``file``)
+
+    def function_at(self, code: str, line: int) -> tuple[str, int | None] | None:
+        """The function of naga's WGSL ``code`` that holds its line ``line``, as (name, GLSL
+        line where the function is defined; None where a4wgpu generates it), or None outside
+        every function.  naga keeps GLSL function names, adding ``_N`` to a name it must
+        rename (GLSL ``main`` becomes ``main_1`` beside the entry point ``main``)."""
+        lines = code.splitlines()
+        for i in range(min(line, len(lines)) - 1, -1, -1):
+            found = _WGSL_FN.match(lines[i])
+            if found:
+                break
+            if lines[i].startswith("}") and i != line - 1:
+                return None  # the end of an earlier function: the line is between functions
+        else:
+            return None
+        name, known = found.group(1), dict(self.functions)
+        for glsl in (name, re.sub(r"_\d+$", "", name)):
+            if glsl in known:
+                return glsl.removeprefix(WATCHDOG_PREFIX) or glsl, known[glsl]
+        return name, None
+
+
 @dataclass
 class Bundle:
     """The page's data: ``description`` (JSON-able) and ``data`` (the blob it points into)."""
@@ -87,6 +119,7 @@ class Bundle:
     # label naming its texture and source file (no folder): not in ``data``, so the page can
     # load and decode them in parallel, each in its own file.
     images: list[tuple[bytes, str]] = field(default_factory=list)
+    naga_sources: dict[str, NagaSource] = field(default_factory=dict)  # by module name
 
     @property
     def data_base64(self) -> str:
@@ -164,8 +197,11 @@ def _wgsl_modules(variant: Variant) -> list[WgslModule]:
     return [WgslModule(page_key(variant), code, shown, attributes=variant.attributes)]
 
 
-def _glsl_modules(variants: list[Variant]) -> dict[Variant, list[WgslModule]]:
-    """Per variant, naga's WGSL of its two translated stages (one naga-wasm run for all)."""
+def _glsl_modules(
+    variants: list[Variant], sources: dict[str, NagaSource]
+) -> dict[Variant, list[WgslModule]]:
+    """Per variant, naga's WGSL of its two translated stages (one naga-wasm run for all);
+    ``sources`` receives where each module came from."""
     from ..backends.glsl import translate_variant
 
     stages = {v: translate_variant(v) for v in variants}
@@ -191,6 +227,12 @@ def _glsl_modules(variants: list[Variant]) -> dict[Variant, list[WgslModule]]:
             code = GLSL_DIAGNOSTIC + code
             lines = code.count("\n") + 1
             modules.append(WgslModule(name, code, tuple((name, i) for i in range(1, lines + 1))))
+            own = [
+                (fn, token.src.text.count("\n", 0, token.pos) + 1)
+                for fn, token in tr.functions.items()
+                if token.src.name == tr.source.name
+            ]
+            sources[name] = NagaSource(_shown(file), tuple(own))
         out[variant] = modules
     return out
 
@@ -274,7 +316,8 @@ def build_bundle(
         for obj in scene.drawables()
     ]
     variants = list(dict.fromkeys(v for _, v, _ in objects))
-    glsl = _glsl_modules([v for v in variants if v.backend == "glsl"])
+    naga_sources: dict[str, NagaSource] = {}
+    glsl = _glsl_modules([v for v in variants if v.backend == "glsl"], naga_sources)
     modules: list[WgslModule] = []
     stages: dict[Variant, list[list[Any]]] = {}
     for variant in variants:
@@ -379,4 +422,4 @@ def build_bundle(
         "textures": texture_list,
         "draws": draws,
     }
-    return Bundle(description, blob.bytes(), modules, image_list)
+    return Bundle(description, blob.bytes(), modules, image_list, naga_sources)

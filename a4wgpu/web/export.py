@@ -26,7 +26,8 @@ import numpy as np
 from ..errors import ShaderError
 from ..io.files import write_text
 from ..scene.model import Scene
-from .bundle import Bundle, build_bundle
+from .bundle import Bundle, NagaSource, build_bundle
+from .tint import Message, WgslModule
 
 PAGE_DIR = Path(__file__).resolve().parent / "page"
 
@@ -105,15 +106,48 @@ def check_modules(bundle: Bundle, browser: Any) -> str:
         first = problems[0]
         others = len({str(m) for m in problems}) - 1
         more = f" (and {others} more)" if others > 0 else ""
-        module = next(r.module.name for r in reports if first in r.problems)
+        module = next(r.module for r in reports if first in r.problems)
+        source = bundle.naga_sources.get(module.name)
+        if source is not None:
+            raise naga_tint_error(source, module, first, more)
         raise ShaderError(
             f"{first.kind}: {first.text}{more}; a browser would refuse this page's module "
-            f"{module}; nothing was written",
+            f"{module.name}; nothing was written",
             file=first.file,
             line=first.line or None,
             column=first.column or None,
         )
     return f"{len(reports)} module(s) checked by {browser.version} (Tint): no errors, no warnings"
+
+
+def naga_tint_error(
+    source: NagaSource, module: WgslModule, message: Message, more: str = ""
+) -> ShaderError:
+    """Tint's ``message`` about a module naga made of the GLSL file ``source.file``: its line
+    is one of naga's WGSL, not of the GLSL, so the error says so, shows that WGSL line, and
+    points at the GLSL function that holds it where there is one."""
+    lines = module.code.splitlines()
+    row = message.line
+    shown = lines[row - 1].strip() if 1 <= row <= len(lines) else ""
+    at = f"line {row}:{message.column}" if row else "a line it does not give"
+    text = (
+        f"{message.kind}: {message.text}{more} — Tint's {message.kind} at {at} of naga's WGSL "
+        f"translation of {source.file}, not at a line of the GLSL"
+    )
+    if shown:
+        text += f"; that WGSL line is `{shown}`"
+    found = source.function_at(module.code, row) if row else None
+    line = None
+    if found is not None and found[1] is not None:
+        name, line = found
+        text += (
+            f", in function {name} (line {line} of {source.file} is where it starts); change "
+            f"what naga translated so in {name}"
+        )
+    elif found is not None:
+        text += f", in {found[0]}, which a4wgpu adds around your shader (a bug to report)"
+    text += f"; a browser would refuse this page's module {module.name}; nothing was written"
+    return ShaderError(text, file=source.file, line=line)
 
 
 def export_page(
