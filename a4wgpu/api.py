@@ -81,18 +81,10 @@ def render(
             warn_if_stopped(image, scene.path)
         return image
     if backend == "numpy":
-        from .backends.gpu import LOD_MODES
         from .backends.numpy import render_numpy
 
-        if lod not in LOD_MODES:
-            raise A4Error(f"unknown --lod {lod!r}; choose one of {', '.join(LOD_MODES)}")
-        if lod == "auto":
-            from .resources.lod import lod_scene
-
-            scene = lod_scene(scene, width, height)
-
         return render_numpy(
-            scene, width, height, target_format=target_format, sample_count=sample_count
+            scene, width, height, target_format=target_format, sample_count=sample_count, lod=lod
         )
     if backend == "oracle":
         from .backends.oracle import render_oracle

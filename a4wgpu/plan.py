@@ -7,16 +7,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from .backends import shader_backend
-from .backends.layout import ATTRIBUTE_FORMATS, material_bindings
-from .resources import culling
+from .backends.frame import FrameDescription, bindings, describe_frame, vertex_layout
 from .resources.loader import ResourceCache
-from .resources.lod import scene_meshes
 from .resources.registry import MESHES
 from .scene.model import MeshDecl, Scene
 from .shaders.interface import FRAME, MATERIAL, OBJECT
 from .shaders.providers import TEXTURE_BINDINGS
-from .shaders.variants import Variant, derive_variant
+from .shaders.variants import Variant
 
 
 @dataclass
@@ -28,12 +25,11 @@ class MaterialPlan:
     def bindings(self) -> list[str]:
         """The material group's bindings, e.g. ``@group(2) @binding(2) texture_2d diffuse``."""
         names = {"uniform": f"uniform {MATERIAL.struct}", "sampler": "sampler (linear, clamp)"}
-        slots = {b: s for s, b in TEXTURE_BINDINGS.items()}
         rows = []
-        for entry in material_bindings(self.variant):
-            kind = entry["type"]
-            what = names.get(kind) or f"texture_{kind} {slots[entry['binding']]}"
-            rows.append(f"@group(2) @binding({entry['binding']}) {what}")
+        for b in bindings(self.variant):
+            if b.group == 2:
+                what = names.get(b.kind) or f"texture_{b.kind} {b.slot}"
+                rows.append(f"@group(2) @binding({b.binding}) {what}")
         return rows
 
 
@@ -52,9 +48,7 @@ class ObjectPlan:
 
 def streams(variant: Variant) -> list[str]:
     """The vertex attributes a pipeline streams, with their formats and locations."""
-    return [
-        f"{a} ({ATTRIBUTE_FORMATS[a][0]} @location({i}))" for i, a in enumerate(variant.attributes)
-    ]
+    return [f"{a.name} ({a.format} @location({a.location}))" for a in vertex_layout(variant)]
 
 
 def varyings(variant: Variant) -> list[str] | None:
@@ -91,6 +85,7 @@ class Plan:
     objects: list[ObjectPlan] = field(default_factory=list)
     size: tuple[int, int] = (800, 600)
     lod: str = "declared"
+    frame: FrameDescription | None = None  # what the plan reads
 
     @property
     def pipelines(self) -> dict[Variant, list[str]]:
@@ -103,14 +98,13 @@ class Plan:
     def variants_for(self, backend: str) -> list[Variant]:
         """The distinct variants the drawn materials would have on ``backend`` (the GLSL twin of
         a WGSL plan streams what the GLSL shaders declare, so it is derived, not copied)."""
-        if backend == self.backend:
+        if backend == self.backend or self.frame is None:
             return list(self.pipelines)
-        scan = shader_backend(backend).scan_source
-        out: dict[Variant, None] = {}
-        for m in self.materials:
-            material = self.scene.materials[m.name]
-            out.setdefault(derive_variant(self.scene, material, backend, scan))
-        return list(out)
+        f = self.frame
+        twin = describe_frame(
+            self.scene, f.width, f.height, backend=backend, lod=f.lod, resources=f.resources
+        )
+        return list(dict.fromkeys(d.variant for d in twin.drawn))
 
     def textures(self) -> list[str]:
         """Names of the 2D textures that will be decoded (used by a drawn material)."""
@@ -223,27 +217,22 @@ def make_plan(
     lod: str = "declared",
     resources: ResourceCache | None = None,
 ) -> Plan:
-    """The plan of ``scene`` for a ``size`` frame: one entry per material used by a drawn
-    object, one per drawable (meshes are built, on the CPU, to count their triangles)."""
-    scan = shader_backend(backend).scan_source
+    """The plan of ``scene`` for a ``size`` frame, read from its frame description: one entry
+    per material used by a drawn object, one per drawable (meshes are built, on the CPU, to
+    count their triangles)."""
     resources = resources or ResourceCache()
-    width, height = size
-    shown = culling.visible(scene, width, height, resources)
-    declared = [scene.meshes[o.mesh] for o in scene.drawables() if o.mesh is not None]
-    drawn = scene_meshes(scene, width, height) if lod == "auto" else declared
+    frame = describe_frame(scene, *size, backend=backend, lod=lod, resources=resources)
     materials: dict[str, MaterialPlan] = {}
     objects = []
-    for obj, visible, decl, mesh in zip(scene.drawables(), shown, declared, drawn, strict=True):
-        material = scene.material_of(obj)
-        if visible and material.name not in materials:
-            materials[material.name] = MaterialPlan(
-                material.name, derive_variant(scene, material, backend, scan)
-            )
+    for d in frame.draws:
+        visible = d.culled is None
         if visible:
-            materials[material.name].objects.append(obj.name)
-        triangles = resources.mesh(decl).triangle_count
-        drawn_triangles = resources.mesh(mesh).triangle_count if visible else 0
+            materials.setdefault(d.material.name, MaterialPlan(d.material.name, d.variant))
+            materials[d.material.name].objects.append(d.name)
+        triangles = resources.mesh(d.declared).triangle_count
+        drawn_triangles = resources.mesh(d.mesh).triangle_count if visible else 0
         objects.append(
-            ObjectPlan(obj.name, material.name, decl, mesh, triangles, drawn_triangles, not visible)
-        )
-    return Plan(scene, backend, list(materials.values()), objects, size, lod)
+            ObjectPlan(d.name, d.material.name, d.declared, d.mesh, triangles, drawn_triangles,
+                       not visible)
+        )  # fmt: skip
+    return Plan(scene, backend, list(materials.values()), objects, size, lod, frame)

@@ -31,7 +31,7 @@ class UniformCount(WgslBackend):
 def test_the_constant_count_renders_the_uniform_counts_picture(gpu, scenes_dir, name):
     scene = load_scene(scenes_dir / f"{name}.xml")
     assert len(scene.lights) >= 1
-    variants = gpu.preflight(scene, "wgsl", "rgba32float", 1)
+    variants = [d.variant for d in gpu.describe(scene, 8, 8, target_format="rgba32float").draws]
     lit = [v for v in variants if v.shader not in ("Ambient", "Environment", "ReflectionMap")]
     assert lit and all(v.lights == len(scene.lights) for v in lit)
     assert all(v.lights is None for v in variants if v not in lit)

@@ -121,7 +121,7 @@ def test_the_readme_bounds_hold_on_the_chosen_meshes(gpu, scene):
     bound by the silhouette only (so coarser than lit spheres of its size on screen would be);
     the mirror and displacement keep their mesh."""
     rng = np.random.default_rng(11)
-    meshes = gpu.mesh_decls(scene, W, H, "auto")
+    meshes = [d.mesh for d in gpu.describe(scene, W, H, lod="auto").draws]
     for obj, decl in zip(scene.drawables(), meshes, strict=True):
         params = decl.generator.kwargs()
         dev = lod.sphere_deviation(params["divLongitude"], params["divLatitude"])
@@ -164,7 +164,7 @@ def test_auto_lod_against_the_declared_render_and_the_true_spheres(gpu, scene):
     counts = [(d.index_count, a.index_count) for d, a in zip(declared.draws, auto.draws)]
     assert all(a < d for d, a in counts)  # every object got coarser ...
     assert counts[1][1] < counts[1][0] / 20  # ... the unlit marker much coarser
-    meshes = gpu.mesh_decls(scene, W, H, "auto")
+    meshes = [d.mesh for d in gpu.describe(scene, W, H, lod="auto").draws]
 
     # Silhouettes: a pixel covered by one render and not the other lies where the true
     # sphere's outline passes within the LOD mesh's deviation of its centre.

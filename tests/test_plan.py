@@ -8,6 +8,7 @@ import dataclasses
 import numpy as np
 import pytest
 
+from a4wgpu.backends import frame
 from a4wgpu.backends.gpu import GpuRenderer
 from a4wgpu.cli import main
 from a4wgpu.commands import bundled_scenes
@@ -17,12 +18,15 @@ from a4wgpu.scene.parser import load_scene
 PRUNING = frozenset({"NO_NORMAL", "NO_UV"})
 
 
-class Unpruned(GpuRenderer):
-    """Every variant streaming position, normal and uv and binding the Material block."""
+def unpruned(derive):
+    """``derive_variant`` with every variant streaming position, normal and uv and binding the
+    Material block."""
 
-    def variant(self, *args, **kwargs):
-        v = super().variant(*args, **kwargs)
+    def variant(*args, **kwargs):
+        v = derive(*args, **kwargs)
         return dataclasses.replace(v, flags=v.flags - PRUNING, material_uniform=True)
+
+    return variant
 
 
 def test_ambient_streams_no_normal_and_no_uv(scenes_dir):
@@ -56,11 +60,11 @@ def test_the_sky_and_the_mirror_bind_no_material_block(scenes_dir):
 
 
 @pytest.mark.parametrize("path", bundled_scenes(), ids=lambda p: p.stem)
-def test_pruned_variants_render_the_unpruned_picture(gpu, path):
+def test_pruned_variants_render_the_unpruned_picture(gpu, path, monkeypatch):
     scene = load_scene(path)
-    unpruned = Unpruned(gpu.device, gpu.resources)
     pruned = gpu.prepare(scene, 40, 30, target_format="rgba32float")
-    full = unpruned.prepare(scene, 40, 30, target_format="rgba32float")
+    monkeypatch.setattr(frame, "derive_variant", unpruned(frame.derive_variant))
+    full = GpuRenderer(gpu.device, gpu.resources).prepare(scene, 40, 30, target_format="rgba32float")
     assert any(len(a.attributes) < len(b.attributes) for a, b in zip(pruned.draws, full.draws))
     image = pruned.render()
     assert np.array_equal(image, full.render()) and image[..., :3].max() > 0.05

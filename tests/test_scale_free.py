@@ -218,5 +218,6 @@ def test_web_bundle_sends_the_render_origin_and_the_winding(tmp_path):
     scene = scene_of(tmp_path, body, "<translation>1e6 0 6</translation>")
     description = build_bundle(scene, 16, 12).description
     assert description["frame"]["origin"] == [1e6, 0.0, 6.0]
-    faces = [description["pipelines"][d["pipeline"]]["frontFace"] for d in description["draws"]]
+    pipelines = description["pipelines"]
+    faces = [pipelines[d["pipeline"]]["state"]["primitive"]["frontFace"] for d in description["draws"]]
     assert faces == ["cw", "ccw"]

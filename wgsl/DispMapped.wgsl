@@ -28,16 +28,6 @@ fn height_at(uv: vec2<f32>) -> f32 {
 }
 
 #if DISPLACED_NORMALS
-struct UVFrame {
-#if TANGENTS
-    @location(4) vDPdu: vec3<f32>,
-    @location(5) vDPdv: vec3<f32>,
-#else
-    @location(3) vDPdu: vec3<f32>,
-    @location(4) vDPdv: vec3<f32>,
-#endif
-};
-
 fn texel_height(texel: vec2<i32>) -> f32 {
     return dot(textureLoad(tNormal, texel, 0).rgb, vec3<f32>(1.0 / 3.0));
 }
@@ -83,9 +73,9 @@ fn displaced_normal(N: vec3<f32>, uv: vec2<f32>, dPdu: vec3<f32>, dPdv: vec3<f32
 }
 
 @vertex
-fn vs_main(in: VertexInput, frame_uv: UVFrame) -> Varyings {
+fn vs_main(in: VertexInput) -> Varyings {
     let p = in.vPosition.xyz + in.vNormal * height_at(in.vUV) * material.dispMagnitude;
-    let n = displaced_normal(in.vNormal, in.vUV, frame_uv.vDPdu, frame_uv.vDPdv);
+    let n = displaced_normal(in.vNormal, in.vUV, in.vDPdu, in.vDPdv);
     return surface_varyings(p, n, in.vUV);
 }
 #else

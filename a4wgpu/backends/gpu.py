@@ -1,8 +1,8 @@
 """The GPU renderer shared by the ``wgsl`` and ``glsl`` backends (they differ only in modules).
 
-Draw state as the course framework: depth test less-equal with depth write, back-face culling,
-counter-clockwise front faces (clockwise for an object whose world matrix mirrors it, det < 0),
-clear to the scene background.  Pipelines are cached by variant and the content of the files
+It draws a frame description (``frame.py``): the draw list, draw and sampler state, vertex
+layouts and uniform bytes come from there, this module only makes their GPU objects.
+Pipelines are cached by variant and the content of the files
 their shader is built from (an edited user shader or chunk is compiled again; an unchanged one
 is neither assembled nor translated); meshes and textures are uploaded once per version of
 their declaration and only when a drawn object needs them.  Every cache is a bounded LRU with
@@ -11,59 +11,42 @@ one slot per variant or file (``SlotCache``).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+import dataclasses
+from collections.abc import Mapping
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
 from .. import limits
 from ..errors import A4Error
-from ..resources import culling
-from ..resources.loader import ResourceCache, SlotCache, decl_slot, located
-from ..resources.lod import scene_meshes
+from ..resources.loader import ResourceCache, SlotCache, decl_slot
 from ..resources.mesh import Mesh
-from ..scene import transforms
-from ..scene.model import MaterialDecl, MeshDecl, Scene, SceneObject
+from ..scene.model import MaterialDecl, MeshDecl, Scene
 from ..shaders import interface
-from ..shaders.providers import MATERIAL_UNIFORM_BINDING, SAMPLER_BINDING, TEXTURE_BINDINGS
-from ..shaders.variants import Variant, derive_variant
+from ..shaders.variants import Variant
 from . import ShaderBackend, shader_backend
+from . import frame as frames
 from .device import get_device
 from .in_view import InView
-from .layout import (
-    ATTRIBUTE_FORMATS,
-    DEPTH_FORMAT,
-    TARGET_FORMATS,
-    material_bindings,
-    material_layout_entries,
-    vertex_arrays,
-)
+from .layout import DEPTH_FORMAT, TARGET_FORMATS, material_layout_entries, vertex_arrays
 
-__all__ = ["ATTRIBUTE_FORMATS", "GpuRenderer", "PreparedFrame", "material_bindings", "renderer",
-           "vertex_arrays"]  # fmt: skip
+__all__ = ["GpuRenderer", "PreparedFrame", "renderer"]
 
-#: ``--lod``: the meshes as declared, or tessellated for their size on screen.
-LOD_MODES = ("declared", "auto")
 #: GPU objects kept per cache (pipelines, meshes, textures): the least recently used beyond go.
 GPU_SLOTS = 64
 
 
 @dataclass
 class _Pipeline:
-    """A variant's pipeline (counter-clockwise front faces) and its clockwise twin, built when
-    a mirrored object first needs it."""
+    """A variant's modules and layouts, and a pipeline per draw state a draw asked for (the
+    clockwise twin of a mirrored object is built when one first needs it)."""
 
-    pipeline: Any
+    variant: Variant
+    layout: Any
     material_layout: Any
-    build: Callable[[str], Any] | None = None
-    mirrored: Any = None
-
-    def for_winding(self, mirrored: bool) -> Any:
-        if mirrored and self.mirrored is None:
-            assert self.build is not None
-            self.mirrored = self.build("cw")
-        return self.mirrored if mirrored else self.pipeline
+    modules: tuple[Any, str, Any, str]
+    built: dict[frames.DrawState, Any] = field(default_factory=dict)
 
 
 @dataclass
@@ -76,7 +59,7 @@ class _Draw:
     material_group: Any
     attributes: tuple[str, ...] = ()
     mesh: MeshDecl | None = None
-    visible: bool = True  # inside the view frustum (``resources/culling.py``): drawn
+    visible: bool = True  # not culled in the frame description: drawn
 
 
 class GpuRenderer:
@@ -103,37 +86,13 @@ class GpuRenderer:
         self._uniform_layout = self.device.create_bind_group_layout(
             entries=[{"binding": 0, "visibility": u, "buffer": {"type": "uniform"}}]
         )
-        self._sampler = self.device.create_sampler(
-            mag_filter="linear",
-            min_filter="linear",
-            mipmap_filter="nearest",
-            address_mode_u="clamp-to-edge",
-            address_mode_v="clamp-to-edge",
-            address_mode_w="clamp-to-edge",
-        )
+        self._sampler = self.device.create_sampler(**dataclasses.asdict(frames.SAMPLER))
 
     def shader_backend(self, name: str) -> ShaderBackend:
         """The shader backend this renderer uses for ``name``."""
         return self.shader_backends.get(name) or shader_backend(name)
 
     # -- what a scene needs
-
-    def variant(
-        self,
-        scene: Scene,
-        material: MaterialDecl,
-        backend: str,
-        target_format: str = "rgba8unorm",
-        sample_count: int = 1,
-    ) -> Variant:
-        return derive_variant(
-            scene,
-            material,
-            backend,
-            self.shader_backend(backend).scan_source,
-            target_format=target_format,
-            sample_count=sample_count,
-        )
 
     def check_size(self, width: int, height: int, bytes_per_pixel: int = 4) -> None:
         """The target must fit the device per side and its read-back in one buffer."""
@@ -142,59 +101,30 @@ class GpuRenderer:
             width, height, lim["max-texture-dimension-2d"], lim["max-buffer-size"], bytes_per_pixel
         )
 
-    def mesh_decls(
-        self, scene: Scene, width: int, height: int, lod: str = "declared"
-    ) -> list[MeshDecl]:
-        """Each drawable's mesh, in draw order: as declared, or with ``lod="auto"``
-        re-tessellated for its size on screen (``resources/lod.py`` states the bound)."""
-        if lod not in LOD_MODES:
-            raise A4Error(f"unknown --lod {lod!r}; choose one of {', '.join(LOD_MODES)}")
-        if lod == "auto":
-            return scene_meshes(scene, width, height)
-        return [scene.meshes[obj.mesh] for obj in scene.drawables() if obj.mesh is not None]
+    def limits(self) -> frames.Limits:
+        """What this renderer's device takes, for the frame description's checks."""
+        lim = self.device.limits
+        return frames.Limits(lim["max-texture-dimension-2d"], lim["max-buffer-size"])
 
-    def preflight(
+    def describe(
         self,
         scene: Scene,
-        backend: str,
-        target_format: str,
-        sample_count: int,
-        meshes: list[MeshDecl] | None = None,
-        objects: list[SceneObject] | None = None,
-    ) -> list[Variant]:
-        """Build every mesh, texture and cube map the frame draws and check them against the
-        limits (``limits.py``) before any GPU object exists: a bad or oversized resource fails
-        here, naming its file, not in a pipeline compile or a wgpu validation error.
-        ``objects``: the objects drawn (default: every drawable), ``meshes``: each one's mesh
-        (default: as declared).  Returns each object's variant, in draw order."""
-        max_side = self.device.limits["max-texture-dimension-2d"]
-        max_buffer = self.device.limits["max-buffer-size"]
-        variants = []
-        drawables = scene.drawables() if objects is None else objects
-        if meshes is None:
-            meshes = [scene.meshes[obj.mesh] for obj in drawables if obj.mesh is not None]
-        for obj, decl in zip(drawables, meshes, strict=True):
-            material = scene.material_of(obj)
-            variant = self.variant(scene, material, backend, target_format, sample_count)
-            variants.append(variant)
-            with located(decl):  # a generator's own errors, too, name the declaration
-                mesh = self.resources.mesh(decl, tangents="vTangent" in variant.attributes)
-                what = f"mesh {decl.name!r}"
-                limits.check_mesh_buffers(mesh.vertex_count, mesh.triangle_count, what, max_buffer)
-            for slot in variant.texture_slots:
-                if slot == "environment":
-                    cube = scene.environment
-                    assert cube is not None
-                    with located(cube):
-                        faces = self.resources.cubemap(cube)
-                        what = f"a face of cube map {cube.name!r}"
-                        limits.check_texture(faces.shape[1:], what, max_side, cube=True)
-                else:
-                    tex = scene.textures[material.inputs()[slot].texture]
-                    with located(tex):
-                        pixels = self.resources.texture(tex)
-                        limits.check_texture(pixels.shape, f"texture {tex.name!r}", max_side)
-        return variants
+        width: int,
+        height: int,
+        *,
+        backend: str = "wgsl",
+        target_format: str = "rgba8unorm",
+        sample_count: int = 1,
+        lod: str = "declared",
+    ) -> frames.FrameDescription:
+        """The frame description this renderer draws: its shader backends, resources and the
+        device's limits (every mesh and texture drawn built and checked before any GPU object
+        exists, so a bad or oversized one fails naming its file)."""
+        return frames.describe_frame(
+            scene, width, height, backend=backend, target_format=target_format,
+            sample_count=sample_count, lod=lod, resources=self.resources, limits=self.limits(),
+            shader_backends=self.shader_backend,
+        )  # fmt: skip
 
     # -- GPU objects, cached
 
@@ -205,10 +135,7 @@ class GpuRenderer:
         return self.pipelines.get(variant, version, lambda: self._build_pipeline(variant))
 
     def _build_pipeline(self, variant: Variant) -> _Pipeline:
-        wgpu = self.wgpu
-        vs, vs_entry, fs, fs_entry = self.shader_backend(variant.backend).create_modules(
-            self.device, variant
-        )
+        modules = self.shader_backend(variant.backend).create_modules(self.device, variant)
         material_layout = self.device.create_bind_group_layout(
             entries=material_layout_entries(
                 variant, self.wgpu.ShaderStage.VERTEX | self.wgpu.ShaderStage.FRAGMENT
@@ -217,36 +144,24 @@ class GpuRenderer:
         layout = self.device.create_pipeline_layout(
             bind_group_layouts=[self._uniform_layout, self._uniform_layout, material_layout]
         )
-        buffers = []
-        for location, name in enumerate(variant.attributes):
-            fmt, stride = ATTRIBUTE_FORMATS[name]
-            attr = {"format": fmt, "offset": 0, "shader_location": location}
-            buffers.append({"array_stride": stride, "step_mode": "vertex", "attributes": [attr]})
+        return _Pipeline(variant, layout, material_layout, modules)
 
-        def build(front_face: str) -> Any:
-            return self.device.create_render_pipeline(
-                label=variant.key if front_face == "ccw" else f"{variant.key} (mirrored)",
-                layout=layout,
-                vertex={"module": vs, "entry_point": vs_entry, "buffers": buffers},
-                primitive={
-                    "topology": wgpu.PrimitiveTopology.triangle_list,
-                    "front_face": front_face,
-                    "cull_mode": wgpu.CullMode.back,
-                },
-                depth_stencil={
-                    "format": DEPTH_FORMAT,
-                    "depth_write_enabled": True,
-                    "depth_compare": wgpu.CompareFunction.less_equal,
-                },
-                multisample={"count": variant.sample_count},
-                fragment={
-                    "module": fs,
-                    "entry_point": fs_entry,
-                    "targets": [{"format": variant.target_format}],
-                },
+    def render_pipeline(self, pipe: _Pipeline, state: frames.DrawState) -> Any:
+        """The pipeline of ``pipe``'s variant with draw ``state``, built on first use."""
+        if state not in pipe.built:
+            vs, vs_entry, fs, fs_entry = pipe.modules
+            fixed = frames.pipeline_state(state, frames.vertex_layout(pipe.variant))
+            mirrored = " (mirrored)" if state.front_face == "cw" else ""
+            pipe.built[state] = self.device.create_render_pipeline(
+                label=pipe.variant.key + mirrored,
+                layout=pipe.layout,
+                vertex={"module": vs, "entry_point": vs_entry, "buffers": fixed["buffers"]},
+                primitive=fixed["primitive"],
+                depth_stencil=fixed["depth_stencil"],
+                multisample=fixed["multisample"],
+                fragment={"module": fs, "entry_point": fs_entry, "targets": fixed["targets"]},
             )
-
-        return _Pipeline(build(wgpu.FrontFace.ccw), material_layout, build)
+        return pipe.built[state]
 
     def mesh_buffers(
         self, decl: MeshDecl, attributes: tuple[str, ...]
@@ -315,82 +230,43 @@ class GpuRenderer:
         sample_count: int = 1,
         lod: str = "declared",
     ) -> PreparedFrame:
-        """Build everything the scene needs (pipelines, buffers, textures, bind groups).
-        ``lod="auto"`` draws generated meshes tessellated for their size on screen."""
-        if target_format not in TARGET_FORMATS:
-            raise A4Error(
-                f"unknown target format {target_format!r}; choose one of "
-                f"{', '.join(TARGET_FORMATS)}"
-            )
-        if sample_count not in (1, 4):
-            raise A4Error(f"MSAA sample count must be 1 or 4, got {sample_count}")
-        if sample_count > 1 and target_format == "rgba32float":
-            raise A4Error("rgba32float targets do not support multisampling; use rgba16float")
+        """Build everything the scene's frame description needs (pipelines, buffers, textures,
+        bind groups).  ``lod="auto"`` draws generated meshes tessellated for their size on
+        screen."""
+        frames.check_target(target_format, sample_count)
         self.check_size(width, height, TARGET_FORMATS[target_format][0])
-        meshes = self.mesh_decls(scene, width, height, lod)
-        shown = culling.visible(scene, width, height, self.resources)
-        frame = interface.frame_values(scene, width, height)
-        prepared = PreparedFrame(
-            self, scene, width, height, target_format, sample_count, frame, lod, backend
-        )
-        prepared.build(list(scene.drawables()), meshes, shown)
+        description = self.describe(
+            scene, width, height, backend=backend, target_format=target_format,
+            sample_count=sample_count, lod=lod,
+        )  # fmt: skip
+        prepared = PreparedFrame(self, description)
+        prepared.build()
         return prepared
 
-    def build_draws(
-        self,
-        scene: Scene,
-        objects: list[SceneObject],
-        meshes: list[MeshDecl],
-        backend: str,
-        target_format: str,
-        sample_count: int,
-        origin: np.ndarray,
-    ) -> list[_Draw]:
-        """The draws of ``objects`` (with ``meshes``, their mWorld relative to the render
-        ``origin``), after their preflight."""
-        variants = self.preflight(scene, backend, target_format, sample_count, meshes, objects)
-        return [
-            self._draw(scene, obj, variant, mesh, origin)
-            for obj, variant, mesh in zip(objects, variants, meshes, strict=True)
-        ]
-
-    def _draw(
-        self, scene: Scene, obj: SceneObject, variant: Variant, mesh: MeshDecl, origin: np.ndarray
-    ) -> _Draw:
-        """One object's draw; its mWorld packed relative to the frame's render ``origin``."""
-        material = scene.material_of(obj)
-        pipe = self.pipeline(variant)
-        buffers, index_buffer, count = self.mesh_buffers(mesh, variant.attributes)
+    def gpu_draw(self, scene: Scene, draw: frames.Draw) -> _Draw:
+        """The GPU objects of one described draw."""
+        pipe = self.pipeline(draw.variant)
+        buffers, index_buffer, count = self.mesh_buffers(draw.mesh, draw.variant.attributes)
+        object_buffer = {"buffer": self.uniform_buffer(draw.object_bytes)}
         object_group = self.device.create_bind_group(
-            layout=self._uniform_layout,
-            entries=[
-                {
-                    "binding": 0,
-                    "resource": {"buffer": self.uniform_buffer(interface.pack_object(obj, origin))},
-                }
-            ],
+            layout=self._uniform_layout, entries=[{"binding": 0, "resource": object_buffer}]
         )
-        normal_size = (0, 0)
-        if "normal" in variant.texture_slots:  # the GLSL DispMapped's normalTextureSize
-            texture = material.normal.texture
-            assert texture is not None
-            h, w = self.resources.texture(scene.textures[texture]).shape[:2]
-            normal_size = (w, h)
         entries: list[dict[str, Any]] = []
-        if variant.material_uniform:
-            packed = interface.pack_material(material, normal_size)
-            material_buffer = {"buffer": self.uniform_buffer(packed)}
-            entries.append({"binding": MATERIAL_UNIFORM_BINDING, "resource": material_buffer})
-        if variant.texture_slots:
-            entries.append({"binding": SAMPLER_BINDING, "resource": self._sampler})
-        for slot in variant.texture_slots:
-            view = self.texture_view(scene, slot, material)
-            entries.append({"binding": TEXTURE_BINDINGS[slot], "resource": view})
+        for b in draw.bindings:
+            if b.group != 2:
+                continue
+            if b.kind == "uniform":
+                assert draw.material_bytes is not None
+                resource: Any = {"buffer": self.uniform_buffer(draw.material_bytes)}
+            elif b.kind == "sampler":
+                resource = self._sampler
+            else:
+                resource = self.texture_view(scene, b.slot, draw.material)
+            entries.append({"binding": b.binding, "resource": resource})
         material_group = self.device.create_bind_group(layout=pipe.material_layout, entries=entries)
-        pipeline = pipe.for_winding(transforms.mirrors(obj.world))
         return _Draw(
-            pipeline, buffers, index_buffer, count, object_group, material_group,
-            variant.attributes, mesh,
+            self.render_pipeline(pipe, draw.state), buffers, index_buffer, count, object_group,
+            material_group, draw.variant.attributes, draw.mesh,
         )  # fmt: skip
 
 
@@ -400,30 +276,19 @@ class PreparedFrame(InView):
     Objects outside the view frustum are not drawn, and nothing of theirs is built until a
     moved camera (``update_lod``) brings them into view."""
 
-    def __init__(
-        self,
-        renderer: GpuRenderer,
-        scene: Scene,
-        width: int,
-        height: int,
-        target_format: str,
-        sample_count: int,
-        frame: interface.FrameValues,
-        lod: str = "declared",
-        backend: str = "wgsl",
-    ):
+    def __init__(self, renderer: GpuRenderer, description: frames.FrameDescription):
         self.renderer = renderer
-        self.lod = lod
-        self.backend = backend
+        self.description = description
         self.device = renderer.device
-        self.scene = scene
+        self.scene = description.scene
+        width, height = description.width, description.height
         self.width, self.height = width, height
-        self.target_format = target_format
-        self.sample_count = sample_count
+        target_format = self.target_format = description.target_format
+        sample_count = self.sample_count = description.sample_count
         # The render origin the objects' mWorld were packed relative to: set_frame's values
         # must use it too (a viewer's moved camera keeps it).
-        self.origin = frame.origin
-        self.frame_buffer = renderer.uniform_buffer(interface.pack_frame(frame))
+        self.origin = description.origin
+        self.frame_buffer = renderer.uniform_buffer(description.frame_bytes)
         self.frame_group = self.device.create_bind_group(
             layout=renderer._uniform_layout,
             entries=[{"binding": 0, "resource": {"buffer": self.frame_buffer}}],
@@ -453,8 +318,7 @@ class PreparedFrame(InView):
         # but its command encoder: views, attachments, the read-back buffer.
         self.target_view = self.target.create_view()
         self._msaa_view = self.msaa.create_view() if self.msaa else None
-        bg = scene.background
-        self._clear = (bg[0], bg[1], bg[2], 1.0)
+        self._clear = description.clear
         self._depth_attachment = {
             "view": self.depth.create_view(),
             "depth_clear_value": 1.0,

@@ -10,6 +10,7 @@ import numpy as np
 
 from ..resources.mesh import Mesh
 from ..resources.uv_frame import uv_derivatives
+from ..shaders.attributes import ATTRIBUTES
 from ..shaders.providers import MATERIAL_UNIFORM_BINDING, SAMPLER_BINDING, TEXTURE_BINDINGS
 from ..shaders.variants import Variant
 
@@ -20,28 +21,17 @@ TARGET_FORMATS = {
     "rgba16float": (8, np.float16),
     "rgba32float": (16, np.float32),
 }
-ATTRIBUTE_FORMATS = {
-    "vPosition": ("float32x3", 12),
-    "vNormal": ("float32x3", 12),
-    "vUV": ("float32x2", 8),
-    "vTangent": ("float32x4", 16),
-    "vDPdu": ("float32x3", 12),  # DispMapped +DISPLACED_NORMALS: see resources/uv_frame.py
-    "vDPdv": ("float32x3", 12),
-}
 
 
 def vertex_arrays(mesh: Mesh, attributes: tuple[str, ...]) -> list[np.ndarray]:
     """The contiguous float32 vertex arrays of ``attributes`` (a variant's vertex layout), in
-    that order: what the GPU backends upload and the exported web page carries."""
-    named = {
-        "vPosition": mesh.positions,
-        "vNormal": mesh.normals,
-        "vUV": mesh.uvs,
-        "vTangent": mesh.tangents,
-    }
-    if "vDPdu" in attributes:
-        named["vDPdu"], named["vDPdv"] = uv_derivatives(mesh)
-    return [np.ascontiguousarray(named[a], dtype=np.float32) for a in attributes]
+    that order, each read from the mesh array its ``Attribute.source`` names: what the GPU
+    backends upload and the exported web page carries."""
+    sources = {ATTRIBUTES[a].source for a in attributes}
+    named = {s: getattr(mesh, s) for s in sources if s in Mesh.__dataclass_fields__}
+    if sources & {"dpdu", "dpdv"}:
+        named["dpdu"], named["dpdv"] = uv_derivatives(mesh)
+    return [np.ascontiguousarray(named[ATTRIBUTES[a].source], dtype=np.float32) for a in attributes]
 
 
 def material_bindings(variant: Variant) -> list[dict[str, Any]]:

@@ -218,11 +218,7 @@ def render_function(filtering: str, lod: str) -> Callable[..., np.ndarray]:
             return render(scene, size, backend=backend, target_format=target_format, lod=lod)
         from ..backends.numpy import render_numpy
 
-        if lod == "auto":
-            from ..resources.lod import lod_scene
-
-            scene = lod_scene(scene, *size)
-        return render_numpy(scene, *size, target_format=target_format, filtering=filtering)
+        return render_numpy(scene, *size, target_format=target_format, filtering=filtering, lod=lod)
 
     return render_fn
 

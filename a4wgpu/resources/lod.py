@@ -177,19 +177,3 @@ def scene_meshes(scene: Scene, width: int, height: int) -> list[MeshDecl]:
         material = scene.material_of(obj)
         out.append(lod_mesh(scene.meshes[obj.mesh], material, obj, view, proj, width, height))
     return out
-
-
-def lod_scene(scene: Scene, width: int, height: int) -> Scene:
-    """A copy of ``scene`` whose objects draw their ``scene_meshes`` (for backends that take a
-    scene, such as numpy); the parsed scene is not changed."""
-    meshes = dict(scene.meshes)
-    objects = list(scene.objects)
-    drawn = [i for i, o in enumerate(objects) if o.mesh is not None]
-    for i, decl in zip(drawn, scene_meshes(scene, width, height), strict=True):
-        if decl is scene.meshes[objects[i].mesh]:  # type: ignore[index]
-            continue
-        params = decl.generator.kwargs() if decl.generator else {}
-        name = f"{decl.name}@lod{params.get('divLongitude')}x{params.get('divLatitude')}"
-        meshes[name] = dataclasses.replace(decl, name=name)
-        objects[i] = dataclasses.replace(objects[i], mesh=name)
-    return dataclasses.replace(scene, meshes=meshes, objects=tuple(objects))

@@ -3,7 +3,8 @@
 ``#include <name>`` pastes ``chunks/name.wgsl`` once (later includes of the same chunk are
 skipped); ``#if FLAG`` / ``#if !FLAG`` / ``#else`` / ``#endif`` keep or drop lines by the
 variant's flags.  A caller may supply text for an include name (``<providers>`` is generated);
-``<uniforms>`` is always generated, from the interface description (``interface.py``).
+``<uniforms>`` is always generated, from the interface description (``interface.py``), and
+``<vertex_input>`` from the attribute table (``attributes.py``) for the flags.
 Every output line remembers where it came from (file and line), so a compiler error in the
 assembled module can be reported at the line a person wrote.
 """
@@ -15,6 +16,7 @@ from collections.abc import Mapping
 from pathlib import Path
 
 from ..errors import ShaderError
+from .attributes import streamed, wgsl_vertex_input
 from .interface import wgsl_light_count, wgsl_uniforms
 from .sources import read_source
 
@@ -43,8 +45,13 @@ def preprocess_mapped(
     """Like ``preprocess``, also returning the origin of each output line."""
     seen: set[str] = set()
     # ``<uniforms>`` is the interface's generated WGSL (a4wgpu/shaders/interface.py), and
-    # ``<light_count>`` reads the uniform light count unless the caller fixes it.
-    defaults = {"uniforms": wgsl_uniforms(), "light_count": wgsl_light_count(None)}
+    # ``<light_count>`` reads the uniform light count unless the caller fixes it; the
+    # ``<vertex_input>`` struct holds the attributes the flags stream (Variant.attributes).
+    defaults = {
+        "uniforms": wgsl_uniforms(),
+        "light_count": wgsl_light_count(None),
+        "vertex_input": wgsl_vertex_input(streamed(flags)),
+    }
     generated = {**defaults, **(generated or {})}
     lines = _expand(path, read_source(path), chunk_dir, flags, generated, seen)
     return "\n".join(text for text, _ in lines) + "\n", [origin for _, origin in lines]

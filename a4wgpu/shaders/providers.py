@@ -17,6 +17,19 @@ PROVIDERS = {
     "getEnvironmentColor": "environment",
 }
 
+#: The slots whose provider each built-in shader calls, declared: the float64 reference takes its
+#: providers from here, not from the product's text (tests/test_providers.py checks that the
+#: WGSL and the GLSL shaders call exactly these).
+BUILTIN_PROVIDERS = {
+    "Ambient": ("diffuse",),
+    "Phong": ("diffuse", "specular"),
+    "CookTorrance": ("diffuse", "specular"),
+    "ReflectionMap": ("environment",),
+    "Environment": ("environment",),
+    "NormalMapped": ("diffuse", "specular", "normal"),
+    "DispMapped": ("diffuse", "specular", "normal"),
+}
+
 # group 2 binding numbers
 MATERIAL_UNIFORM_BINDING = 0
 SAMPLER_BINDING = 1

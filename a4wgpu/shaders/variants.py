@@ -15,9 +15,11 @@ from pathlib import Path
 
 from ..errors import A4Error
 from ..scene.model import MaterialDecl, Scene
-from .providers import called_providers, strip_comments
+from .attributes import streamed
+from .providers import BUILTIN_PROVIDERS, called_providers, strip_comments
 
-BASE_ATTRIBUTES = ("vPosition", "vNormal", "vUV")
+#: What a variant without flags streams.
+BASE_ATTRIBUTES = streamed(())
 _TANGENT = re.compile(r"\bvTangent\b")
 _MATERIAL = re.compile(r"\bmaterial\.")
 #: Built-in WGSL shaders that never read the normal (attribute or varying): flag NO_NORMAL.
@@ -47,17 +49,8 @@ class Variant:
 
     @property
     def attributes(self) -> tuple[str, ...]:
-        """Vertex attributes streamed, in shader-location order."""
-        base = tuple(
-            a
-            for a in BASE_ATTRIBUTES
-            if not (a == "vNormal" and "NO_NORMAL" in self.flags)
-            and not (a == "vUV" and "NO_UV" in self.flags)
-        )
-        attrs = (*base, "vTangent") if "TANGENTS" in self.flags else base
-        if "DISPLACED_NORMALS" in self.flags:
-            attrs = (*attrs, "vDPdu", "vDPdv")  # ∂P/∂u, ∂P/∂v with their lengths
-        return attrs
+        """Vertex attributes streamed, in shader-location order (``attributes.ATTRIBUTES``)."""
+        return streamed(self.flags)
 
     @property
     def bindings(self) -> tuple[str, ...]:
@@ -102,6 +95,49 @@ def material_flags(material: MaterialDecl) -> frozenset[str]:
     return frozenset(flags)
 
 
+def provider_kinds(
+    scene: Scene, material: MaterialDecl, slots: list[str] | tuple[str, ...]
+) -> list[tuple[str, str]]:
+    """(slot, kind) of each called provider: ``cube`` for the environment (refused where the
+    scene declares no cube map), else ``texture`` or ``constant`` as the material's input."""
+    providers = []
+    for slot in slots:
+        if slot == "environment":
+            if scene.environment is None:
+                raise A4Error(
+                    f"material {material.name!r} uses shader {material.shader}, which samples the "
+                    "environment (getEnvironmentColor), but the scene declares no <cubemap>; "
+                    "add one or use another shader",
+                    file=material.origin.file,
+                    line=material.origin.line,
+                )
+            providers.append((slot, "cube"))
+        else:
+            inp = material.inputs()[slot]
+            providers.append((slot, "texture" if inp.is_texture else "constant"))
+    return providers
+
+
+def declared_variant(scene: Scene, material: MaterialDecl, backend: str = "numpy") -> Variant:
+    """The variant of a built-in shader from declared data alone (``BUILTIN_PROVIDERS``, the
+    material's flags), no shader text read: what the float64 reference draws."""
+    if material.shader_file is not None:
+        raise A4Error(
+            f"material {material.name!r} uses the user shader {material.shader_file}; the "
+            "numpy backend only has float64 versions of the seven built-in shaders — "
+            "render this scene with --backend wgsl or glsl",
+            file=material.origin.file,
+            line=material.origin.line,
+        )
+    slots = BUILTIN_PROVIDERS[material.shader]
+    return Variant(
+        shader=material.shader,
+        backend=backend,
+        providers=tuple(provider_kinds(scene, material, slots)),
+        flags=material_flags(material),
+    )
+
+
 def derive_variant(
     scene: Scene,
     material: MaterialDecl,
@@ -119,21 +155,7 @@ def derive_variant(
         # A (user) shader that reads the tangent attribute gets it; a comment naming it does not.
         flags = flags | {"TANGENTS"}
     body = strip_comments(source)
-    providers = []
-    for slot in called_providers(source):
-        if slot == "environment":
-            if scene.environment is None:
-                raise A4Error(
-                    f"material {material.name!r} uses shader {material.shader}, which samples the "
-                    "environment (getEnvironmentColor), but the scene declares no <cubemap>; "
-                    "add one or use another shader",
-                    file=material.origin.file,
-                    line=material.origin.line,
-                )
-            providers.append((slot, "cube"))
-        else:
-            inp = material.inputs()[slot]
-            providers.append((slot, "texture" if inp.is_texture else "constant"))
+    providers = provider_kinds(scene, material, called_providers(source))
     kinds = {kind for _, kind in providers}
     material_uniform = True
     if backend == "wgsl" and material.shader_file is None:

@@ -1,11 +1,12 @@
 """What the exported page draws: the offscreen renderer's modules, buffers and textures as data.
 
-``build_bundle`` walks a scene exactly as ``GpuRenderer.prepare`` does — the drawables in scene
-order, each material's ``Variant`` (so the same assembled WGSL, ``assemble_wgsl``), its vertex
-attributes in shader-location order, the uniform bytes of ``shaders/interface.py``, the
-decoded textures and cube maps — and returns a JSON-able description plus one binary blob that
-holds every array.  The page (``page/a4wgpu.js``) uploads them and builds the same bind group
-layouts, pipelines and draw state; it needs no GPU or browser on the machine that exports.
+``build_bundle`` ships the frame description the GPU renderer draws (``backends/frame.py``:
+every drawable — the page culls nothing, its camera moves freely —, each one's ``Variant`` (so
+the same assembled WGSL, ``assemble_wgsl``), vertex layout, bindings, draw and sampler state and
+uniform bytes) plus the decoded textures and cube maps, as a JSON-able description and one
+binary blob that holds every array.  The page (``page/a4wgpu.js``) uploads them and builds its
+pipelines from the shipped state (``frame.pipeline_state`` in WebGPU's names), restating none;
+it needs no GPU or browser on the machine that exports.
 
 The page recomputes only the per-frame block when the camera moves; the offsets of the values
 it rewrites (``FRAME_FLOATS``) and the controller's constants come from here, so the layout and
@@ -15,6 +16,7 @@ the keymap have one source.
 from __future__ import annotations
 
 import base64
+import dataclasses
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -23,17 +25,15 @@ import numpy as np
 from PIL import Image
 
 from .. import limits
-from ..backends import shader_backend
-from ..backends.gpu import ATTRIBUTE_FORMATS, material_bindings, vertex_arrays
+from ..backends import frame as frames
+from ..backends.layout import DEPTH_FORMAT, vertex_arrays
 from ..errors import A4Error, ShaderError
 from ..io.files import png_bytes
 from ..resources.cubemaps import face_files
 from ..resources.loader import ResourceCache, decl_key, located
-from ..scene import transforms
-from ..scene.model import Scene
+from ..scene.model import MaterialDecl, Scene
 from ..shaders import interface
-from ..shaders.providers import TEXTURE_BINDINGS
-from ..shaders.variants import Variant, derive_variant
+from ..shaders.variants import Variant
 from ..shaders.wgsl import assemble_wgsl_mapped
 from ..viewer import camera_control as cc
 from .naga_wasm import glsl_to_wgsl
@@ -86,6 +86,20 @@ class Bundle:
     @property
     def data_base64(self) -> str:
         return base64.b64encode(self.data).decode("ascii")
+
+
+def camel_case(value: Any) -> Any:
+    """``value`` with every dict key in WebGPU's camelCase (``front_face`` → ``frontFace``)."""
+    if isinstance(value, dict):
+        return {_camel(k): camel_case(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [camel_case(v) for v in value]
+    return value
+
+
+def _camel(name: str) -> str:
+    head, *rest = name.split("_")
+    return head + "".join(word.capitalize() for word in rest)
 
 
 def controls() -> dict[str, Any]:
@@ -244,18 +258,15 @@ def build_bundle(
             )
         return textures[key]
 
-    def variant_of(material: Any) -> Variant:
+    def language_of(material: MaterialDecl) -> str:
         user_glsl = material.shader_file is not None and material.shader_file.suffix != ".wgsl"
-        language = "glsl" if user_glsl else backend
-        return derive_variant(scene, material, language, shader_backend(language).scan_source)
+        return "glsl" if user_glsl else backend
 
-    # Per object: its variant and whether its world matrix mirrors (clockwise front faces,
-    # as the GPU renderer draws it).
-    objects = [
-        (obj, variant_of(scene.material_of(obj)), transforms.mirrors(obj.world))
-        for obj in scene.drawables()
-    ]
-    variants = list(dict.fromkeys(v for _, v, _ in objects))
+    frame = frames.describe_frame(
+        scene, width, height, backend=backend, resources=resources, cull=False,
+        limits=frames.Limits(WEBGPU_MAX_TEXTURE_2D, WEBGPU_MAX_BUFFER), language_of=language_of,
+    )  # fmt: skip
+    variants = list(dict.fromkeys(d.variant for d in frame.draws))
     glsl = _glsl_modules([v for v in variants if v.backend == "glsl"])
     modules: list[WgslModule] = []
     stages: dict[Variant, list[list[Any]]] = {}
@@ -271,70 +282,54 @@ def build_bundle(
             if module not in modules:
                 modules.append(module)
             stages[variant].append([modules.index(module), entry])
-    pipelines: dict[tuple[Variant, bool], int] = {}
+    pipelines: dict[tuple[Variant, frames.DrawState], int] = {}
     pipeline_list: list[dict[str, Any]] = []
-    for _, variant, mirrored in objects:
-        if (variant, mirrored) in pipelines:
+    for d in frame.draws:
+        if (d.variant, d.state) in pipelines:
             continue
-        pipelines[variant, mirrored] = len(pipeline_list)
+        pipelines[d.variant, d.state] = len(pipeline_list)
         pipeline_list.append(
             {
-                "key": page_key(variant),
-                "frontFace": "cw" if mirrored else "ccw",
-                "vertex": stages[variant][0],
-                "fragment": stages[variant][1],
-                "attributes": [
-                    {
-                        "name": a,
-                        "format": ATTRIBUTE_FORMATS[a][0],
-                        "stride": ATTRIBUTE_FORMATS[a][1],
-                    }
-                    for a in variant.attributes
+                "key": page_key(d.variant),
+                "vertex": stages[d.variant][0],
+                "fragment": stages[d.variant][1],
+                "material": [
+                    {"binding": b.binding, "type": b.kind} for b in d.bindings if b.group == 2
                 ],
-                "material": material_bindings(variant),
+                "state": camel_case(frames.pipeline_state(d.state, d.layout)),
             }
         )
 
-    values = interface.frame_values(scene, width, height)
-    origin = values.origin  # objects are packed relative to it, as GpuRenderer.prepare does
     meshes: dict[tuple[Any, ...], dict[str, Any]] = {}
     draws = []
-    for obj, variant, mirrored in objects:
-        material = scene.material_of(obj)
-        assert obj.mesh is not None
-        decl = scene.meshes[obj.mesh]
-        mesh_key = (*decl_key(decl), variant.attributes)
+    for d in frame.draws:
+        attributes = d.variant.attributes
+        mesh_key = (*decl_key(d.mesh), attributes)
         if mesh_key not in meshes:
-            with located(decl):
-                mesh = resources.mesh(decl, tangents="vTangent" in variant.attributes)
-                what = f"mesh {decl.name!r}"
-                limits.check_mesh_buffers(
-                    mesh.vertex_count, mesh.triangle_count, what, WEBGPU_MAX_BUFFER
-                )
+            mesh = resources.mesh(d.mesh, tangents="vTangent" in attributes)  # built, checked
             indices = np.ascontiguousarray(mesh.indices, dtype=np.uint32).ravel()
             meshes[mesh_key] = {
-                "vertex": [blob.add(a.tobytes()) for a in vertex_arrays(mesh, variant.attributes)],
+                "vertex": [blob.add(a.tobytes()) for a in vertex_arrays(mesh, attributes)],
                 "index": blob.add(indices.tobytes()),
                 "count": int(indices.size),
             }
         draws.append(
             {
-                "name": obj.name,
-                "pipeline": pipelines[variant, mirrored],
+                "name": d.name,
+                "pipeline": pipelines[d.variant, d.state],
                 **meshes[mesh_key],
-                "object": blob.add(interface.pack_object(obj, origin)),
-                "material": (
-                    blob.add(interface.pack_material(material))
-                    if variant.material_uniform
-                    else None
-                ),
+                "object": blob.add(d.object_bytes),
+                "material": blob.add(d.material_bytes) if d.material_bytes is not None else None,
                 "textures": [
-                    [TEXTURE_BINDINGS[slot], texture(slot, material)]
-                    for slot in variant.texture_slots
+                    [b.binding, texture(b.slot, d.material)]
+                    for b in d.bindings
+                    if b.kind in ("2d", "cube")
                 ],
             }
         )
 
+    values = frame.values
+    origin = values.origin
     camera = scene.camera
     description = {
         "format": FORMAT_VERSION,
@@ -342,8 +337,12 @@ def build_bundle(
         "width": width,
         "height": height,
         "background": [float(c) for c in scene.background],
+        "clear": list(frame.clear),
+        "targetFormat": frame.target_format,
+        "depthFormat": DEPTH_FORMAT,
+        "sampler": camel_case(dataclasses.asdict(frame.sampler)),
         "frame": {
-            "data": blob.add(interface.pack_frame(values)),
+            "data": blob.add(frame.frame_bytes),
             "floats": FRAME_FLOATS,
             "proj": values.proj.ravel().tolist(),  # row-major float64
             "world": camera.world.astype(np.float64).ravel().tolist(),

@@ -22,9 +22,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from ..backends.gpu import ATTRIBUTE_FORMATS
 from ..errors import A4Error
 from ..scene.model import SHADERS, CubeMapDecl, Input, MaterialDecl, Origin
+from ..shaders.attributes import ATTRIBUTES
 from ..shaders.preprocess import preprocess_mapped
 from ..shaders.sources import read_source, source_dir
 from ..shaders.variants import Variant, derive_variant
@@ -51,7 +51,7 @@ class WgslModule:
         render = None
         if self.attributes is not None:
             render = [
-                {"format": ATTRIBUTE_FORMATS[a][0], "stride": ATTRIBUTE_FORMATS[a][1]}
+                {"format": ATTRIBUTES[a].format, "stride": ATTRIBUTES[a].stride}
                 for a in self.attributes
             ]
         return {

@@ -1,10 +1,11 @@
 """The ``numpy`` backend: a float64 reference of the whole pipeline (docs/design.md §7).
 
-The same draws as the GPU renderer (``scene.drawables()`` in order less those outside the view
-frustum, the same meshes, the same uniforms from
-:func:`a4wgpu.shaders.interface.frame_values` in float64, the same variants),
-through a software pipeline that follows the Vulkan rules (see :mod:`.raster`), with the
-shaders' equations and guards in float64 (see :mod:`.shading`, :mod:`.stages`).  So a difference
+The same frame description as the GPU renderer (:func:`a4wgpu.backends.frame.describe_frame`:
+the draws in order less those culled, the same meshes after LOD, the same draw state, the same
+uniforms in float64), its variants from declared data (``shaders/providers.py``'s
+``BUILTIN_PROVIDERS`` and the material's flags, not the product's shader text), through a
+software pipeline that follows the Vulkan rules (see :mod:`.raster`), with the shaders'
+equations and guards in float64 (see :mod:`.shading`, :mod:`.stages`).  So a difference
 from the ``wgsl`` backend measures float32 shading, interpolation and texture filtering, not
 different geometry.
 
@@ -25,12 +26,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...errors import A4Error
-from ...resources import culling
 from ...resources.loader import ResourceCache
-from ...scene import transforms
 from ...scene.model import Scene
 from ...shaders import interface
-from ...shaders.variants import derive_variant
+from ..frame import DrawState, check_target, describe_frame
+from ..layout import TARGET_FORMATS as _FORMATS
 from . import raster, sampling, stages
 
 __all__ = [
@@ -43,7 +43,7 @@ __all__ = [
     "to_target",
 ]
 
-TARGET_FORMATS = ("rgba8unorm", "rgba16float", "rgba32float")
+TARGET_FORMATS = tuple(_FORMATS)
 MAX_PIXELS = 64 * 1024 * 1024  # 64 Mpix: beyond this the buffers alone pass 8 GB
 
 _RESOURCES: ResourceCache | None = None
@@ -80,6 +80,7 @@ class PreparedScene:
     height: int
     frame: interface.FrameValues
     draws: list[tuple[stages.DrawInputs, raster.Primitives]]
+    states: list[DrawState]  # each draw's, from the frame description
 
 
 def prepare(
@@ -89,8 +90,12 @@ def prepare(
     *,
     resources: ResourceCache | None = None,
     filtering: str = "exact",
+    target_format: str = "rgba8unorm",
+    sample_count: int = 1,
+    lod: str = "declared",
 ) -> PreparedScene:
-    """Run the vertex stage and clipping of every draw of ``scene`` (in draw order).
+    """Run the vertex stage and clipping of every draw of ``scene``'s frame description (in
+    draw order, ``lod`` as the GPU renderer's).
 
     ``filtering`` of 2D textures: ``exact`` float64 bilinear (the reference), or ``unorm8`` to
     emulate lavapipe's 8-bit filter (see :func:`.sampling.sample_2d`).
@@ -102,39 +107,31 @@ def prepare(
             f"render size {width}x{height} is outside what the numpy backend renders "
             f"(1 to {MAX_PIXELS} pixels); choose a smaller size (--size; size= in Python)"
         )
-    from ..wgsl import WGSL
-
     resources = resources or default_resources()
     textures = stages.Textures(resources)
-    frame = interface.frame_values(scene, width, height)
+    description = describe_frame(
+        scene, width, height, backend="numpy", target_format=target_format,
+        sample_count=sample_count, lod=lod, resources=resources,
+    )  # fmt: skip
+    frame = description.values
     draws = []
-    shown = culling.visible(scene, width, height, resources)  # as the GPU renderer leaves out
-    for obj in (o for o, s in zip(scene.drawables(), shown, strict=True) if s):
-        material = scene.material_of(obj)
-        if material.shader_file is not None:
-            raise A4Error(
-                f"material {material.name!r} uses the user shader {material.shader_file}; the "
-                "numpy backend only has float64 versions of the seven built-in shaders — "
-                "render this scene with --backend wgsl or glsl",
-                file=material.origin.file,
-                line=material.origin.line,
-            )
-        variant = derive_variant(scene, material, "wgsl", WGSL.scan_source)
+    for d in description.drawn:
+        if (d.state.depth_compare, d.state.depth_write) != ("less-equal", True):
+            raise A4Error(f"the numpy backend has no depth test {d.state.depth_compare!r}")
         draw = stages.DrawInputs(
-            obj,
-            material,
-            variant,
-            stages.providers(scene, material, variant, textures, filtering),
-            interface.object_normal_matrix(obj),
-            stages.normal_texture(scene, material, variant, textures),
+            d.obj,
+            d.material,
+            d.variant,
+            stages.providers(scene, d.material, d.variant, textures, filtering),
+            interface.object_normal_matrix(d.obj),
+            stages.normal_texture(scene, d.material, d.variant, textures),
         )
-        assert obj.mesh is not None
-        mesh = resources.mesh(scene.meshes[obj.mesh], tangents="TANGENTS" in variant.flags)
+        mesh = resources.mesh(d.mesh, tangents="TANGENTS" in d.variant.flags)
         clip, varyings = stages.vertex_stage(draw, mesh, frame)
         prims = stages.primitives(clip, varyings, mesh.indices)
         near_w = scene.camera.near if not scene.camera.orthographic else 1.0
         draws.append((draw, raster.clip_primitives(prims, frame.view_projection, near_w)))
-    return PreparedScene(width, height, frame, draws)
+    return PreparedScene(width, height, frame, draws, [d.state for d in description.drawn])
 
 
 def rasterize_and_shade(
@@ -154,9 +151,9 @@ def rasterize_and_shade(
     buffer = raster.FragmentBuffer.empty(width, height)
     screens = []
     triangles = covered = 0
-    for index, (draw, prims) in enumerate(prepared.draws):
+    for index, ((_, prims), state) in enumerate(zip(prepared.draws, prepared.states)):
         screen = raster.to_screen(
-            prims, width, height, jitter, clockwise=transforms.mirrors(draw.obj.world)
+            prims, width, height, jitter, front_face=state.front_face, cull_mode=state.cull_mode
         )
         triangles += len(screen.triangles)
         covered += raster.rasterize(screen, buffer, index)
@@ -187,13 +184,14 @@ def render_float(
     resources: ResourceCache | None = None,
     jitter: tuple[float, float] = (0.0, 0.0),
     filtering: str = "exact",
+    lod: str = "declared",
 ) -> NumpyFrame:
     """Render ``scene`` in float64: the shader's colour values, not clamped.
 
     ``jitter`` (pixels) samples every pixel at its centre + jitter instead of its centre;
-    ``filtering`` as in :func:`prepare`.
+    ``filtering`` and ``lod`` as in :func:`prepare`.
     """
-    prepared = prepare(scene, width, height, resources=resources, filtering=filtering)
+    prepared = prepare(scene, width, height, resources=resources, filtering=filtering, lod=lod)
     return rasterize_and_shade(prepared, jitter)
 
 
@@ -223,6 +221,7 @@ def render_supersampled(
     clamp: bool = False,
     resources: ResourceCache | None = None,
     filtering: str = "exact",
+    lod: str = "declared",
 ) -> np.ndarray:
     """(H, W, 4) float64: the mean of grid² renders jittered over each pixel (a box filter).
 
@@ -232,7 +231,7 @@ def render_supersampled(
     total = np.zeros((height, width, 4))
     offsets = supersample_offsets(grid)
     # The vertex stage and clipping are shared by every offset.
-    prepared = prepare(scene, width, height, resources=resources, filtering=filtering)
+    prepared = prepare(scene, width, height, resources=resources, filtering=filtering, lod=lod)
     for offset in offsets:
         color = rasterize_and_shade(prepared, offset).color
         total += np.clip(color, 0.0, 1.0) if clamp else color
@@ -254,6 +253,7 @@ def render_numpy(
     supersample: int = 1,
     resources: ResourceCache | None = None,
     filtering: str = "exact",
+    lod: str = "declared",
 ) -> np.ndarray:
     """Render ``scene`` at width×height: (H, W, 4), row 0 at the top, like the GPU backends
     (uint8 for rgba8unorm, float32 otherwise).
@@ -262,18 +262,14 @@ def render_numpy(
     sample positions, one shading per pixel and triangle at the pixel centre, the resolve the
     mean of the stored samples (an rgba8 target stores each sample as a byte first).
     ``supersample`` = k averages k×k jittered samples per pixel in float64 before the output
-    conversion (a box-filtered reference).  ``filtering`` as in :func:`prepare`.
+    conversion (a box-filtered reference).  ``filtering`` and ``lod`` as in :func:`prepare`.
     """
-    if target_format not in TARGET_FORMATS:
-        to_target(np.zeros((1, 1, 4)), target_format)  # raises the A4Error
+    check_target(target_format, sample_count)
     if supersample < 1:
         raise A4Error(f"supersample must be at least 1, got {supersample}")
-    if sample_count not in (1, 4):
-        raise A4Error(f"MSAA sample count must be 1 or 4, got {sample_count}")
-    if sample_count > 1 and target_format == "rgba32float":
-        raise A4Error("rgba32float targets do not support multisampling; use rgba16float")
+    how = {"resources": resources, "filtering": filtering, "lod": lod}
     if sample_count == 4:
-        prepared = prepare(scene, width, height, resources=resources, filtering=filtering)
+        prepared = prepare(scene, width, height, **how)
         samples = []
         for x, y in STANDARD_4X:
             color = rasterize_and_shade(prepared, (x - 0.5, y - 0.5), shade_at_centre=True).color
@@ -281,9 +277,7 @@ def render_numpy(
             samples.append(stored.astype(np.float64) / (255.0 if stored.dtype == np.uint8 else 1))
         return to_target(np.mean(samples, axis=0), target_format)
     if supersample == 1:
-        color = render_float(scene, width, height, resources=resources, filtering=filtering).color
+        color = render_float(scene, width, height, **how).color  # type: ignore[arg-type]
     else:
-        color = render_supersampled(
-            scene, width, height, supersample, resources=resources, filtering=filtering
-        )
+        color = render_supersampled(scene, width, height, supersample, **how)  # type: ignore[arg-type]
     return to_target(color, target_format)

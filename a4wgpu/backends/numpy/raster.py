@@ -14,9 +14,9 @@ What the GPU does, step by step, and what this module does the same way:
   depth = z/w.  For coverage X and Y are snapped to 1/256 pixel (8 sub-pixel bits, as
   llvmpipe), after which every coverage decision is exact integer arithmetic; interpolation
   (depth and varyings) uses the unsnapped positions, as llvmpipe's setup does.
-* **Culling**: front faces are counter-clockwise in normalised device coordinates (y up), i.e.
-  negative signed area in the y-down framebuffer (clockwise for a mirrored object's draw); back
-  faces and zero-area triangles are dropped.
+* **Culling**: as the draw state says (``frame.DrawState``): front faces counter-clockwise in
+  normalised device coordinates (y up), i.e. negative signed area in the y-down framebuffer
+  (clockwise for a mirrored object's draw); back faces and zero-area triangles are dropped.
 * **Coverage**: pixel (px, py) is sampled at its centre (px + ½, py + ½).  A centre exactly on
   an edge belongs to the triangle only if the edge is a *top* edge (horizontal, interior below)
   or a *left* edge (interior to its right): the top-left rule of Vulkan and D3D, so a pixel on
@@ -252,14 +252,15 @@ def to_screen(
     height: int,
     offset: tuple[float, float] = (0.0, 0.0),
     *,
-    clockwise: bool = False,
+    front_face: str = "ccw",
+    cull_mode: str = "back",
 ) -> ScreenTriangles:
-    """Viewport transform, sub-pixel snapping and back-face culling of clipped primitives.
+    """Viewport transform, sub-pixel snapping and face culling of clipped primitives.
 
     ``offset`` (in pixels) moves the sample point of every pixel from its centre to centre +
     offset (the geometry moves the other way): sub-pixel jitter for a supersampled reference.
-    ``clockwise``: front faces are the clockwise ones (a mirrored object's draw, as the GPU
-    renderer's pipeline for det(mWorld) < 0).
+    ``front_face``, ``cull_mode``: the draw state's (``frame.DrawState``; ``cw`` fronts for a
+    mirrored object's draw, as the GPU renderer's pipeline for det(mWorld) < 0).
     """
     clip = prims.clip
     w = clip[:, 3]
@@ -277,10 +278,14 @@ def to_screen(
     area = (p1[:, 0] - p0[:, 0]) * (p2[:, 1] - p0[:, 1]) - (p2[:, 0] - p0[:, 0]) * (
         p1[:, 1] - p0[:, 1]
     )
-    # CCW in NDC (y up) is negative area in the y-down framebuffer: those are the front faces.
+    # CCW in NDC (y up) is negative area in the y-down framebuffer.  Zero-area triangles are
+    # neither front nor back: always dropped.
+    front = area > 0 if front_face == "cw" else area < 0
+    back = (area != 0) & ~front
+    keep = {"back": front, "front": back, "none": front | back}[cull_mode]
     # Swapping two vertices makes the area positive, the orientation the edge functions use.
-    front = tris[area > 0] if clockwise else tris[area < 0][:, [0, 2, 1]]
-    return ScreenTriangles(front, fixed, np.stack([x, y], 1), clip[:, 2] / safe_w, 1.0 / safe_w)
+    kept = np.where((area < 0)[keep, None], tris[keep][:, [0, 2, 1]], tris[keep])
+    return ScreenTriangles(kept, fixed, np.stack([x, y], 1), clip[:, 2] / safe_w, 1.0 / safe_w)
 
 
 @dataclass

@@ -1,9 +1,10 @@
 // a4wgpu's exported page: draws the scene of window.A4WGPU_SCENE (written by `a4wgpu export`)
 // with WebGPU, as the offscreen renderer does (a4wgpu/backends/gpu.py): the same assembled WGSL
-// modules, bind groups 0 (frame) / 1 (object) / 2 (material: uniform, sampler, textures), one
-// vertex buffer per attribute, depth32float with less-equal and depth write, back faces culled,
-// counter-clockwise fronts, an rgba8unorm target cleared to the background.  The target is then
-// copied texel for texel into an rgba8unorm canvas, so the page shows the PNG's linear values.
+// modules, bind groups 0 (frame) / 1 (object) / 2 (material: uniform, sampler, textures), and
+// the draw state, vertex layout, sampler state, target and clear colour of the frame
+// description (a4wgpu/backends/frame.py), which scene.js carries as data: this script states
+// none of them.  The target is then copied texel for texel into a canvas of its format, so the
+// page shows the PNG's linear values.
 //
 // The camera and exposure keys are those of `a4wgpu view` (a4wgpu/viewer/camera_control.py,
 // whose constants arrive in scene.controls).  For tools: window.a4wgpu.ready (resolved once the
@@ -263,10 +264,7 @@
     const uniformLayout = device.createBindGroupLayout({
       entries: [{ binding: 0, visibility: S.VERTEX | S.FRAGMENT, buffer: { type: "uniform" } }],
     });
-    const sampler = device.createSampler({
-      magFilter: "linear", minFilter: "linear", mipmapFilter: "nearest",
-      addressModeU: "clamp-to-edge", addressModeV: "clamp-to-edge", addressModeW: "clamp-to-edge",
-    });
+    const sampler = device.createSampler(scene.sampler);
 
     // Modules (one per WGSL variant, two per GLSL one): a compile error or warning is shown,
     // not swallowed.
@@ -280,6 +278,7 @@
       return module;
     }));
     timings.modules = performance.now();
+    const pipelineStates = api.pipelineStates = [];  // what each pipeline was built with
     const pipelines = await Promise.all(scene.pipelines.map(async (p) => {
       const materialLayout = device.createBindGroupLayout({
         entries: p.material.map((e) => {
@@ -290,20 +289,15 @@
           return entry;
         }),
       });
+      // The fixed state and vertex buffers as shipped (frame.pipeline_state, camelCase).
+      const { buffers, primitive, depthStencil, multisample, targets } = p.state;
+      pipelineStates.push({ buffers, primitive, depthStencil, multisample, targets });
       const pipeline = await device.createRenderPipelineAsync({
         label: p.key,
         layout: device.createPipelineLayout({ bindGroupLayouts: [uniformLayout, uniformLayout, materialLayout] }),
-        vertex: {
-          module: modules[p.vertex[0]], entryPoint: p.vertex[1],
-          buffers: p.attributes.map((a, i) => ({
-            arrayStride: a.stride, stepMode: "vertex",
-            attributes: [{ format: a.format, offset: 0, shaderLocation: i }],
-          })),
-        },
-        primitive: { topology: "triangle-list", frontFace: p.frontFace, cullMode: "back" },
-        depthStencil: { format: "depth32float", depthWriteEnabled: true, depthCompare: "less-equal" },
-        multisample: { count: 1 },
-        fragment: { module: modules[p.fragment[0]], entryPoint: p.fragment[1], targets: [{ format: "rgba8unorm" }] },
+        vertex: { module: modules[p.vertex[0]], entryPoint: p.vertex[1], buffers },
+        primitive, depthStencil, multisample,
+        fragment: { module: modules[p.fragment[0]], entryPoint: p.fragment[1], targets },
       });
       return { pipeline, materialLayout };
     }));
@@ -380,13 +374,13 @@
     const homeFrame = new Float32Array(bytes(scene.frame.data).slice().buffer);
     const frameBuffer = buffer(scene.frame.data, U.UNIFORM);
     const frameGroup = device.createBindGroup({ layout: uniformLayout, entries: [{ binding: 0, resource: { buffer: frameBuffer } }] });
-    const target = device.createTexture({ size: [width, height], format: "rgba8unorm", usage: T.RENDER_ATTACHMENT | T.COPY_SRC });
-    const depth = device.createTexture({ size: [width, height], format: "depth32float", usage: T.RENDER_ATTACHMENT });
+    const target = device.createTexture({ size: [width, height], format: scene.targetFormat, usage: T.RENDER_ATTACHMENT | T.COPY_SRC });
+    const depth = device.createTexture({ size: [width, height], format: scene.depthFormat, usage: T.RENDER_ATTACHMENT });
     const canvas = document.getElementById("view");
     canvas.width = width;
     canvas.height = height;
     const context = canvas.getContext("webgpu");
-    context.configure({ device, format: "rgba8unorm", usage: T.RENDER_ATTACHMENT | T.COPY_DST | T.COPY_SRC, alphaMode: "opaque" });
+    context.configure({ device, format: scene.targetFormat, usage: T.RENDER_ATTACHMENT | T.COPY_DST | T.COPY_SRC, alphaMode: "opaque" });
     const controller = new Controller(scene.frame.world, scene.frame.exposure, scene.controls);
 
     // The frame block for the controller's camera: the exported bytes at the scene's own
@@ -411,13 +405,12 @@
       return f;
     }
 
-    const [br, bg, bb] = scene.background;
     // `also(encoder, canvasTexture)`: more commands in the frame's submission (readCanvas).
     function draw(also) {
       device.queue.writeBuffer(frameBuffer, 0, frameFloats());
       const encoder = device.createCommandEncoder();
       const pass = encoder.beginRenderPass({
-        colorAttachments: [{ view: target.createView(), clearValue: [br, bg, bb, 1], loadOp: "clear", storeOp: "store" }],
+        colorAttachments: [{ view: target.createView(), clearValue: scene.clear, loadOp: "clear", storeOp: "store" }],
         depthStencilAttachment: { view: depth.createView(), depthClearValue: 1, depthLoadOp: "clear", depthStoreOp: "store" },
       });
       pass.setBindGroup(0, frameGroup);

@@ -58,10 +58,11 @@ struct Material {
 const NUM_LIGHTS: i32 = 2;  // the scene's point lights (Variant.lights)
 fn num_lights() -> i32 { return NUM_LIGHTS; }
 
-// Vertex attributes, located in the order of Variant.attributes (a4wgpu/shaders/variants.py).
-// NO_NORMAL, NO_UV: a built-in shader that never reads them streams no normal, no uv.
+// The vertex attributes the variant streams, located in the order of Variant.attributes: a
+// struct generated from a4wgpu/shaders/attributes.py.  NO_NORMAL, NO_UV: a built-in shader that
+// never reads them streams no normal, no uv.
 struct VertexInput {
-    @location(0) vPosition: vec4<f32>,     // fed by float32x3: w reads as 1
+    @location(0) vPosition: vec4<f32>,  // fed by float32x3: w reads as 1
     @location(1) vNormal: vec3<f32>,
     @location(2) vUV: vec2<f32>,
 };

@@ -58,12 +58,15 @@ struct Material {
 const NUM_LIGHTS: i32 = 2;  // the scene's point lights (Variant.lights)
 fn num_lights() -> i32 { return NUM_LIGHTS; }
 
-// Vertex attributes, located in the order of Variant.attributes (a4wgpu/shaders/variants.py).
-// NO_NORMAL, NO_UV: a built-in shader that never reads them streams no normal, no uv.
+// The vertex attributes the variant streams, located in the order of Variant.attributes: a
+// struct generated from a4wgpu/shaders/attributes.py.  NO_NORMAL, NO_UV: a built-in shader that
+// never reads them streams no normal, no uv.
 struct VertexInput {
-    @location(0) vPosition: vec4<f32>,     // fed by float32x3: w reads as 1
+    @location(0) vPosition: vec4<f32>,  // fed by float32x3: w reads as 1
     @location(1) vNormal: vec3<f32>,
     @location(2) vUV: vec2<f32>,
+    @location(3) vDPdu: vec3<f32>,
+    @location(4) vDPdv: vec3<f32>,
 };
 
 // The normal and uv attributes, zero where the variant streams none.
@@ -282,11 +285,6 @@ fn height_at(uv: vec2<f32>) -> f32 {
     return dot(getNormalColor(uv).rgb, vec3<f32>(1.0 / 3.0));
 }
 
-struct UVFrame {
-    @location(3) vDPdu: vec3<f32>,
-    @location(4) vDPdv: vec3<f32>,
-};
-
 fn texel_height(texel: vec2<i32>) -> f32 {
     return dot(textureLoad(tNormal, texel, 0).rgb, vec3<f32>(1.0 / 3.0));
 }
@@ -332,9 +330,9 @@ fn displaced_normal(N: vec3<f32>, uv: vec2<f32>, dPdu: vec3<f32>, dPdv: vec3<f32
 }
 
 @vertex
-fn vs_main(in: VertexInput, frame_uv: UVFrame) -> Varyings {
+fn vs_main(in: VertexInput) -> Varyings {
     let p = in.vPosition.xyz + in.vNormal * height_at(in.vUV) * material.dispMagnitude;
-    let n = displaced_normal(in.vNormal, in.vUV, frame_uv.vDPdu, frame_uv.vDPdv);
+    let n = displaced_normal(in.vNormal, in.vUV, in.vDPdu, in.vDPdv);
     return surface_varyings(p, n, in.vUV);
 }
 

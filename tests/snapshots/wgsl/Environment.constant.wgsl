@@ -39,10 +39,11 @@ struct Material {
 // num_lights(): the light count, a const of the variant (a4wgpu/shaders/interface.py).
 fn num_lights() -> i32 { return frame.numLights; }
 
-// Vertex attributes, located in the order of Variant.attributes (a4wgpu/shaders/variants.py).
-// NO_NORMAL, NO_UV: a built-in shader that never reads them streams no normal, no uv.
+// The vertex attributes the variant streams, located in the order of Variant.attributes: a
+// struct generated from a4wgpu/shaders/attributes.py.  NO_NORMAL, NO_UV: a built-in shader that
+// never reads them streams no normal, no uv.
 struct VertexInput {
-    @location(0) vPosition: vec4<f32>,     // fed by float32x3: w reads as 1
+    @location(0) vPosition: vec4<f32>,  // fed by float32x3: w reads as 1
 };
 
 // The normal and uv attributes, zero where the variant streams none.
