@@ -24,7 +24,7 @@ from ..resources.loader import ResourceCache, SlotCache, decl_slot
 from ..resources.mesh import Mesh
 from ..scene.model import MaterialDecl, MeshDecl, Scene
 from ..shaders import interface
-from ..shaders.variants import Variant
+from ..shaders.variants import Variant, derive_variant
 from . import ShaderBackend, shader_backend
 from . import frame as frames
 from .device import get_device
@@ -93,6 +93,12 @@ class GpuRenderer:
         return self.shader_backends.get(name) or shader_backend(name)
 
     # -- what a scene needs
+
+    def variant(self, scene: Scene, material: MaterialDecl, backend: str) -> Variant:
+        """``material``'s variant on ``backend`` with this renderer's shader backends (as
+        ``describe`` derives it for an rgba8unorm, single-sample target)."""
+        scan = self.shader_backend(backend).scan_source
+        return derive_variant(scene, material, backend, scan)
 
     def check_size(self, width: int, height: int, bytes_per_pixel: int = 4) -> None:
         """The target must fit the device per side and its read-back in one buffer."""
