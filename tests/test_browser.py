@@ -890,3 +890,32 @@ def test_glsl_page_without_naga_wasm_says_how_to_get_it(tmp_path, capsys, monkey
         "A4WGPU_NAGA_WASM at its folder)\n"
     )
     assert not (tmp_path / "web").exists()
+
+
+def test_the_page_builds_its_pipelines_from_the_frame_description(browser, tmp_path, monkeypatch):
+    """The page states no draw state of its own: with the frame description's cull mode turned
+    to ``none`` (one change, in ``frame.draw_state``), the page, the GPU renderer and the numpy
+    reference all draw the plane that faces away, and every pipeline the page built has exactly
+    the shipped state — ``frame.pipeline_state`` of the description, in WebGPU's names."""
+    from a4wgpu.backends import frame
+    from a4wgpu.web.bundle import build_bundle, camel_case
+
+    (tmp_path / "back.xml").write_text(BACK_FACES)
+    scene = load_scene(tmp_path / "back.xml")
+    culled_both = render(scene, (64, 48))
+    state = frame.draw_state
+    monkeypatch.setattr(
+        frame, "draw_state", lambda *a: dataclasses.replace(state(*a), cull_mode="none")
+    )
+    html = export_page(scene, tmp_path / "page", (64, 48))
+    page, web = page_pixels(browser, html)
+    built = page.evaluate("window.a4wgpu.pipelineStates")
+    page.close()
+    described = frame.describe_frame(scene, 64, 48, cull=False)
+    want = [camel_case(frame.pipeline_state(d.state, d.layout)) for d in described.draws]
+    assert built and all(b in want for b in built), (built, want)
+    assert build_bundle(scene, 64, 48).description["pipelines"][0]["state"] == built[0]
+    for img in (web, render(scene, (64, 48)), render(scene, (64, 48), backend="numpy")):
+        white = (img[..., :3] == 255).all(-1)
+        assert white[:, :32].sum() > 50 and white[:, 32:].sum() > 50  # both planes now
+    assert not (culled_both[:, 32:, :3] == 255).all(-1).any()  # before: the facing one only
