@@ -78,6 +78,7 @@ class DrawState:
     depth_write: bool = True
     target_format: str = "rgba8unorm"
     sample_count: int = 1
+    alpha_to_coverage: bool = False
 
 
 @dataclass(frozen=True)
@@ -251,7 +252,10 @@ def pipeline_state(state: DrawState, layout: tuple[VertexAttribute, ...]) -> dic
             "depth_write_enabled": state.depth_write,
             "depth_compare": state.depth_compare,
         },
-        "multisample": {"count": state.sample_count},
+        "multisample": {
+            "count": state.sample_count,
+            "alpha_to_coverage_enabled": state.alpha_to_coverage,
+        },
         "targets": [{"format": state.target_format}],
     }
 
