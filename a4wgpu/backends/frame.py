@@ -78,7 +78,6 @@ class DrawState:
     depth_write: bool = True
     target_format: str = "rgba8unorm"
     sample_count: int = 1
-    alpha_to_coverage: bool = False
 
 
 @dataclass(frozen=True)
@@ -252,10 +251,7 @@ def pipeline_state(state: DrawState, layout: tuple[VertexAttribute, ...]) -> dic
             "depth_write_enabled": state.depth_write,
             "depth_compare": state.depth_compare,
         },
-        "multisample": {
-            "count": state.sample_count,
-            "alpha_to_coverage_enabled": state.alpha_to_coverage,
-        },
+        "multisample": {"count": state.sample_count},
         "targets": [{"format": state.target_format}],
     }
 

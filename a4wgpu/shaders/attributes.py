@@ -46,7 +46,6 @@ ATTRIBUTES: dict[str, Attribute] = {
         # DispMapped +DISPLACED_NORMALS: ∂P/∂u, ∂P/∂v with their lengths (resources/uv_frame.py)
         Attribute("vDPdu", "vec3<f32>", "float32x3", 12, "DISPLACED_NORMALS", "dpdu"),
         Attribute("vDPdv", "vec3<f32>", "float32x3", 12, "DISPLACED_NORMALS", "dpdv"),
-        Attribute("vExperiment", "vec3<f32>", "float32x3", 12, source="normals"),
     )
 }  # fmt: skip
 

@@ -67,7 +67,6 @@ struct VertexInput {
     @location(2) vUV: vec2<f32>,
     @location(3) vDPdu: vec3<f32>,
     @location(4) vDPdv: vec3<f32>,
-    @location(5) vExperiment: vec3<f32>,
 };
 
 // The normal and uv attributes, zero where the variant streams none.

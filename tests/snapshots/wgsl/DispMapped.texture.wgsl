@@ -65,7 +65,6 @@ struct VertexInput {
     @location(0) vPosition: vec4<f32>,  // fed by float32x3: w reads as 1
     @location(1) vNormal: vec3<f32>,
     @location(2) vUV: vec2<f32>,
-    @location(3) vExperiment: vec3<f32>,
 };
 
 // The normal and uv attributes, zero where the variant streams none.

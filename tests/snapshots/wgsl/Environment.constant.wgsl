@@ -44,7 +44,6 @@ fn num_lights() -> i32 { return frame.numLights; }
 // never reads them streams no normal, no uv.
 struct VertexInput {
     @location(0) vPosition: vec4<f32>,  // fed by float32x3: w reads as 1
-    @location(1) vExperiment: vec3<f32>,
 };
 
 // The normal and uv attributes, zero where the variant streams none.

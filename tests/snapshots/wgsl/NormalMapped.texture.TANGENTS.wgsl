@@ -49,7 +49,6 @@ struct VertexInput {
     @location(1) vNormal: vec3<f32>,
     @location(2) vUV: vec2<f32>,
     @location(3) vTangent: vec4<f32>,  // xyz tangent along +u, w = handedness
-    @location(4) vExperiment: vec3<f32>,
 };
 
 // The normal and uv attributes, zero where the variant streams none.
