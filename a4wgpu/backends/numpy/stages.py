@@ -1,8 +1,9 @@
 """The vertex and fragment stages of the seven shaders in float64, mirroring ``wgsl/*.wgsl``.
 
-The variant (providers and flags) comes from the very same ``derive_variant`` the GPU renderer
-uses on the WGSL source, so this backend calls a texture provider exactly where the GPU samples
-a texture, and takes the ``TANGENTS`` branch exactly where the WGSL does.
+The variant (providers and flags) is declared, not read from the WGSL (``declared_variant``:
+``BUILTIN_PROVIDERS`` and the material's flags; a test checks the WGSL and GLSL texts call
+exactly those providers), so this backend calls a texture provider where the GPU samples a
+texture and takes the ``TANGENTS`` branch where the WGSL does, without trusting the product.
 
 Varyings are packed per vertex as columns: worldPos 0:3, worldNormal 3:6, uv 6:8 and, with
 ``TANGENTS``, worldTangent 8:12 (xyz, handedness w).
