@@ -64,7 +64,8 @@ def test_pruned_variants_render_the_unpruned_picture(gpu, path, monkeypatch):
     scene = load_scene(path)
     pruned = gpu.prepare(scene, 40, 30, target_format="rgba32float")
     monkeypatch.setattr(frame, "derive_variant", unpruned(frame.derive_variant))
-    full = GpuRenderer(gpu.device, gpu.resources).prepare(scene, 40, 30, target_format="rgba32float")
+    unpruned_gpu = GpuRenderer(gpu.device, gpu.resources)
+    full = unpruned_gpu.prepare(scene, 40, 30, target_format="rgba32float")
     assert any(len(a.attributes) < len(b.attributes) for a, b in zip(pruned.draws, full.draws))
     image = pruned.render()
     assert np.array_equal(image, full.render()) and image[..., :3].max() > 0.05

@@ -219,5 +219,6 @@ def test_web_bundle_sends_the_render_origin_and_the_winding(tmp_path):
     description = build_bundle(scene, 16, 12).description
     assert description["frame"]["origin"] == [1e6, 0.0, 6.0]
     pipelines = description["pipelines"]
-    faces = [pipelines[d["pipeline"]]["state"]["primitive"]["frontFace"] for d in description["draws"]]
+    states = [pipelines[d["pipeline"]]["state"] for d in description["draws"]]
+    faces = [s["primitive"]["frontFace"] for s in states]
     assert faces == ["cw", "ccw"]
