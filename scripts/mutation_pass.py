@@ -169,8 +169,10 @@ MUTATIONS = [
        "return stretch * focal * (1.0 + corner) / nearest / 3.0", tests=("tests/test_lod.py",)),
     _m(X, "grade's default tolerance 4 → 20/255", "a4wgpu/commands/grade.py", "default=4 / 255", "default=20 / 255",
        tests=("tests/test_grade.py",), select="default_tolerance"),
-    _m(X, "exported page's back-face culling off", "a4wgpu/web/page/a4wgpu.js", 'frontFace: p.frontFace, cullMode: "back"',
-       'frontFace: p.frontFace, cullMode: "none"', tests=("tests/test_browser.py",), select="back_faces"),
+    _m(X, "exported page's back-face culling off", "a4wgpu/web/bundle.py",
+       '"state": camel_case(frames.pipeline_state(d.state, d.layout)),',
+       '"state": camel_case(frames.pipeline_state(dataclasses.replace(d.state, cull_mode="none"), d.layout)),',
+       tests=("tests/test_browser.py",), select="back_faces"),
 ]  # fmt: skip
 
 
