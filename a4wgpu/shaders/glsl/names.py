@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 
+from ..attributes import ATTRIBUTES
 from ..providers import TEXTURE_BINDINGS
 
 STAGES = ("vertex", "fragment")
@@ -62,8 +63,9 @@ SEMANTICS = {
 SEMANTIC_OF = {v: k for k, v in SEMANTICS.items() if v is not None}
 # the framework's regex for the binding comment, applied to the declaration's line
 SEM_COMMENT = re.compile(r"(\w+)\s*;\s*//\s*sem\s*\(\s*(\w+)\s*(\d+)\s*\)\s*$", re.I)
-# names bound without a comment: the framework's own shaders' names, and the package's extras
-FALLBACK_ATTRIBUTES = frozenset((*SEMANTIC_OF, "vDPdu", "vDPdv"))
+# names bound without a comment: the framework's own shaders' names and every attribute of the
+# table (``shaders/attributes.py``), located where the variant streams it
+FALLBACK_ATTRIBUTES = frozenset((*SEMANTIC_OF, *ATTRIBUTES))
 VARYING_TYPES = frozenset(
     [
         "float",
