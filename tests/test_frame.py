@@ -139,3 +139,17 @@ def test_a_new_attribute_is_one_row_of_the_table(gpu, scenes_dir, monkeypatch):
     ]
     assert len(page["draws"][0]["vertex"]) == len(layout)
     assert f"vExtra (float32x3 @location({location}))" in make_plan(scene).describe()
+
+
+def test_the_numpy_draw_state_is_the_gpus(gpu, scenes_dir):
+    """The float64 reference rasterises with the very draw state the GPU pipelines are built
+    with: culling, winding, depth test, target and sample count."""
+    scene = load_scene(scenes_dir / "TestScenePhong.xml")
+    from a4wgpu.backends import numpy as numpy_backend
+
+    for fmt, samples in (("rgba8unorm", 1), ("rgba16float", 4)):
+        gpu_states = [d.state for d in gpu.describe(scene, 16, 12, target_format=fmt,
+                                                    sample_count=samples).drawn]  # fmt: skip
+        cpu = numpy_backend.prepare(scene, 16, 12, target_format=fmt, sample_count=samples)
+        assert cpu.states == gpu_states
+        assert {(s.target_format, s.sample_count) for s in cpu.states} == {(fmt, samples)}

@@ -285,13 +285,11 @@ def describe_frame(
 
     def variant_of(material: MaterialDecl) -> Variant:
         language = language_of(material) if language_of else backend
+        target = {"target_format": target_format, "sample_count": sample_count}
         if language == "numpy":
-            return declared_variant(scene, material)
+            return declared_variant(scene, material, **target)
         scan = shader_backends(language).scan_source
-        return derive_variant(
-            scene, material, language, scan, target_format=target_format,
-            sample_count=sample_count,
-        )  # fmt: skip
+        return derive_variant(scene, material, language, scan, **target)
 
     variants: dict[str, Variant] = {}
     draws = []

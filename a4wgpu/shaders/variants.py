@@ -118,7 +118,14 @@ def provider_kinds(
     return providers
 
 
-def declared_variant(scene: Scene, material: MaterialDecl, backend: str = "numpy") -> Variant:
+def declared_variant(
+    scene: Scene,
+    material: MaterialDecl,
+    backend: str = "numpy",
+    *,
+    target_format: str = "rgba8unorm",
+    sample_count: int = 1,
+) -> Variant:
     """The variant of a built-in shader from declared data alone (``BUILTIN_PROVIDERS``, the
     material's flags), no shader text read: what the float64 reference draws."""
     if material.shader_file is not None:
@@ -135,6 +142,8 @@ def declared_variant(scene: Scene, material: MaterialDecl, backend: str = "numpy
         backend=backend,
         providers=tuple(provider_kinds(scene, material, slots)),
         flags=material_flags(material),
+        target_format=target_format,
+        sample_count=sample_count,
     )
 
 
