@@ -43,7 +43,7 @@ class ObjectPlan:
     drawn: MeshDecl  # with --lod
     triangles: int  # declared
     drawn_triangles: int
-    culled: bool
+    culled: str | None  # why it is left out (the frame description's reason); None: drawn
 
 
 def streams(variant: Variant) -> list[str]:
@@ -166,7 +166,7 @@ class Plan:
         )
         for o in self.objects:
             if o.culled:
-                lines.append(f"  {o.name}: not drawn (outside the view frustum)")
+                lines.append(f"  {o.name}: not drawn ({o.culled})")
                 continue
             row = f"  {o.name}: mesh {o.mesh.name} ({_generator_text(o.mesh)}), {o.triangles:,}"
             row += " triangles"
@@ -233,6 +233,6 @@ def make_plan(
         drawn_triangles = resources.mesh(d.mesh).triangle_count if visible else 0
         objects.append(
             ObjectPlan(d.name, d.material.name, d.declared, d.mesh, triangles, drawn_triangles,
-                       not visible)
+                       d.culled)
         )  # fmt: skip
     return Plan(scene, backend, list(materials.values()), objects, size, lod, frame)

@@ -46,6 +46,11 @@ STRADDLING = """
 """
 
 
+def culled(scene, gpu) -> list[str]:
+    """The drawables the frame description leaves out (as ``a4wgpu plan`` lists them)."""
+    return [d.name for d in gpu.describe(scene, W, H).draws if d.culled]
+
+
 def _scene(tmp_path, body: str, name: str, disp: float = 0.0):
     path = tmp_path / f"{name}.xml"
     path.write_text(HEAD.format(disp=disp) + body + "</scene>")
@@ -55,7 +60,7 @@ def _scene(tmp_path, body: str, name: str, disp: float = 0.0):
 def test_hidden_objects_are_left_out_with_the_same_pixels(gpu, tmp_path):
     bare = _scene(tmp_path, STRADDLING, "bare")
     full = _scene(tmp_path, STRADDLING + HIDDEN, "full")
-    assert culling.culled_names(full, W, H, gpu.resources) == ["Behind", "Beside"]
+    assert culled(full, gpu) == ["Behind", "Beside"]
     frame, ref = gpu.prepare(full, W, H), gpu.prepare(bare, W, H)
     assert [d.index_count for d in frame.draws] == [d.index_count for d in ref.draws]
     assert len(frame.draws) == 2  # Front and Edge
@@ -93,11 +98,11 @@ def test_the_displacement_grows_the_bound(gpu, tmp_path):
     t = 1 / scene.camera.projection_matrix(W, H)[0, 0]
     distance = (10.5 - t * 6) / np.hypot(1, t)  # of the sphere's centre, outside the plane
     assert 1.0 < distance < 2.0  # out undisplaced (radius 1), in displaced (radius 2)
-    assert culling.culled_names(scene, W, H, gpu.resources) == []
+    assert culled(scene, gpu) == []
     image = gpu.prepare(scene, W, H).render()
     assert image[:, -1, 1].max() > 0  # the displaced surface reaches the image
     flat = _scene(tmp_path, edge, "flat", disp=0.0)
-    assert culling.culled_names(flat, W, H, gpu.resources) == ["Out"]
+    assert culled(flat, gpu) == ["Out"]
 
 
 @pytest.mark.parametrize("seed", range(3))

@@ -104,9 +104,3 @@ def visible(
         centre, radius = object_sphere(scene, obj, scene.meshes[obj.mesh], resources)
         out.append(not sphere_outside(planes, centre, radius))
     return out
-
-
-def culled_names(scene: Scene, width: int, height: int, resources: ResourceCache) -> list[str]:
-    """Names of the drawables left out of a ``width``×``height`` frame (``a4wgpu plan``)."""
-    flags = visible(scene, width, height, resources)
-    return [o.name for o, v in zip(scene.drawables(), flags, strict=True) if not v]
