@@ -50,7 +50,7 @@ FRAME_FLOATS = {
     for slot in interface.block_layout(interface.FRAME)[0]
     if slot.field.name in ("mView", "mProj", "mViewProjection", "worldCam", "exposure")
 }
-FORMAT_VERSION = 2
+FORMAT_VERSION = 3  # 3: pipelines carry their state, the frame its clear, sampler, formats
 _EXIF_ORIENTATION = 0x0112
 GLSL_DIAGNOSTIC = "diagnostic(off, derivative_uniformity);\n"
 
@@ -336,7 +336,6 @@ def build_bundle(
         "scene": scene.name,
         "width": width,
         "height": height,
-        "background": [float(c) for c in scene.background],
         "clear": list(frame.clear),
         "targetFormat": frame.target_format,
         "depthFormat": DEPTH_FORMAT,
