@@ -45,6 +45,7 @@ import base64
 import dataclasses
 import functools
 import http.server
+import io
 import itertools
 import json
 import os
@@ -600,7 +601,9 @@ def test_the_glsl_reference_as_a_page(browser, tmp_path, monkeypatch):
             "'A valid external Instance reference no longer exists.'); };",
             "A valid external Instance reference no longer exists. (Chromium on Linux presents "
             "a WebGPU canvas through ANGLE on Vulkan: start it with --enable-unsafe-webgpu "
-            "--use-angle=vulkan --enable-features=Vulkan,VulkanFromANGLE.)",
+            "--use-angle=vulkan --enable-features=Vulkan,VulkanFromANGLE; headless without a "
+            "GPU, with --enable-unsafe-webgpu --use-angle=swiftshader --enable-features=Vulkan "
+            "--use-vulkan=swiftshader.)",
         ),
     ],
     ids=["no-navigator-gpu", "no-adapter", "insecure-origin", "linux-lost-canvas"],
@@ -1108,3 +1111,24 @@ def test_the_page_builds_its_pipelines_from_the_frame_description(browser, tmp_p
         white = (img[..., :3] == 255).all(-1)
         assert white[:, :32].sum() > 50 and white[:, 32:].sum() > 50  # both planes now
     assert not (culled_both[:, 32:, :3] == 255).all(-1).any()  # before: the facing one only
+
+
+def test_the_canvas_shows_what_read_pixels_reads(browser, tmp_path):
+    """What the compositor shows of the canvas (a DevTools screenshot of its rectangle, one
+    device pixel per CSS pixel) is, pixel for pixel, the frame readPixels() reads: the first
+    frame and one drawn after the camera turned."""
+    scene = load_scene(ROOT / "scenes" / "TestScenePhong.xml")
+    html = export_page(scene, tmp_path / "page", (64, 48))
+    page, first = page_pixels(browser, html)
+    try:
+        assert page.evaluate("window.devicePixelRatio") == 1
+        shown = [page.screenshot("#view")]
+        page.evaluate("window.a4wgpu.controller.rotate([0, 20, 0]); window.a4wgpu.draw()")
+        turned = read_pixels(page)
+        shown.append(page.screenshot("#view"))
+    finally:
+        page.close()
+    assert not np.array_equal(first, turned)
+    for png, frame in zip(shown, (first, turned)):
+        canvas = np.asarray(Image.open(io.BytesIO(png)).convert("RGBA"))
+        assert canvas.shape == frame.shape and np.array_equal(canvas, frame)

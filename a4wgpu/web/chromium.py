@@ -7,12 +7,13 @@ no polling for ``DevToolsActivePort``, and the browser exits when we close it.
 
 Flags: ``--headless=new --no-sandbox --enable-unsafe-webgpu`` — without the last,
 ``requestAdapter()`` returns null, because Chrome blocklists CPU adapters (here SwiftShader) —,
-ANGLE on Vulkan for the canvas (see ``FLAGS``), and the flags that keep Chromium off the
-network (a closed network refuses its background connections, many at a time).
+Skia on SwiftShader's Vulkan for the canvas (see ``FLAGS``), and the flags that keep Chromium
+off the network (a closed network refuses its background connections, many at a time).
 """
 
 from __future__ import annotations
 
+import base64
 import contextlib
 import fcntl
 import json
@@ -40,9 +41,14 @@ FLAGS = (
     "--enable-unsafe-webgpu",
     # Headless Chromium's default GL compositor cannot back a WebGPU canvas's swap chain
     # ("SharedImageStub: Unable to create shared image", then the device is lost at the first
-    # getCurrentTexture()); ANGLE on Vulkan (SwiftShader) can.  Both flags are needed.
-    "--use-angle=vulkan",
-    "--enable-features=Vulkan,VulkanFromANGLE",
+    # getCurrentTexture()).  With ANGLE on Vulkan the page draws, but the canvas never reaches
+    # the compositor ("Attempt to read from an uninitialized SharedImage": a screenshot, a
+    # drawImage or toDataURL of the canvas is transparent black).  Skia on Vulkan
+    # (SwiftShader, as Dawn is) with ANGLE's SwiftShader for GL shares the canvas's images
+    # with Dawn: the canvas is composited and reads back as drawn.  All three are needed.
+    "--use-angle=swiftshader",
+    "--enable-features=Vulkan",
+    "--use-vulkan=swiftshader",
     "--remote-debugging-pipe",
     "--no-first-run",
     "--no-default-browser-check",
@@ -242,6 +248,17 @@ class Page:
             text = details.get("exception", {}).get("description") or details.get("text", "")
             raise BrowserError(f"the page raised: {text.strip()}")
         return reply["result"].get("value")
+
+    def screenshot(self, selector: str) -> bytes:
+        """A PNG of what the compositor shows of the element ``selector`` (its bounding
+        rectangle at one device pixel per CSS pixel): a WebGPU canvas as presented."""
+        box = self.evaluate(
+            f"(() => {{ const r = document.querySelector({json.dumps(selector)})"
+            ".getBoundingClientRect(); return [r.x, r.y, r.width, r.height]; })()"
+        )
+        clip = dict(zip(("x", "y", "width", "height"), box), scale=1)
+        shot = self.browser.call("Page.captureScreenshot", self.session, format="png", clip=clip)
+        return base64.b64decode(shot["data"])
 
     def console(self) -> list[str]:
         """The page's console messages and uncaught exceptions so far, as text."""

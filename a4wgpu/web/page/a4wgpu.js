@@ -59,7 +59,9 @@
   // this text.
   const LINUX_HINT =
     " (Chromium on Linux presents a WebGPU canvas through ANGLE on Vulkan: start it with " +
-    "--enable-unsafe-webgpu --use-angle=vulkan --enable-features=Vulkan,VulkanFromANGLE.)";
+    "--enable-unsafe-webgpu --use-angle=vulkan --enable-features=Vulkan,VulkanFromANGLE; " +
+    "headless without a GPU, with --enable-unsafe-webgpu --use-angle=swiftshader " +
+    "--enable-features=Vulkan --use-vulkan=swiftshader.)";
 
   function fail(message) {
     const ua = navigator.userAgent;
