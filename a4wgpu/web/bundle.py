@@ -285,15 +285,11 @@ def build_bundle(
         if key not in textures:
             with located(decl):
                 if slot == "environment":
-                    pixels = resources.cubemap(decl)
-                    what = f"a face of cube map {decl.name!r}"
-                    limits.check_texture(pixels.shape[1:], what, WEBGPU_MAX_TEXTURE_2D, cube=True)
+                    pixels = resources.cubemap(decl)  # checked against the limits by describe_frame
                     files = face_files(decl.directory) if decl.directory else [None] * 6
                     images = _images(files, pixels)
                 else:
                     pixels = resources.texture(decl)[None]
-                    what = f"texture {decl.name!r}"
-                    limits.check_texture(pixels.shape[1:], what, WEBGPU_MAX_TEXTURE_2D)
                     images = _images([decl.file], pixels[:, ::-1])  # back to file order
             layers, h, w, _ = pixels.shape
             textures[key] = len(texture_list)
