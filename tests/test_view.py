@@ -1,8 +1,9 @@
 """``a4wgpu view``: the camera controller (pure), and the window under a private Xvfb.
 
 The window tests start their own Xvfb on a free display (``-displayfd`` lets the server pick
-one), drive the viewer with ``Viewer.step(dt)`` so time is deterministic, send input through
-rendercanvas's ``canvas.submit_event`` and read back the presented surface texture.
+one), drive the viewer with ``Viewer.step(dt)`` so time is deterministic, hand it input events with
+``Viewer.handle_event`` (the running loop's tests submit them to the canvas, as glfw does) and
+read back the presented surface texture.
 """
 
 from __future__ import annotations
@@ -286,14 +287,22 @@ def open_viewer(display, gpu, tmp_path):
         viewer.close()
 
 
+def key_event(name, down=True):
+    return {"event_type": "key_down" if down else "key_up", "key": name, "modifiers": ()}
+
+
 def key(viewer, name, down=True):
-    viewer.canvas.submit_event(
-        {"event_type": "key_down" if down else "key_up", "key": name, "modifiers": ()}
-    )
+    """A key, handled now (as rendercanvas's loop hands a glfw key to the viewer)."""
+    viewer.handle_event(key_event(name, down))
+
+
+def queue_key(viewer, name, down=True):
+    """A key submitted to the canvas, as glfw's callback does: the running loop delivers it."""
+    viewer.canvas.submit_event(key_event(name, down))
 
 
 def pointer(viewer, kind, x, y, button=0, buttons=()):
-    viewer.canvas.submit_event(
+    viewer.handle_event(
         {
             "event_type": kind,
             "x": x,
@@ -369,7 +378,7 @@ def test_events_move_the_camera_exactly(open_viewer):
     viewer.controller.reset()
     pointer(viewer, "pointer_down", 50, 50, button=1, buttons=(1,))
     pointer(viewer, "pointer_move", 70, 50, buttons=(1,))
-    pointer(viewer, "pointer_move", 90, 50, buttons=(1,))  # merged by rendercanvas: fine
+    pointer(viewer, "pointer_move", 90, 50, buttons=(1,))
     pointer(viewer, "pointer_up", 90, 50, button=1)
     viewer.step(0.0)
     angle = math.radians(40 * DRAG_DEGREES_PER_PIXEL)
@@ -377,7 +386,7 @@ def test_events_move_the_camera_exactly(open_viewer):
         forward(viewer.controller.world), [math.sin(angle), 0, -math.cos(angle)], atol=1e-9
     )
     viewer.controller.reset()
-    viewer.canvas.submit_event(
+    viewer.handle_event(
         {"event_type": "wheel", "dx": 0.0, "dy": -100.0, "x": 0, "y": 0, "buttons": (),
          "modifiers": ()}
     )  # fmt: skip
@@ -433,7 +442,7 @@ def test_a_broken_backend_is_an_error_not_a_fallback(open_viewer, monkeypatch):
 
 def test_real_event_loop_draws_and_closes(open_viewer):
     viewer = open_viewer(max_fps=200)
-    threading.Timer(0.4, key, (viewer, "Escape")).start()  # delivered by the loop: closes
+    threading.Timer(0.4, queue_key, (viewer, "Escape")).start()  # delivered by the loop: closes
     start = time.perf_counter()
     viewer.run()
     assert viewer.closed and viewer.frames >= 2
@@ -554,6 +563,7 @@ def _when_drawn(viewer, then, timeout=10.0):
 
 def test_idle_window_draws_nothing_and_uses_no_cpu(open_viewer):
     """Idle for 2 s: no frame and (nearly) no CPU; a held key animates, its release stops."""
+    from a4wgpu.viewer.loop import IDLE_FPS
     viewer = open_viewer(watch_interval=0.25)
     seen = {}
 
@@ -563,10 +573,11 @@ def test_idle_window_draws_nothing_and_uses_no_cpu(open_viewer):
         time.sleep(2.0)
         seen["idle_frames"] = viewer.frames - frames
         seen["idle_cpu"] = time.process_time() - cpu
-        key(viewer, "w")  # held: the camera moves, so the window draws continuously
+        seen["polling_slowly"] = viewer.loop.idle  # input polled at IDLE_FPS, not max_fps
+        queue_key(viewer, "w")  # held: the camera moves, so the window draws continuously
         time.sleep(0.5)
         seen["held_frames"] = viewer.frames - frames - seen["idle_frames"]
-        key(viewer, "w", down=False)
+        queue_key(viewer, "w", down=False)
         time.sleep(0.2)
         after = viewer.frames
         time.sleep(0.5)
@@ -578,7 +589,9 @@ def test_idle_window_draws_nothing_and_uses_no_cpu(open_viewer):
     thread.join()
     assert seen["idle_frames"] == 0, seen
     assert seen["idle_cpu"] < 0.1, seen  # was a whole core: 200 frames in 4 s
-    assert seen["held_frames"] >= 5, seen
+    assert seen["polling_slowly"], seen  # at 60 Hz the polls alone took 4 % of a core
+    # The key woke the loop: frames at max_fps (60 Hz, ~30 in 0.5 s), twice what IDLE_FPS allows.
+    assert seen["held_frames"] >= 2 * 0.5 * IDLE_FPS, seen
     assert seen["after_release"] == 0, seen
     assert viewer.closed
 
@@ -592,7 +605,7 @@ def test_ctrl_c_always_exits_cleanly(open_viewer):
     rng = random.Random(4620)
     for _ in range(30):
         viewer = open_viewer(max_fps=1000)
-        key(viewer, "d")  # keeps it drawing, so the signal lands in or between frames
+        queue_key(viewer, "d")  # keeps it drawing, so the signal lands in or between frames
         delay = rng.uniform(0.0, 0.03)
 
         def interrupt(delay=delay):

@@ -13,7 +13,9 @@ class FileWatcher:
     """Change detection by (mtime, size) of files under some folders and some single files."""
 
     def __init__(self, trees: Iterable[Path], folders: Iterable[Path], files: Iterable[Path]):
-        self.trees = [p for p in trees if p.is_dir()]  # every file below, recursively
+        # Every file below, recursively (a folder deleted later has none: its files read as
+        # deleted).
+        self.trees = list(trees)
         self.folders = list(folders)  # shader files directly inside
         self.files = list(files)
         self.state = self._scan()

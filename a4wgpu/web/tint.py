@@ -163,7 +163,7 @@ def _compute_module(name: str, path: Path) -> WgslModule:
 def package_modules() -> list[WgslModule]:
     """Every WGSL module the package can assemble (see the module docstring)."""
     from ..diagnostics.stability import legacy_lighting_chunk
-    from ..viewer.window import BLIT_WGSL
+    from ..viewer.present import BLIT_WGSL
 
     modules = []
     legacy = legacy_lighting_chunk()
@@ -183,11 +183,11 @@ def package_modules() -> list[WgslModule]:
         )
     )
     blit_origin = tuple(
-        ("a4wgpu/viewer/window.py BLIT_WGSL", i) for i in range(1, BLIT_WGSL.count("\n") + 2)
+        ("a4wgpu/viewer/present.py BLIT_WGSL", i) for i in range(1, BLIT_WGSL.count("\n") + 2)
     )
     modules.append(
         WgslModule(
-            "window blit (a4wgpu/viewer/window.py)",
+            "window blit (a4wgpu/viewer/present.py)",
             BLIT_WGSL,
             blit_origin,
             attributes=(),
