@@ -564,6 +564,7 @@ def _when_drawn(viewer, then, timeout=10.0):
 def test_idle_window_draws_nothing_and_uses_no_cpu(open_viewer):
     """Idle for 2 s: no frame and (nearly) no CPU; a held key animates, its release stops."""
     from a4wgpu.viewer.loop import IDLE_FPS
+
     viewer = open_viewer(watch_interval=0.25)
     seen = {}
 
