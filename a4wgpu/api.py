@@ -81,8 +81,8 @@ def render(
             warn_if_stopped(image, scene.path)
         return image
     if backend == "numpy":
-        from .backends.gpu import LOD_MODES
         from .backends.numpy import render_numpy
+        from .resources.lod import LOD_MODES
 
         if lod not in LOD_MODES:
             raise A4Error(f"unknown --lod {lod!r}; choose one of {', '.join(LOD_MODES)}")

@@ -68,3 +68,21 @@ def one_scene(name: str | Path, who: str = "this command") -> Path:
                       "folder that holds some", file=path)  # fmt: skip
     listed = ", ".join(p.name for p in scenes[:5]) + (", …" if len(scenes) > 5 else "")
     raise A4Error(f"{who} takes one scene; {path} holds {len(scenes)}: {listed}; name one of them")
+
+
+def scene_paths(names: list[str]) -> list[Path]:
+    """The scenes named on the command line (a folder stands for its ``*.xml``), or the
+    bundled ones when none are."""
+    if not names:
+        scenes = bundled_scenes()
+        if not scenes:
+            raise A4Error("no bundled scenes found; reinstall a4wgpu or name a scene file")
+        return scenes
+    paths: list[Path] = []
+    for name in names:
+        path = resolve_scene(name)
+        if path.is_dir():
+            paths.extend(sorted(path.glob("*.xml")) or [path])  # an empty one fails at load
+        else:
+            paths.append(path)
+    return paths

@@ -23,7 +23,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.append(str(ROOT))  # after PYTHONPATH: another checkout's package may be measured
 
 from a4wgpu.backends.gpu import renderer  # noqa: E402
-from a4wgpu.commands import parse_size, resolve_scene  # noqa: E402
+from a4wgpu.bundled import resolve_scene  # noqa: E402
+from a4wgpu.commands import parse_size  # noqa: E402
 from a4wgpu.scene.model import Scene  # noqa: E402
 from a4wgpu.scene.parser import load_scene  # noqa: E402
 

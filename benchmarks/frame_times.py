@@ -31,7 +31,8 @@ from floor import RawClear, median_time  # noqa: E402
 
 from a4wgpu.backends.device import get_device, set_adapter  # noqa: E402
 from a4wgpu.backends.gpu import renderer  # noqa: E402
-from a4wgpu.commands import parse_size, scene_paths  # noqa: E402
+from a4wgpu.bundled import scene_paths  # noqa: E402
+from a4wgpu.commands import parse_size  # noqa: E402
 from a4wgpu.scene.parser import load_scene  # noqa: E402
 
 EMPTY_SCENE = """<scene><object><name>Camera</name><data type="SceneCamera">

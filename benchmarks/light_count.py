@@ -28,7 +28,8 @@ from floor import RawClear  # noqa: E402
 
 from a4wgpu.backends.gpu import GpuRenderer, renderer  # noqa: E402
 from a4wgpu.backends.wgsl import WgslBackend  # noqa: E402
-from a4wgpu.commands import parse_size, resolve_scene  # noqa: E402
+from a4wgpu.bundled import resolve_scene  # noqa: E402
+from a4wgpu.commands import parse_size  # noqa: E402
 from a4wgpu.scene.parser import load_scene  # noqa: E402
 
 SCENES = ("TestScenePhong", "TestSceneCookTorrance", "TestSceneNormalMapped",

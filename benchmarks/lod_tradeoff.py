@@ -26,7 +26,8 @@ from floor import RawClear, median_time  # noqa: E402
 
 from a4wgpu.backends.device import get_device, set_adapter  # noqa: E402
 from a4wgpu.backends.gpu import renderer  # noqa: E402
-from a4wgpu.commands import parse_size, resolve_scene  # noqa: E402
+from a4wgpu.bundled import resolve_scene  # noqa: E402
+from a4wgpu.commands import parse_size  # noqa: E402
 from a4wgpu.diagnostics.compare import off_silhouette  # noqa: E402
 from a4wgpu.resources.lod import sphere_deviation  # noqa: E402
 from a4wgpu.scene.model import Scene  # noqa: E402

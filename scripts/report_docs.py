@@ -19,7 +19,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from a4wgpu.commands import resolve_scene  # noqa: E402
+from a4wgpu.bundled import resolve_scene  # noqa: E402
 from a4wgpu.diagnostics.report import run_report  # noqa: E402
 from a4wgpu.scene.parser import load_scene  # noqa: E402
 

@@ -156,3 +156,86 @@ def test_no_tracked_text_points_at_the_old_spec_or_at_issue_numbers():
     assert not hits, "stale references (write docs/design.md §N, or say what is meant):\n" + (
         "\n".join(hits)
     )
+
+
+# The rooms of docs/architecture.md and what each may import (its own room aside); "top" is
+# api.py, bundled.py and plan.py.  commands/ and cli.py may import everything.
+MAY_IMPORT = {
+    "errors": set(),
+    "limits": {"errors"},
+    "scene": {"errors", "limits"},
+    "resources": {"errors", "limits", "scene"},
+    "shaders": {"errors", "scene"},
+    "backends": {"errors", "limits", "scene", "resources", "shaders"},
+    "top": {"errors", "limits", "scene", "resources", "shaders", "backends"},
+    "io": {"errors"},
+    "diagnostics": {"errors", "limits", "scene", "resources", "shaders", "backends", "top", "io"},
+    "viewer": {"errors", "limits", "scene", "shaders", "backends", "top", "io"},
+    "web": {"errors", "limits", "scene", "resources", "shaders", "backends", "top", "io",
+            "viewer", "diagnostics"},
+    "grading": {"errors", "limits", "scene", "shaders", "backends", "top", "io", "diagnostics"},
+}  # fmt: skip
+# The arrows back up that the page names: a generator's type and parameters checked at load.
+BACK_UP = {
+    ("scene/parser.py", "resources.loader"),
+    ("scene/declarations.py", "resources.registry"),
+    ("scene/objects.py", "resources.registry"),
+}
+
+
+def _room(module: list[str]) -> str:
+    head = module[0]
+    return {"api": "top", "bundled": "top", "plan": "top", "cli": "commands"}.get(head, head)
+
+
+def _imports(path: Path) -> list[tuple[int, list[str]]]:
+    """(line, module under a4wgpu as parts) of each package import in ``path``, lazy ones too."""
+    import ast
+
+    parts = list(path.relative_to(ROOT / "a4wgpu").with_suffix("").parts)
+    package = parts[:-1]  # a module's (and an __init__'s) relative imports start here
+    found = []
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.ImportFrom) and node.level:
+            base = package[: len(package) - node.level + 1]
+            if node.module:
+                found.append((node.lineno, base + node.module.split(".")))
+            else:
+                found += [(node.lineno, [*base, a.name]) for a in node.names]
+        elif isinstance(node, ast.ImportFrom) and (node.module or "").startswith("a4wgpu."):
+            found.append((node.lineno, node.module.split(".")[1:]))
+        elif isinstance(node, ast.Import):
+            found += [(node.lineno, a.name.split(".")[1:]) for a in node.names
+                      if a.name.startswith("a4wgpu.")]  # fmt: skip
+    return [(line, module) for line, module in found if module]
+
+
+def test_each_room_imports_only_the_rooms_below_it():
+    """The layering of docs/architecture.md, import by import (grading once imported commands/
+    for a scene rule, api.py the GPU backend for a constant)."""
+    wrong = []
+    for path in sorted((ROOT / "a4wgpu").rglob("*.py")):
+        rel = path.relative_to(ROOT / "a4wgpu")
+        room = _room(list(rel.with_suffix("").parts))
+        if room not in MAY_IMPORT:
+            continue  # commands/, cli.py, __main__.py, the package's __init__
+        for line, module in _imports(path):
+            target = _room(module)
+            allowed = target == room or target in MAY_IMPORT[room]
+            if not allowed and (rel.as_posix(), ".".join(module)) not in BACK_UP:
+                wrong.append(f"a4wgpu/{rel.as_posix()}:{line} imports {'.'.join(module)}")
+    assert not wrong, "\n".join(wrong)
+
+
+def test_api_takes_only_the_renderer_from_the_gpu_backend():
+    """The numpy path names --lod's modes without the GPU backend (resources/lod.py states them)."""
+    import ast
+
+    tree = ast.parse((ROOT / "a4wgpu" / "api.py").read_text(encoding="utf-8"))
+    names = {
+        alias.name
+        for node in ast.walk(tree)
+        if isinstance(node, ast.ImportFrom) and node.module == "backends.gpu"
+        for alias in node.names
+    }
+    assert names == {"renderer"}

@@ -21,7 +21,7 @@ from .. import limits
 from ..errors import A4Error
 from ..resources import culling
 from ..resources.loader import ResourceCache, SlotCache, decl_slot, located
-from ..resources.lod import scene_meshes
+from ..resources.lod import LOD_MODES, scene_meshes
 from ..resources.mesh import Mesh
 from ..scene import transforms
 from ..scene.model import MaterialDecl, MeshDecl, Scene, SceneObject
@@ -43,8 +43,6 @@ from .layout import (
 __all__ = ["ATTRIBUTE_FORMATS", "GpuRenderer", "PreparedFrame", "material_bindings", "renderer",
            "vertex_arrays"]  # fmt: skip
 
-#: ``--lod``: the meshes as declared, or tessellated for their size on screen.
-LOD_MODES = ("declared", "auto")
 #: GPU objects kept per cache (pipelines, meshes, textures): the least recently used beyond go.
 GPU_SLOTS = 64
 

@@ -7,8 +7,8 @@ import re
 from collections.abc import Callable
 from pathlib import Path
 
-from ..bundled import bundled_scenes, one_scene, resolve_scene
-from ..errors import A4Error
+from ..bundled import bundled_scenes, one_scene
+from ..resources.lod import LOD_MODES
 from ..scene.model import Scene
 from ..scene.parser import load_scene
 from ..scene.shader_files import expected_files
@@ -63,7 +63,7 @@ def add_scene_options(parser: argparse.ArgumentParser, *, shader_dir: bool = Tru
 def add_gpu_options(parser: argparse.ArgumentParser, lod: str = "declared") -> None:
     """--lod and --adapter, for every command that renders on the GPU."""
     parser.add_argument(
-        "--lod", choices=("declared", "auto"), default=lod,
+        "--lod", choices=LOD_MODES, default=lod,
         help="mesh tessellation: as declared, or 'auto' — generated meshes tessellated for their "
         "size on screen (silhouettes within 0.25 px of the true surface, shading within 1/255 "
         f"of the declared mesh; default: {lod})",
@@ -79,24 +79,6 @@ def load(path: str | Path, args: argparse.Namespace) -> Scene:
     """The one scene ``path`` stands for (a file, a bundled name, a folder of one scene),
     loaded with the command's --asset-path and --shader-dir."""
     return load_scene(one_scene(path), asset_path=args.asset_path, shader_dir=args.shader_dir)
-
-
-def scene_paths(names: list[str]) -> list[Path]:
-    """The scenes named on the command line (a folder stands for its ``*.xml``), or the
-    bundled ones when none are."""
-    if not names:
-        scenes = bundled_scenes()
-        if not scenes:
-            raise A4Error("no bundled scenes found; reinstall a4wgpu or name a scene file")
-        return scenes
-    paths: list[Path] = []
-    for name in names:
-        path = resolve_scene(name)
-        if path.is_dir():
-            paths.extend(sorted(path.glob("*.xml")) or [path])  # an empty one fails at load
-        else:
-            paths.append(path)
-    return paths
 
 
 def list_scenes() -> str:

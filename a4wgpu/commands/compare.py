@@ -14,6 +14,7 @@ import numpy as np
 
 from ..backends import BACKENDS, GPU_BACKENDS
 from ..backends.numpy.sampling import FILTERS
+from ..bundled import scene_paths
 from ..diagnostics.compare import (
     MIN_COMPARED_SHARE,
     ONE_LEVEL,
@@ -29,7 +30,7 @@ from ..errors import A4Error
 from ..io.files import check_writable, folder_option, refuse_shared, write_png
 from ..io.progress import progress, write
 from ..scene.parser import load_scene
-from . import add_gpu_options, add_scene_options, load, parse_size, scene_paths
+from . import add_gpu_options, add_scene_options, load, parse_size
 
 EXIT_FAILED = 1  # a pair over its bound, or too few pixels compared
 

@@ -6,8 +6,8 @@ from __future__ import annotations
 import argparse
 
 from ..backends import GPU_BACKENDS, shader_backend
-from ..backends.gpu import LOD_MODES
 from ..plan import make_plan
+from ..resources.lod import LOD_MODES
 from . import add_scene_options, load, parse_size
 
 

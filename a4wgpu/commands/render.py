@@ -9,9 +9,10 @@ from pathlib import Path
 
 from .. import api  # api.render looked up at each call: the one place a test replaces
 from ..backends import BACKENDS
+from ..bundled import scene_paths
 from ..errors import A4Error, DeviceError
 from ..io.files import check_writable, output_targets, write_npy, write_png
-from . import add_gpu_options, add_scene_options, list_scenes, load, parse_size, scene_paths
+from . import add_gpu_options, add_scene_options, list_scenes, load, parse_size
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import argparse
 
+from ..bundled import scene_paths
 from ..io.files import check_writable, folder_option
-from . import add_scene_options, load, scene_paths
+from . import add_scene_options, load
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:

@@ -15,10 +15,11 @@ import sys
 import numpy as np
 
 from .. import api  # api.render looked up at each call: the one place a test replaces
+from ..bundled import scene_paths
 from ..diagnostics import invariance
 from ..io.progress import progress, write
 from ..scene.model import Scene
-from . import load, scene_paths
+from . import load
 
 
 def run(args: argparse.Namespace, backends: list[str]) -> int:

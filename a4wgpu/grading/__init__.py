@@ -44,7 +44,7 @@ def scene_table(
     and the names of the bundled sets (``grading``, the default, and ``course``).  A bundled
     scene is referred to by its place in the package (each worker finds its own copy), any
     other by its absolute path."""
-    from ..commands import scene_paths
+    from ..bundled import scene_paths
     from ..scene.parser import load_scene
     from ..shaders.sources import source_dir
     from .tasks import BUNDLED

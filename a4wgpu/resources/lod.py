@@ -39,6 +39,10 @@ import numpy as np
 from ..scene.model import MaterialDecl, MeshDecl, Scene, SceneObject
 from .registry import MESHES
 
+#: ``--lod``: the meshes as declared, or tessellated for their size on screen.  Stated here, in
+#: the room that does the tessellating, so the API and the command line read it without the GPU.
+LOD_MODES = ("declared", "auto")
+
 #: The stated bound: silhouette deviation from the true surface, in pixels.
 LOD_PIXELS = 0.25
 #: How much farther (object units, radius 1) a lit material's triangles may lie from the
