@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from a4wgpu.cli import main
-from a4wgpu.errors import ShaderError
+from a4wgpu.errors import A4Warning, ShaderError
 from a4wgpu.scene.parser import load_scene
 
 SIZE = (12, 12)
@@ -81,6 +81,11 @@ def render(folder: Path, frag: str, vert: str = VERT, diffuse: str = COLOR) -> n
     return render_scene(scene, SIZE, backend="glsl", target_format="rgba32float")
 
 
+def messages(warned) -> list[str]:
+    """The texts of the A4Warnings recorded by ``pytest.warns``, in order."""
+    return [str(w.message) for w in warned if issubclass(w.category, A4Warning)]
+
+
 def covered(image: np.ndarray) -> np.ndarray:
     """Every pixel: the camera sits 1.4 from the unit sphere, which fills its view."""
     return image.reshape(-1, 4)
@@ -130,19 +135,20 @@ void main() {
     assert np.array_equal(named, by_sem)  # the same inputs as the framework's own names
 
 
-def test_unbound_attribute_reads_the_generic_default_with_a_warning(gpu, tmp_path, capsys):
+def test_unbound_attribute_reads_the_generic_default_with_a_warning(gpu, tmp_path):
     vert = VERT.replace("attribute vec2 vUV;", "attribute vec2 vUV;\nattribute vec4 extra;")
     vert = vert.replace("fUV = vUV;", "fUV = extra.zw;")
     frag = FRAG_HEAD + "void main() { gl_FragColor = vec4(fUV, 0.5, 1.0); }\n"
-    px = covered(render(tmp_path, frag, vert))
+    with pytest.warns(A4Warning) as warned:
+        px = covered(render(tmp_path, frag, vert))
     # (0, 0, 0, 1).zw, interpolated (a constant comes out within one float32 step)
     np.testing.assert_allclose(px[:, :2], np.tile([0.0, 1.0], (len(px), 1)), atol=1e-7)
-    assert (
-        f"a4wgpu: warning: {tmp_path / 'r0' / 'Prog.vert'}:8:16: attribute extra has no "
+    assert messages(warned) == [
+        f"{tmp_path / 'r0' / 'Prog.vert'}:8:16: attribute extra has no "
         "// Sem (...) comment and is not one of the framework's names (vPosition, vNormal, vUV, "
         "vTangent, vBitangent), so nothing feeds it and it reads (0, 0, 0, 1); add e.g. "
         "'// Sem (POSITION 0)' after its ';'"
-    ) in capsys.readouterr().err
+    ]
 
 
 def test_bitangent_is_unit_perpendicular_and_along_plus_v(gpu, tmp_path):
@@ -165,7 +171,7 @@ void main() {
     assert px[:, 1].max() < 0.02 and px[:, 2].min() > 0.0
 
 
-def test_every_framework_uniform_is_accepted_and_unset_ones_read_zero(gpu, tmp_path, capsys):
+def test_every_framework_uniform_is_accepted_and_unset_ones_read_zero(gpu, tmp_path):
     frag = (
         FRAG_HEAD
         + """uniform mat4 mWorld;
@@ -193,32 +199,43 @@ void main() {
 }
 """
     )
-    px = covered(render(tmp_path, frag))
+    with pytest.warns(A4Warning) as warned:
+        px = covered(render(tmp_path, frag))
     np.testing.assert_array_equal(px[:, :3], np.tile([0.5, 0.75, 1.0], (len(px), 1)))
-    err = capsys.readouterr().err
-    assert (
-        f"a4wgpu: warning: {tmp_path / 'r0' / 'Prog.frag'}:19:15: uniform time (the framework's "
-        "clock) is not set: a4wgpu renders still frames, so it reads zero"
-    ) in err
-    assert (
-        f"a4wgpu: warning: {tmp_path / 'r0' / 'Prog.frag'}:20:14: uniform myTint is not set by the "
-        "framework, so it reads zero"
-    ) in err
+    assert messages(warned) == [
+        f"{tmp_path / 'r0' / 'Prog.frag'}:19:15: uniform time (the framework's "
+        "clock) is not set: a4wgpu renders still frames, so it reads zero",
+        f"{tmp_path / 'r0' / 'Prog.frag'}:20:14: uniform myTint is not set by the "
+        "framework, so it reads zero",
+    ]
 
 
-def test_fiber_inputs_of_the_prelude_read_zero(gpu, tmp_path, capsys):
+def test_the_command_line_prints_a_translator_warning_once_as_before(gpu, tmp_path, capsys):
+    """On the command line an A4Warning of the translator reads ``a4wgpu: warning: …``, as the
+    scene's own warnings do."""
+    frag = FRAG_HEAD + "uniform vec3 myTint;\nvoid main() { gl_FragColor = vec4(myTint, 1.0); }\n"
+    scene = write(tmp_path, frag)
+    out = tmp_path / "out.png"
+    assert main(["render", str(scene), "--backend", "glsl", "--size", "8x8", "-o", str(out)]) == 0
+    assert capsys.readouterr().err == (
+        f"a4wgpu: warning: {tmp_path / 'Prog.frag'}:5:14: uniform myTint is not set by the "
+        "framework, so it reads zero\n"
+    )
+
+
+def test_fiber_inputs_of_the_prelude_read_zero(gpu, tmp_path):
     frag = FRAG_HEAD + (
         "void main() { gl_FragColor = getFiberColorColor(fUV) + colFiberDirection "
         "+ vec4(0.25, 0.5, 0.75, 1.0); }\n"
     )
-    px = covered(render(tmp_path, frag))
+    with pytest.warns(A4Warning) as warned:
+        px = covered(render(tmp_path, frag))
     np.testing.assert_array_equal(px, np.tile([0.25, 0.5, 0.75, 1.0], (len(px), 1)))
-    err = capsys.readouterr().err
-    for name in ("colFiberColor", "colFiberDirection"):
-        assert (
-            f"a4wgpu: warning: {tmp_path / 'r0' / 'Prog.frag'}: uniform {name} (the framework's "
-            "fiber input) is not set: a4wgpu's materials have none, so it reads zero"
-        ) in err
+    assert sorted(messages(warned)) == [
+        f"{tmp_path / 'r0' / 'Prog.frag'}: uniform {name} (the framework's "
+        "fiber input) is not set: a4wgpu's materials have none, so it reads zero"
+        for name in ("colFiberColor", "colFiberDirection")
+    ]
 
 
 # --- the language --------------------------------------------------------------------------------

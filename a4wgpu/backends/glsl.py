@@ -10,14 +10,14 @@ from __future__ import annotations
 
 import logging
 import re
-import sys
 import threading
+import warnings
 from collections.abc import Hashable
 from functools import cache, lru_cache
 from pathlib import Path
 from typing import Any
 
-from ..errors import ShaderError
+from ..errors import A4Warning, ShaderError
 from ..shaders.glsl import (
     Source,
     Translation,
@@ -91,13 +91,10 @@ class GlslBackend:
         modules = [compile_stage(device, tr, variant) for tr in stages]
         for tr in stages:
             for warning in tr.warnings:
-                if (variant, warning) not in _WARNED:  # once per variant and process
-                    _WARNED.add((variant, warning))
-                    print(f"a4wgpu: warning: {warning}", file=sys.stderr)
+                # Scene warnings' category: the command line prints each once per command as
+                # "a4wgpu: warning: …"; an API caller filters or records them as it likes.
+                warnings.warn(A4Warning(warning), stacklevel=2)
         return modules[0], "main", modules[1], "main"
-
-
-_WARNED: set[tuple[Variant, str]] = set()
 
 
 #: Stack for naga's GLSL front end, which recurses once per nesting level of an expression
