@@ -5,7 +5,9 @@ Python and must return exactly the values that were packed."""
 
 from __future__ import annotations
 
+import os
 import re
+import subprocess
 
 import numpy as np
 import pytest
@@ -15,6 +17,7 @@ from a4wgpu.shaders.interface import (
     UNIFORM_BLOCKS,
     Field,
     UniformBlock,
+    block_dtype,
     block_layout,
     glsl_block,
     pack_block,
@@ -167,6 +170,77 @@ def test_layout_offsets_follow_std140():
     offsets = {s.field.name: s.offset for s in slots}
     assert (offsets["worldCam"], offsets["exposure"], offsets["numLights"]) == (192, 204, 220)
     assert (offsets["lightPosition"], offsets["lightIntensity"], size) == (224, 480, 736)
+
+
+def _touch(f: Field) -> str:
+    """A GLSL expression reading ``f`` (its last element for an array: glslang reflects only
+    what a shader uses, and an array as far as it is read)."""
+    t, g = TYPES[f.type], f.glsl_name
+    if f.count is not None:
+        return f"{g}[{f.count - 1}].x"
+    if t.columns > 1:
+        return f"{g}[0][0]"
+    if t.integer:
+        return f"float({g})"
+    return g if t.rows == 1 else f"{g}.x"
+
+
+@pytest.mark.parametrize("block", [*UNIFORM_BLOCKS, EVERY_TYPE], ids=lambda b: b.struct)
+def test_the_dtype_puts_each_member_where_glslang_does(glslang, tmp_path, block):
+    """``block_dtype`` (what ``pack_block`` fills) against std140 as glslangValidator's own
+    layout engine reflects it: every member's offset and array stride; the size is glslang's
+    rounded up to the struct's 16-byte alignment, as WGSL sizes a uniform struct (the GPU test
+    above reads every member through WGSL as well)."""
+    dtype = block_dtype(block)
+    touch = " + ".join(_touch(f) for f in block.fields)
+    probe = tmp_path / "probe.comp"
+    probe.write_text(
+        "#version 450\nlayout(local_size_x = 1) in;\n" + glsl_block(block)
+        + f"layout(set = 3, binding = {OUT_BINDING}, std430) buffer Out {{ float o[]; }};\n"
+        + f"void main() {{ o[0] = {touch}; }}\n"
+    )  # fmt: skip
+    done = subprocess.run([glslang, "-V", "-q", str(probe), "-o", os.devnull],
+                          capture_output=True, text=True, check=True)  # fmt: skip
+    members = dict(re.findall(r"^(\w+): offset (\d+),", done.stdout, re.MULTILINE))
+    strides = dict(
+        re.findall(r"^(\w+): offset \d+,.* arrayStride (\d+)", done.stdout, re.MULTILINE)
+    )
+    (size,) = re.findall(rf"^{block.glsl_name}: offset -1, .* size (\d+),", done.stdout, re.M)
+    for f in block.fields:
+        subtype, offset = dtype.fields[f.name]
+        assert offset == int(members[f.glsl_name]), f.name
+        if f.count is not None:
+            assert subtype.base.itemsize == int(strides[f.glsl_name]), f.name
+    assert dtype.itemsize == -(-int(size) // 16) * 16
+
+
+def test_the_packed_bytes_are_the_dtype_filled():
+    """``pack_block`` writes through ``block_dtype``: the bytes read back through the dtype
+    give the values (float32), the holes between members are zero."""
+    for block in (*UNIFORM_BLOCKS, EVERY_TYPE):
+        values, _ = distinct_values(block)
+        dtype = block_dtype(block)
+        data = pack_block(block, values)
+        record = np.frombuffer(data, dtype=dtype)[0]
+        for f in block.fields:
+            t, got, want = TYPES[f.type], record[f.name], np.asarray(values[f.name])
+            if f.count is not None:
+                np.testing.assert_array_equal(got["v"][: len(want)], want.astype(np.float32))
+                assert not got["v"][len(want) :].any(), f.name
+            elif t.columns > 1:
+                np.testing.assert_array_equal(got["v"], want.T.astype(np.float32))
+            else:
+                np.testing.assert_array_equal(got, want.astype(got.dtype))
+        # Every member's components set to a pattern without a zero byte: what stays zero in
+        # that record is padding, and the packed bytes must be zero there.
+        marked = np.zeros((), dtype=dtype)
+        for f in block.fields:
+            t = TYPES[f.type]
+            pattern = np.frombuffer(b"\x11\x22\x33\x44", dtype="<i4" if t.integer else "<f4")
+            padded = f.count is not None or t.columns > 1  # elements with a field v
+            (marked[f.name]["v"] if padded else marked[f.name])[...] = pattern[0]
+        padding = np.frombuffer(marked.tobytes(), dtype=np.uint8) == 0
+        assert not np.frombuffer(data, dtype=np.uint8)[padding].any(), block.struct
 
 
 def test_docs_design_states_the_interface_blocks():

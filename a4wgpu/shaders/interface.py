@@ -11,7 +11,8 @@
 
 WGSL's uniform address space and std140 agree for the types used here (a vec3 aligned to 16, a
 scalar after a vec3 packed into its last 4 bytes, arrays and matrix columns 16 bytes apart), so
-one offset table serves both.  Adding a uniform is one ``Field`` here plus the value its packer
+one offset table serves both; ``block_dtype`` states it as a numpy structured dtype, which
+``pack_block`` fills.  Adding a uniform is one ``Field`` here plus the value its packer
 writes; ``tests/test_interface.py`` checks on the GPU that WGSL, GLSL and the bytes agree.
 
 The values themselves are computed in float64 by ``frame_values`` & co. — the numpy backend
@@ -174,32 +175,58 @@ def block_layout(block: UniformBlock) -> tuple[tuple[Slot, ...], int]:
     return tuple(slots), _round_up(offset, 16)
 
 
+def _element(t: UniformType, size: int) -> np.dtype:
+    """A matrix column or an array element of ``t``: its ``rows`` float32 components as field
+    ``v``, in ``size`` bytes — the padding std140 and WGSL leave after a vec3 included."""
+    return np.dtype({"names": ["v"], "formats": [("<f4", (t.rows,))], "offsets": [0],
+                     "itemsize": size})  # fmt: skip
+
+
+@cache
+def block_dtype(block: UniformBlock) -> np.dtype:
+    """The buffer of ``block`` as a numpy structured dtype: one field per uniform at its
+    ``block_layout`` offset, the padding between them as holes, ``itemsize`` the buffer size.
+    A matrix is its columns (each a 16-byte element), an array its elements (each ``stride``
+    bytes: arrays are of vectors, ``block_layout`` refuses others); an element's components
+    are its field ``v``."""
+    slots, size = block_layout(block)
+    formats: list[object] = []
+    for s in slots:
+        t = s.type
+        if s.stride:
+            formats.append((_element(t, s.stride), (s.field.count,)))
+        elif t.columns > 1:
+            formats.append((_element(t, 16), (t.columns,)))
+        elif t.rows > 1:
+            formats.append((np.dtype("<f4"), (t.rows,)))
+        else:
+            formats.append(np.dtype("<i4" if t.integer else "<f4"))
+    return np.dtype({"names": [s.field.name for s in slots], "formats": formats,
+                     "offsets": [s.offset for s in slots], "itemsize": size})  # fmt: skip
+
+
 def pack_block(block: UniformBlock, values: Mapping[str, object]) -> bytes:
     """The buffer of ``block`` holding ``values`` (float64 in, float32 out): one value per
     field — a matrix as a (rows, columns) array, as numpy writes it; an array of vectors as
     (n, components) with n up to the length, the rest zero."""
-    slots, size = block_layout(block)
+    slots, _ = block_layout(block)
     names = {f.name for f in block.fields}
     if names != set(values):  # a uniform added to the description but not filled, or a typo
         wrong = sorted(names ^ set(values))
         raise KeyError(f"{block.struct}: missing or unknown uniform(s) {', '.join(wrong)}")
-    buf = np.zeros(size // 4, dtype=np.float32)
-    ints = buf.view(np.int32)
+    buf = np.zeros((), dtype=block_dtype(block))  # padding and unfilled array elements: zero
     for s in slots:
         value = np.asarray(values[s.field.name], dtype=np.float64)
-        start = s.offset // 4
-        if s.stride:  # arrays: one element every stride bytes
+        if s.stride:  # arrays: the first n elements
             elements = value.reshape(-1, s.type.rows)
             assert s.field.count is not None and len(elements) <= s.field.count, s.field.name
-            for k, element in enumerate(elements):
-                buf[start + k * s.stride // 4 : start + k * s.stride // 4 + s.type.rows] = element
-        elif s.type.columns > 1:  # matrices: column-major, each column 16 bytes
-            for c in range(s.type.columns):
-                buf[start + 4 * c : start + 4 * c + s.type.rows] = value[:, c]
+            buf[s.field.name]["v"][: len(elements)] = elements
+        elif s.type.columns > 1:  # matrices: column-major, one column per element
+            buf[s.field.name]["v"] = value.T
         elif s.type.integer:
-            ints[start] = int(value)
+            buf[s.field.name] = int(value)
         else:
-            buf[start : start + s.type.rows] = value.reshape(-1)
+            buf[s.field.name] = value.reshape(buf[s.field.name].shape)
     return buf.tobytes()
 
 
