@@ -11,6 +11,7 @@ import pytest
 from cli_helpers import run_cli
 from test_glsl_corpus import SCENE, SIZE
 
+from a4wgpu.errors import A4Warning
 from a4wgpu.scene.parser import load_scene
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -69,7 +70,10 @@ def test_vertex_main_without_gl_position_compiles_and_warns(gpu, tmp_path, capsy
     )
     # as render takes it: nothing of the object is drawn (w = 0 clips every vertex)
     vert = VERT.replace("gl_Position", "vec4 unused")
-    got = render_value(tmp_path, "#version 120\nvoid main() { gl_FragColor = vec4(0.5); }\n", vert)
+    with pytest.warns(A4Warning, match="never writes gl_Position"):
+        got = render_value(
+            tmp_path, "#version 120\nvoid main() { gl_FragColor = vec4(0.5); }\n", vert
+        )
     assert len(got) == 0
     assert (
         len(render_value(tmp_path, "#version 120\nvoid main() { gl_FragColor = vec4(0.5); }\n"))

@@ -179,7 +179,8 @@ def test_translator_warnings_reach_the_result(gpu):
         "vec3 color = blinn_phong(N, V, worldPos, kd, ks, shininess);",
         "vec3 color = blinn_phong(N, V, worldPos, kd, ks, shininess + glossiness);",
     )
-    result = tasks.execute(_task("Phong", _ref("Phong", "vert"), frag, "TestScenePhong.xml"))
+    with pytest.warns(A4Warning, match="glossiness"):  # the render's, in this process
+        result = tasks.execute(_task("Phong", _ref("Phong", "vert"), frag, "TestScenePhong.xml"))
     assert result["verdict"] == "ok"  # an unset uniform reads 0
     assert any(w.startswith("s/Phong.frag:") and "glossiness" in w for w in result["warnings"])
 

@@ -77,3 +77,64 @@ def test_wgsl_error_reported_at_the_users_line(gpu, tmp_path, scenes_dir):
         f"{tmp_path / 'MyPhong.wgsl'}:{row + 1}:{column}: WGSL error in the MyPhong shader: "
         "invalid field accessor `rgbx`"
     )
+
+
+# --- the one template syntax: #include with parameters ------------------------------------------
+
+
+def _template_tree(tmp_path: Path) -> Path:
+    """A chunks/ folder beside a providers/ one holding a two-parameter template."""
+    (tmp_path / "chunks").mkdir()
+    (tmp_path / "providers").mkdir()
+    (tmp_path / "providers" / "pick.wgsl").write_text(
+        "fn GETTER() -> f32 { return VALUE; }  // GETTERS and XVALUE stay: whole words only\n"
+    )
+    return tmp_path / "chunks"
+
+
+def test_an_include_with_parameters_pastes_the_template_once_per_set_of_values(tmp_path):
+    from a4wgpu.shaders.preprocess import preprocess_mapped
+
+    chunks = _template_tree(tmp_path)
+    shader = tmp_path / "s.wgsl"
+    shader.write_text(
+        "#include <providers/pick> GETTER=getA VALUE=1.0\n"
+        "#include <providers/pick> GETTER=getB VALUE=2.0\n"
+        "#include <providers/pick> GETTER=getA VALUE=1.0\n"
+    )
+    text, origins = preprocess_mapped(shader, chunks, frozenset())
+    assert text == (
+        "fn getA() -> f32 { return 1.0; }  // GETTERS and XVALUE stay: whole words only\n\n"
+        "fn getB() -> f32 { return 2.0; }  // GETTERS and XVALUE stay: whole words only\n\n"
+    )
+    assert origins[0] == (str(tmp_path / "providers" / "pick.wgsl"), 1)  # errors: the template
+
+
+@pytest.mark.parametrize(
+    ("line", "message"),
+    [
+        ("#include <providers/pick> GETTER=getA VALUE=1.0 COLOUR=red",
+         "#include <providers/pick>: {pick} has no COLOUR to replace"),
+        ("#include <providers/pick> GETTER getA",
+         "#include needs <name> and optional KEY=value words, got '<providers/pick> GETTER getA'"),
+        ("#include <providers/missing>", "#include <providers/missing>: no chunk"),
+    ],
+)  # fmt: skip
+def test_a_wrong_include_is_an_error_at_its_line(tmp_path, line, message):
+    from a4wgpu.shaders.preprocess import preprocess
+
+    chunks = _template_tree(tmp_path)
+    shader = tmp_path / "s.wgsl"
+    shader.write_text("// a shader\n" + line + "\n")
+    with pytest.raises(ShaderError) as info:
+        preprocess(shader, chunks, frozenset())
+    assert message.format(pick=tmp_path / "providers" / "pick.wgsl") in str(info.value)
+    assert (info.value.file, info.value.line) == (str(shader), 2)
+
+
+def test_provider_templates_use_no_other_placeholder_syntax():
+    """wgsl/ speaks one template language: the preprocessor's (no ``$name`` of string.Template)."""
+    from a4wgpu.shaders.sources import source_dir
+
+    sources = sorted(source_dir("wgsl").rglob("*.wgsl"))
+    assert sources and not [p.name for p in sources if "$" in p.read_text()]

@@ -3,12 +3,11 @@
 from __future__ import annotations
 
 from pathlib import Path
-from string import Template
 
 from .interface import wgsl_light_count
 from .preprocess import Origin, preprocess, preprocess_mapped
 from .providers import SAMPLER_BINDING, TEXTURE_BINDINGS
-from .sources import read_source, source_dir
+from .sources import source_dir
 from .variants import Variant
 
 
@@ -25,23 +24,23 @@ def scan_wgsl(shader: str, shader_file: Path | None, flags: frozenset[str]) -> s
 
 
 def wgsl_providers(variant: Variant) -> str:
-    """The provider functions (and their bindings) a variant needs, from wgsl/providers/."""
-    folder = source_dir("wgsl") / "providers"
-    parts = []
+    """The provider functions (and their bindings) a variant needs: ``#include`` lines of the
+    templates in wgsl/providers/ with their parameters, pasted by the preprocessor."""
+    lines = []
     if variant.texture_slots:
-        sampler = Template(read_source(folder / "sampler.wgsl"))
-        parts.append(sampler.substitute(binding=SAMPLER_BINDING))
+        lines.append(f"#include <providers/sampler> BINDING={SAMPLER_BINDING}")
     for slot, kind in variant.providers:
+        getter = f"get{slot.capitalize()}Color"
+        if kind == "texture":
+            texture = f"t{slot.capitalize()}"
+            args = f"BINDING={TEXTURE_BINDINGS[slot]} TEXTURE={texture} GETTER={getter}"
+        elif kind == "constant":
+            args = f"GETTER={getter} COLOR={slot}Color"
+        else:  # the cube map: one slot, its names written in the template
+            args = f"BINDING={TEXTURE_BINDINGS[slot]}"
         template = {"texture": "texture", "constant": "constant", "cube": "environment"}[kind]
-        text = Template(read_source(folder / f"{template}.wgsl"))
-        parts.append(
-            text.substitute(
-                Slot=slot.capitalize(),
-                slot=slot,
-                binding=TEXTURE_BINDINGS[slot],
-            )
-        )
-    return "\n".join(parts)
+        lines.append(f"#include <providers/{template}> {args}")
+    return "\n".join(lines) + "\n" if lines else ""
 
 
 def assemble_wgsl(variant: Variant) -> str:

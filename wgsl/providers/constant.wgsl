@@ -1,3 +1,3 @@
-fn get${Slot}Color(uv: vec2<f32>) -> vec4<f32> {
-    return material.${slot}Color;
+fn GETTER(uv: vec2<f32>) -> vec4<f32> {
+    return material.COLOR;
 }

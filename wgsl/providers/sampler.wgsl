@@ -1,2 +1,2 @@
 // Linear filter, clamp-to-edge, no mipmaps (as the original framework).
-@group(2) @binding($binding) var sLinear: sampler;
+@group(2) @binding(BINDING) var sLinear: sampler;
