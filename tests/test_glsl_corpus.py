@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import math
+import re
 import shutil
 import types
 from pathlib import Path
@@ -235,10 +237,11 @@ TWINS = {
     # the vertex stage's cube lookup at the vertex normals, interpolated
     "cube_lod_vertex": lambda f: _rgb1(f.interpolate(f.environment(f.vertex_normals)[:, :3])),
 }
-#: Valid programs whose geometry or attributes the numpy backend has no twin for, checked as
-#: drawn and finite only: sem_names binds tangent and bitangent attributes by their Sem
-#: comments; lod_vertex displaces the sphere by the normal map's red channel (the numpy
-#: backend displaces by the rgb mean, DispMapped's rule).
+#: Valid programs whose attributes or geometry the numpy backend has no twin for, each checked
+#: by its own test below: sem_names binds tangent and bitangent attributes by their Sem
+#: comments (it must draw what the framework's own attribute names draw); lod_vertex displaces
+#: the sphere by the normal map's red channel (the numpy backend displaces by the rgb mean,
+#: DispMapped's rule: its silhouette is checked against the displaced sphere's instead).
 WITHOUT_TWIN = {"sem_names", "lod_vertex"}
 
 
@@ -317,9 +320,7 @@ def test_translator_agrees_with_glslang(gpu, name, tmp_path, monkeypatch):
     if ok:
         image = render_program(name, tmp_path)
         assert np.isfinite(image).all()
-        if name in WITHOUT_TWIN:
-            assert (image[..., 3] > 0).sum() > 10  # the sphere was drawn
-        else:
+        if name not in WITHOUT_TWIN:
             check_against_twin(name, image)
         return
     with pytest.raises(ShaderError):
@@ -333,3 +334,68 @@ def test_translator_agrees_with_glslang(gpu, name, tmp_path, monkeypatch):
     assert Path(got.file).name == "Prog" + Path(want.file).suffix
     assert (got.line, got.column) == (want.line, want.column)
     assert str(got).split(": ", 1)[1] == str(want).split(": ", 1)[1]
+
+
+def test_sem_comments_bind_what_the_framework_names_bind(gpu, tmp_path, monkeypatch):
+    """sem_names' attributes, bound by their ``// Sem`` comments, are fed exactly what the
+    framework's own names (vPosition, vNormal, vUV, vTangent, vBitangent) are: the renders are
+    equal bit for bit, and the normal map's tangent frame shows (not one flat shade)."""
+    monkeypatch.setenv("A4WGPU_GLSLANG", "0")
+    by_sem = render_program("sem_names", tmp_path)
+    vert = (CORPUS / "sem_names.vert").read_text()
+    for ours, framework in (("inPos", "vPosition"), ("inNormal", "vNormal"), ("inTex", "vUV"),
+                            ("inTan", "vTangent"), ("inBitan", "vBitangent")):  # fmt: skip
+        vert = re.sub(rf"\b{ours}\b", framework, vert)
+    vert = re.sub(r"//\s*sem\s*\(.*?\)", "", vert, flags=re.IGNORECASE)
+    assert not re.search(r"//\s*sem\s*\(", vert, re.IGNORECASE) and "inTan" not in vert
+    named = tmp_path / "named"
+    named.mkdir()
+    (named / "Prog.vert").write_text(vert)
+    shutil.copy(CORPUS / "sem_names.frag", named / "Prog.frag")
+    (named / "scene.xml").write_text(SCENE.format(name="Prog"))
+    from a4wgpu.api import render
+
+    by_name = render(load_scene(named / "scene.xml"), SIZE, backend="glsl",
+                     target_format="rgba32float")  # fmt: skip
+    lit = by_sem[..., 0] > 0  # the sphere, on the black background
+    assert lit.sum() > 0.1 * lit.size and np.ptp(by_sem[lit][:, 0]) > 0.3
+    np.testing.assert_array_equal(by_sem, by_name)
+
+
+def test_vertex_lod_lookup_displaces_the_sphere_by_the_red_channel(gpu, tmp_path, monkeypatch):
+    """lod_vertex moves each vertex of the unit sphere out along its normal by 0.3
+    (dispMagnitude's default) times the normal map's red channel there, read with texture2DLod
+    in the vertex stage: the silhouette's radius on screen lies between those of the spheres of
+    radius 1 + 0.3·min(red) and 1 + 0.3·max(red), and is on average the median red's (a lookup
+    that read nothing, or the blue channel, 1 where the map is flat, would fail; green, 0.5
+    there like red, would not: the bumps' two channels differ only in direction)."""
+    from a4wgpu.api import render
+    from a4wgpu.resources.loader import ResourceCache
+
+    monkeypatch.setenv("A4WGPU_GLSLANG", "0")
+    size = 96  # square, so that the perspective's 0.02 x 0.02 window gives square pixels
+    radii = {}
+    for name in ("lod_vertex", "base"):
+        folder = tmp_path / name
+        folder.mkdir()
+        shutil.copy(stages(name)["vertex"], folder / "Prog.vert")
+        # white where the sphere is drawn, on the black background
+        white = "#version 120\nvoid main() { gl_FragColor = vec4(1.0); }\n"
+        (folder / "Prog.frag").write_text(white)
+        (folder / "scene.xml").write_text(SCENE.format(name="Prog"))
+        scene = load_scene(folder / "scene.xml")
+        image = render(scene, (size, size), backend="glsl", target_format="rgba32float")
+        radii[name] = math.sqrt((image[..., 0] > 0.5).sum() / math.pi)  # of the covered disc
+    red = ResourceCache().texture(scene.textures["NormalMapped"])[..., 0] / 255.0
+
+    def on_screen(radius: float) -> float:
+        # the camera 3 units from the centre; the near plane's half-width 0.01 at 0.02: the
+        # silhouette's half-angle asin(r/3), tan(.) / 0.5 of the half image
+        return math.tan(math.asin(radius / 3.0)) / 0.5 * size / 2
+
+    low, high = on_screen(1 + 0.3 * red.min()), on_screen(1 + 0.3 * red.max())
+    assert low - 1 < radii["lod_vertex"] < high + 1, (low, radii, high)
+    assert abs(radii["base"] - on_screen(1.0)) < 1, radii  # the measure itself, undisplaced
+    # The map is flat (red 0.5) but for its bumps, which lean both ways: on average the rim
+    # is the sphere displaced by the median red (6 px beyond the undisplaced one).
+    assert abs(radii["lod_vertex"] - on_screen(1 + 0.3 * np.median(red))) < 1, radii

@@ -158,6 +158,34 @@ def test_no_tracked_text_points_at_the_old_spec_or_at_issue_numbers():
     )
 
 
+# A path to a module, shader, script or page of this repository, as text names one.
+# (a4wgpu/wgsl/… is the wheel's copy of wgsl/, not a path of the checkout.)
+NAMED_PATH = re.compile(
+    r"(?<![\w/.-])(a4wgpu/[\w/.-]*\w\.py|(?:wgsl|glsl_ref|benchmarks|scripts|docs)/[\w/.-]*\w\."
+    r"(?:py|wgsl|vert|frag|md))\b"
+)
+
+
+def test_every_file_the_texts_name_exists():
+    """A comment or page that names a file names one that is there (a probe's comment once named
+    a module that had moved); ``NAME`` stands for a placeholder."""
+    listed = subprocess.run(
+        ["git", "ls-files", "-z"], cwd=ROOT, capture_output=True, check=True
+    ).stdout.split(b"\0")
+    missing = []
+    for name in (n.decode() for n in listed if n):
+        path = ROOT / name
+        if name.startswith("tests/snapshots/") or not path.is_file():
+            continue
+        data = path.read_bytes()
+        if b"\0" in data[:8000]:
+            continue
+        for target in NAMED_PATH.findall(data.decode("utf-8", "replace")):
+            if "NAME" not in target and not (ROOT / target).exists():
+                missing.append(f"{name}: {target}")
+    assert not missing, "\n".join(sorted(set(missing)))
+
+
 # The rooms of docs/architecture.md and what each may import (its own room aside); "top" is
 # api.py, bundled.py and plan.py.  commands/ and cli.py may import everything.
 MAY_IMPORT = {
