@@ -20,6 +20,7 @@ from __future__ import annotations
 import math
 import signal
 import threading
+import time
 from collections.abc import Callable
 from typing import Any
 
@@ -101,3 +102,42 @@ class WindowLoop:
     def stop(self) -> None:
         """Ask the loop to close the window and return (from any thread, or a signal handler)."""
         self.loop.call_soon_threadsafe(self._close)
+
+
+class FrameClock:
+    """Each frame's time step — the time since the last frame on ``clock``, at most
+    ``MAX_STEP`` (no leap after a stall), or the one :attr:`given` for the next frame — and,
+    in real time, how long drawing a frame took and the rate of the last half second."""
+
+    MAX_STEP = 0.1  # seconds
+
+    def __init__(self, clock: Callable[[], float] = time.perf_counter):
+        self.clock = clock
+        self.given: float | None = None  # the next frame's step, chosen (tests, benchmarks)
+        self.frames = 0
+        self.fps = 0.0
+        self.frame_seconds: float | None = None  # how long the last frame took to draw
+        self._last = clock()
+        self._began = 0.0
+        self._since, self._counted = time.perf_counter(), 0
+
+    def begin(self) -> tuple[float, float]:
+        """(now on ``clock``, this frame's time step), at the start of a frame."""
+        self._began = time.perf_counter()
+        now = self.clock()
+        if self.given is not None:
+            dt, self.given = self.given, None
+        else:
+            dt = min(max(now - self._last, 0.0), self.MAX_STEP)
+        self._last = now
+        return now, dt
+
+    def end(self) -> None:
+        """A frame was drawn."""
+        now = time.perf_counter()  # real time even when the step is given
+        self.frame_seconds = now - self._began
+        self.frames += 1
+        self._counted += 1
+        if now - self._since >= 0.5:
+            self.fps = self._counted / (now - self._since)
+            self._since, self._counted = now, 0

@@ -29,7 +29,7 @@ from ..io.files import write_png
 from ..shaders import interface
 from .camera_control import CameraController, normalize_key
 from .display import glfw_canvas
-from .loop import WindowLoop
+from .loop import FrameClock, WindowLoop
 from .present import Presenter
 from .reload import LiveScene
 
@@ -87,7 +87,7 @@ class Viewer:
         self.scene_path = Path(scene_path)
         self.screenshot_dir = Path(screenshot_dir)
         self.watch_interval = watch_interval
-        self.clock = clock
+        self.timing = FrameClock(clock)
         if backend not in GPU_BACKENDS:
             raise A4Error(f"the window draws with a GPU backend: {', '.join(GPU_BACKENDS)}")
         canvas_class, loop = glfw_canvas()
@@ -125,21 +125,14 @@ class Viewer:
         self.canvas.add_event_handler(self.handle_event, *INPUT_EVENTS, "resize")
         self.loop = WindowLoop(self.canvas, loop, self.shutdown, max_fps=max_fps)
 
-        self.frames = 0
-        self.fps = 0.0
-        self.frame_seconds: float | None = None  # how long the last frame took to draw
-        self._frame_began = 0.0
         self.last_error: str | None = None
         self.captured: np.ndarray | None = None
         self._capture = False
         self._screenshot_wanted = False
-        self._next_dt: float | None = None
         self._draw_error: BaseException | None = None
         self._last_draw_failure: str | None = None
-        now = time.perf_counter()
-        self._last_time = self.clock()
         self._last_watch = float("-inf")
-        self._fps_since, self._fps_frames, self._title_at = now, 0, now
+        self._title_at = time.perf_counter()
         self.canvas.request_draw(self._draw)
 
     @property
@@ -150,6 +143,16 @@ class Viewer:
     @property
     def surface_format(self) -> str:
         return self.presenter.surface_format
+
+    @property
+    def frames(self) -> int:
+        """Frames drawn so far."""
+        return self.timing.frames
+
+    @property
+    def frame_seconds(self) -> float | None:
+        """How long the last frame took to draw (None before the first)."""
+        return self.timing.frame_seconds
 
     # -- files
 
@@ -189,7 +192,7 @@ class Viewer:
 
     def _watch(self) -> None:
         # The loop's timer: an edit redraws the idle window.
-        if self._poll_files(self.clock()):
+        if self._poll_files(self.timing.clock()):
             self.canvas.request_draw()
 
     def _report(self, exc: BaseException, then: str) -> None:
@@ -313,13 +316,7 @@ class Viewer:
             self.canvas.request_draw()  # a held key animates: the next frame, at max_fps
 
     def _draw_frame(self) -> None:
-        self._frame_began = time.perf_counter()
-        now = self.clock()
-        if self._next_dt is not None:
-            dt, self._next_dt = self._next_dt, None
-        else:
-            dt = min(max(now - self._last_time, 0.0), 0.1)  # no leap after a stall
-        self._last_time = now
+        now, dt = self.timing.begin()
         self.controller.update(dt)
         self._poll_files(now)
         width, height = self.canvas.get_physical_size()
@@ -335,8 +332,8 @@ class Viewer:
                 self.screenshot()
             except A4Error as exc:
                 self._report(exc, "no screenshot was written")
-        self.frames += 1
-        self._count_fps()
+        self.timing.end()
+        self._update_title()
 
     def _resize(self, width: int, height: int) -> None:
         try:
@@ -345,15 +342,6 @@ class Viewer:
             )
         except Exception as exc:
             self._report(exc, f"keeping the {self.frame.width}x{self.frame.height} frame")
-
-    def _count_fps(self) -> None:
-        now = time.perf_counter()  # real time even when tests inject dt
-        self.frame_seconds = now - self._frame_began
-        self._fps_frames += 1
-        if now - self._fps_since >= 0.5:
-            self.fps = self._fps_frames / (now - self._fps_since)
-            self._fps_since, self._fps_frames = now, 0
-        self._update_title()
 
     def _title_text(self, frame_seconds: float | None) -> str:
         """The window's title.  Frames are drawn on demand, so a rate would read 0 fps when
@@ -380,7 +368,7 @@ class Viewer:
         uint8 RGBA.  Raises what the draw raised.
         """
         self._glfw.poll_events()  # the window system's news (a new size) reach the canvas
-        self._next_dt = dt
+        self.timing.given = dt
         self._capture = capture
         self._draw_error = None
         self.captured = None
