@@ -12,7 +12,11 @@ Ctrl-C only sets a flag and asks the loop, thread-safely, to close the window at
 callback — never inside a frame, where the surface texture may be in flight (rendercanvas's own
 SIGINT handler closes the windows from inside the signal handler, which aborted the process now
 and then in a wgpu-hal panic).  ``run()`` then raises ``KeyboardInterrupt`` after the clean
-shutdown (the command exits with 130).
+shutdown (the command exits with 130).  rendercanvas installs its handler as its ``run()``
+starts; ours replaces it in the loop's first callback, before the first frame (rendercanvas's
+scheduler waits 20 ms for that), and the command's "viewing" line is printed only then.  A
+Ctrl-C in the sub-millisecond gap between the two is rendercanvas's: the window closes with no
+frame in flight, and the command exits 0.
 """
 
 from __future__ import annotations
