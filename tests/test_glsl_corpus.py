@@ -16,12 +16,13 @@ import math
 import re
 import shutil
 import types
+import warnings
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from a4wgpu.errors import ShaderError
+from a4wgpu.errors import A4Warning, ShaderError
 from a4wgpu.scene.parser import load_scene
 from a4wgpu.shaders.glsl import Source
 from a4wgpu.shaders.glsl.glslang import check_with_glslang
@@ -243,6 +244,14 @@ TWINS = {
 #: the sphere by the normal map's red channel (the numpy backend displaces by the rgb mean,
 #: DispMapped's rule: its silhouette is checked against the displaced sphere's instead).
 WITHOUT_TWIN = {"sem_names", "lod_vertex"}
+#: What the translator says of the valid programs that read uniforms nobody sets.
+UNSET = {
+    "unset_uniforms": [
+        "4:15: uniform time (the framework's clock) is not set: a4wgpu renders still frames, so "
+        "it reads zero",
+        "5:14: uniform myTint is not set by the framework, so it reads zero",
+    ]
+}
 
 
 def _reflect(i, n):
@@ -318,7 +327,12 @@ def test_translator_agrees_with_glslang(gpu, name, tmp_path, monkeypatch):
     assert ok == label(name), f"glslangValidator says {reference_error}, unlike the label"
     monkeypatch.setenv("A4WGPU_GLSLANG", "0")  # the translator and naga alone
     if ok:
-        image = render_program(name, tmp_path)
+        with warnings.catch_warnings(record=True) as warned:
+            warnings.simplefilter("always")
+            image = render_program(name, tmp_path)
+        frag = f"{tmp_path / 'Prog.frag'}:"
+        said = [str(w.message).removeprefix(frag) for w in warned if w.category is A4Warning]
+        assert said == UNSET.get(name, []), said  # a valid program draws without a warning
         assert np.isfinite(image).all()
         if name not in WITHOUT_TWIN:
             check_against_twin(name, image)
