@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import base64
 import dataclasses
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -30,6 +31,7 @@ from ..backends.layout import DEPTH_FORMAT, vertex_arrays
 from ..errors import A4Error, ShaderError
 from ..io.files import png_bytes
 from ..resources.cubemaps import face_files
+from ..resources.culling import object_sphere
 from ..resources.loader import ResourceCache, decl_key, located
 from ..scene.model import MaterialDecl, Scene
 from ..shaders import interface
@@ -50,9 +52,12 @@ FRAME_FLOATS = {
     for slot in interface.block_layout(interface.FRAME)[0]
     if slot.field.name in ("mView", "mProj", "mViewProjection", "worldCam", "exposure")
 }
-FORMAT_VERSION = 3  # 3: pipelines carry their state, the frame its clear, sampler, formats
+FORMAT_VERSION = 4  # 3: pipelines carry their state, the frame its clear, sampler, formats;
+# 4: texture images by index into Bundle.images (a script each), draws their bounding sphere
 _EXIF_ORIENTATION = 0x0112
 GLSL_DIAGNOSTIC = "diagnostic(off, derivative_uniformity);\n"
+_WGSL_FN = re.compile(r"fn\s+([A-Za-z_]\w*)\s*\(")
+WATCHDOG_PREFIX = "a4_wd_"  # the translation's watchdog renames the user's main a4_wd_main
 
 
 @dataclass
@@ -75,6 +80,35 @@ class _Blob:
         return b"".join(self.parts)
 
 
+@dataclass(frozen=True)
+class NagaSource:
+    """Where a module naga made of a GLSL stage came from, for Tint's messages (which name
+    lines of naga's WGSL): the GLSL file as shown and the line of each function defined in it."""
+
+    file: str
+    functions: tuple[tuple[str, int], ...]  # (GLSL function name, its line in ``file``)
+
+    def function_at(self, code: str, line: int) -> tuple[str, int | None] | None:
+        """The function of naga's WGSL ``code`` that holds its line ``line``, as (name, GLSL
+        line where the function is defined; None where a4wgpu generates it), or None outside
+        every function.  naga keeps GLSL function names, adding ``_N`` to a name it must
+        rename (GLSL ``main`` becomes ``main_1`` beside the entry point ``main``)."""
+        lines = code.splitlines()
+        for i in range(min(line, len(lines)) - 1, -1, -1):
+            found = _WGSL_FN.match(lines[i])
+            if found:
+                break
+            if lines[i].startswith("}") and i != line - 1:
+                return None  # the end of an earlier function: the line is between functions
+        else:
+            return None
+        name, known = found.group(1), dict(self.functions)
+        for glsl in (name, re.sub(r"_\d+$", "", name)):
+            if glsl in known:
+                return glsl.removeprefix(WATCHDOG_PREFIX) or glsl, known[glsl]
+        return name, None
+
+
 @dataclass
 class Bundle:
     """The page's data: ``description`` (JSON-able) and ``data`` (the blob it points into)."""
@@ -82,6 +116,11 @@ class Bundle:
     description: dict[str, Any]
     data: bytes
     modules: list[WgslModule] = field(default_factory=list)  # for the Tint gate
+    # The image files (PNG/JPEG bytes) that the textures' "images" entries index, each with a
+    # label naming its texture and source file (no folder): not in ``data``, so the page can
+    # load and decode them in parallel, each in its own file.
+    images: list[tuple[bytes, str]] = field(default_factory=list)
+    naga_sources: dict[str, NagaSource] = field(default_factory=dict)  # by module name
 
     @property
     def data_base64(self) -> str:
@@ -137,14 +176,14 @@ def _file_image(path: Path) -> tuple[bytes, str] | None:
 
 
 def _images(files: list[Path | None], layers: np.ndarray) -> list[list[Any]]:
-    """Per layer (file order, row 0 = top): [offset, length] in the blob to come, the MIME
-    type and whether every texel is opaque — the file's own bytes where a browser decodes
-    them alike, else a PNG of the decoded pixels."""
+    """Per layer (file order, row 0 = top): the image bytes, the MIME type, whether every
+    texel is opaque and the file's name (None if generated) — the file's own bytes where a
+    browser decodes them alike, else a PNG of the decoded pixels."""
     out = []
     for file, pixels in zip(files, layers):
         own = _file_image(file) if file is not None else None
         data, mime = own or (png_bytes(pixels), "image/png")
-        out.append([data, mime, bool((pixels[..., 3] == 255).all())])
+        out.append([data, mime, bool((pixels[..., 3] == 255).all()), file and file.name])
     return out
 
 
@@ -173,8 +212,11 @@ def _wgsl_modules(variant: Variant) -> list[WgslModule]:
     return [WgslModule(page_key(variant), code, shown, attributes=variant.attributes)]
 
 
-def _glsl_modules(variants: list[Variant]) -> dict[Variant, list[WgslModule]]:
-    """Per variant, naga's WGSL of its two translated stages (one naga-wasm run for all)."""
+def _glsl_modules(
+    variants: list[Variant], sources: dict[str, NagaSource]
+) -> dict[Variant, list[WgslModule]]:
+    """Per variant, naga's WGSL of its two translated stages (one naga-wasm run for all);
+    ``sources`` receives where each module came from."""
     from ..backends.glsl import translate_variant
 
     stages = {v: translate_variant(v) for v in variants}
@@ -200,6 +242,12 @@ def _glsl_modules(variants: list[Variant]) -> dict[Variant, list[WgslModule]]:
             code = GLSL_DIAGNOSTIC + code
             lines = code.count("\n") + 1
             modules.append(WgslModule(name, code, tuple((name, i) for i in range(1, lines + 1))))
+            own = [
+                (fn, token.src.text.count("\n", 0, token.pos) + 1)
+                for fn, token in tr.functions.items()
+                if token.src.name == tr.source.name
+            ]
+            sources[name] = NagaSource(_shown(file), tuple(own))
         out[variant] = modules
     return out
 
@@ -221,6 +269,11 @@ def build_bundle(
     blob = _Blob()
     textures: dict[tuple[Any, ...], int] = {}
     texture_list: list[dict[str, Any]] = []
+    image_list: list[tuple[bytes, str]] = []
+
+    def image(data: bytes, label: str) -> int:
+        image_list.append((data, label))
+        return len(image_list) - 1
 
     def texture(slot: str, material: Any) -> int:
         if slot == "environment":
@@ -253,7 +306,15 @@ def build_bundle(
                     "cube": slot == "environment",
                     # 2D textures have row 0 = v 0 (the file's bottom row): flipped at upload.
                     "flipY": slot != "environment",
-                    "images": [[*blob.add(data), mime, opaque] for data, mime, opaque in images],
+                    # [index into Bundle.images, MIME type, opaque]
+                    "images": [
+                        [
+                            image(data, f"{decl.name} {layer}" + (f" ({file})" if file else "")),
+                            mime,
+                            opaque,
+                        ]
+                        for layer, (data, mime, opaque, file) in enumerate(images)
+                    ],
                 }
             )
         return textures[key]
@@ -267,7 +328,8 @@ def build_bundle(
         limits=frames.Limits(WEBGPU_MAX_TEXTURE_2D, WEBGPU_MAX_BUFFER), language_of=language_of,
     )  # fmt: skip
     variants = list(dict.fromkeys(d.variant for d in frame.draws))
-    glsl = _glsl_modules([v for v in variants if v.backend == "glsl"])
+    naga_sources: dict[str, NagaSource] = {}
+    glsl = _glsl_modules([v for v in variants if v.backend == "glsl"], naga_sources)
     modules: list[WgslModule] = []
     stages: dict[Variant, list[list[Any]]] = {}
     for variant in variants:
@@ -313,9 +375,14 @@ def build_bundle(
                 "index": blob.add(indices.tobytes()),
                 "count": int(indices.size),
             }
+        # The bounding sphere that resources/culling.py tests against the view frustum
+        # (displacement included), relative to the render origin as the frame block's
+        # positions are: the page leaves the object out of frames where it lies outside.
+        centre, radius = object_sphere(scene, d.obj, d.declared, resources)
         draws.append(
             {
                 "name": d.name,
+                "sphere": [*(float(c) for c in centre - frame.values.origin), float(radius)],
                 "pipeline": pipelines[d.variant, d.state],
                 **meshes[mesh_key],
                 "object": blob.add(d.object_bytes),
@@ -354,4 +421,4 @@ def build_bundle(
         "textures": texture_list,
         "draws": draws,
     }
-    return Bundle(description, blob.bytes(), modules)
+    return Bundle(description, blob.bytes(), modules, image_list, naga_sources)
