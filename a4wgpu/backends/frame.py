@@ -29,7 +29,7 @@ from .. import limits as resource_limits
 from ..errors import A4Error
 from ..resources import culling
 from ..resources.loader import ResourceCache, located
-from ..resources.lod import scene_meshes
+from ..resources.lod import LOD_MODES, scene_meshes
 from ..scene import transforms
 from ..scene.model import Camera, MaterialDecl, MeshDecl, Scene, SceneObject
 from ..shaders import interface
@@ -38,8 +38,6 @@ from ..shaders.variants import Variant, declared_variant, derive_variant
 from . import shader_backend
 from .layout import DEPTH_FORMAT, TARGET_FORMATS, material_bindings
 
-#: ``--lod``: the meshes as declared, or tessellated for their size on screen.
-LOD_MODES = ("declared", "auto")
 #: Why a drawable is left out of a frame.
 OUTSIDE_VIEW = "outside the view frustum"
 
