@@ -22,9 +22,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from ..backends.gpu import ATTRIBUTE_FORMATS
 from ..errors import A4Error
 from ..scene.model import SHADERS, CubeMapDecl, Input, MaterialDecl, Origin
+from ..shaders.attributes import ATTRIBUTES
 from ..shaders.preprocess import preprocess_mapped
 from ..shaders.sources import read_source, source_dir
 from ..shaders.variants import Variant, derive_variant
@@ -51,7 +51,7 @@ class WgslModule:
         render = None
         if self.attributes is not None:
             render = [
-                {"format": ATTRIBUTE_FORMATS[a][0], "stride": ATTRIBUTE_FORMATS[a][1]}
+                {"format": ATTRIBUTES[a].format, "stride": ATTRIBUTES[a].stride}
                 for a in self.attributes
             ]
         return {
@@ -163,7 +163,7 @@ def _compute_module(name: str, path: Path) -> WgslModule:
 def package_modules() -> list[WgslModule]:
     """Every WGSL module the package can assemble (see the module docstring)."""
     from ..diagnostics.stability import legacy_lighting_chunk
-    from ..viewer.window import BLIT_WGSL
+    from ..viewer.present import BLIT_WGSL
 
     modules = []
     legacy = legacy_lighting_chunk()
@@ -183,11 +183,11 @@ def package_modules() -> list[WgslModule]:
         )
     )
     blit_origin = tuple(
-        ("a4wgpu/viewer/window.py BLIT_WGSL", i) for i in range(1, BLIT_WGSL.count("\n") + 2)
+        ("a4wgpu/viewer/present.py BLIT_WGSL", i) for i in range(1, BLIT_WGSL.count("\n") + 2)
     )
     modules.append(
         WgslModule(
-            "window blit (a4wgpu/viewer/window.py)",
+            "window blit (a4wgpu/viewer/present.py)",
             BLIT_WGSL,
             blit_origin,
             attributes=(),

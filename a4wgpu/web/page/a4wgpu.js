@@ -1,16 +1,19 @@
 // a4wgpu's exported page: draws the scene of window.A4WGPU_SCENE (written by `a4wgpu export`)
 // with WebGPU, as the offscreen renderer does (a4wgpu/backends/gpu.py): the same assembled WGSL
-// modules, bind groups 0 (frame) / 1 (object) / 2 (material: uniform, sampler, textures), one
-// vertex buffer per attribute, depth32float with less-equal and depth write, back faces culled,
-// counter-clockwise fronts, an rgba8unorm target cleared to the background.  The target is then
-// copied texel for texel into an rgba8unorm canvas, so the page shows the PNG's linear values.
+// modules, bind groups 0 (frame) / 1 (object) / 2 (material: uniform, sampler, textures), and
+// the draw state, vertex layout, sampler state, target and clear colour of the frame
+// description (a4wgpu/backends/frame.py), which scene.js carries as data: this script states
+// none of them.  The target is then copied texel for texel into a canvas of its format, so the
+// page shows the PNG's linear values.
 //
 // The camera and exposure keys are those of `a4wgpu view` (a4wgpu/viewer/camera_control.py,
 // whose constants arrive in scene.controls).  For tools: window.a4wgpu.ready (resolved once the
 // first frame is drawn, rejected with the reason when the page cannot draw) and
 // window.a4wgpu.readPixels() -> {width, height, data: base64 RGBA, row 0 at the top} (the
 // offscreen target), window.a4wgpu.readCanvas() -> the same of a frame drawn now, read from
-// the canvas's current texture (what the page hands the compositor).
+// the canvas's current texture (what the page hands the compositor), window.a4wgpu.drawnObjects
+// (the names of the objects the last frame drew: those outside the view frustum are left out,
+// as the offscreen renderer leaves them out; window.a4wgpu.culling = false draws them all).
 "use strict";
 
 (() => {
@@ -56,7 +59,9 @@
   // this text.
   const LINUX_HINT =
     " (Chromium on Linux presents a WebGPU canvas through ANGLE on Vulkan: start it with " +
-    "--enable-unsafe-webgpu --use-angle=vulkan --enable-features=Vulkan,VulkanFromANGLE.)";
+    "--enable-unsafe-webgpu --use-angle=vulkan --enable-features=Vulkan,VulkanFromANGLE; " +
+    "headless without a GPU, with --enable-unsafe-webgpu --use-angle=swiftshader " +
+    "--enable-features=Vulkan --use-vulkan=swiftshader.)";
 
   function fail(message) {
     const ua = navigator.userAgent;
@@ -225,6 +230,32 @@
     return new Uint8Array(await response.arrayBuffer());
   }
 
+  // Image i's file bytes: inline in a single-file page (window.A4WGPU_IMAGES), else from its
+  // script beside the page (images/…js calls window.A4WGPU_IMAGE(i, base64)).  Scripts, not
+  // fetch(): a page opened from disk may not fetch files, nor copy an <img> of one to WebGPU.
+  const imageWaiting = new Map();
+  window.A4WGPU_IMAGE = (index, text) => {
+    const waiting = imageWaiting.get(index);
+    if (waiting) { imageWaiting.delete(index); waiting.resolve(text); }
+  };
+  function imageBytes(index) {
+    if (window.A4WGPU_IMAGES) return decodeData(window.A4WGPU_IMAGES[index]);
+    const src = window.A4WGPU_IMAGE_FILES[index];
+    const text = new Promise((resolve, reject) => {
+      imageWaiting.set(index, { resolve });
+      const script = document.createElement("script");
+      script.src = src;
+      script.async = true;
+      script.onload = () => {
+        script.remove();
+        if (imageWaiting.has(index)) reject(new Error(`${src} did not hand over its image: export the page again`));
+      };
+      script.onerror = () => reject(new Error(`${src} did not load: keep the images folder next to index.html, a4wgpu.js and scene.js`));
+      document.head.appendChild(script);
+    });
+    return text.then(decodeData);
+  }
+
   function toBase64(bytes) {
     if (bytes.toBase64) return bytes.toBase64();
     let s = "";
@@ -242,12 +273,21 @@
       return fail("scene.js did not load: keep index.html, a4wgpu.js and scene.js together.");
     }
     if (!navigator.gpu) return fail(window.isSecureContext === false ? INSECURE() : NO_WEBGPU);
+    const timings = api.timings = { start: performance.now() };  // ms since navigation
+    // Every image is loaded and decoded at once, in parallel and off the main thread
+    // (createImageBitmap of a Blob), while the device, modules and pipelines are made.
+    // Decoded as stored: no colour-space conversion and no premultiplication (the texels are
+    // linear data, as in the renderer).
+    const bitmaps = scene.textures.map((t) => t.images.map(([index, type]) =>
+      imageBytes(index).then((bytes) => createImageBitmap(new Blob([bytes], { type }),
+        { colorSpaceConversion: "none", premultiplyAlpha: "none" }))));
+    bitmaps.flat().forEach((p) => p.catch(() => {}));  // reported where awaited
     const adapter = await navigator.gpu.requestAdapter();
     if (!adapter) return fail(NO_ADAPTER);
     const device = await adapter.requestDevice();
     device.addEventListener("uncapturederror", (e) => fail("WebGPU error: " + e.error.message));
     device.lost.then((info) => { if (info.reason !== "destroyed") fail("the WebGPU device was lost: " + info.message); });
-    const timings = api.timings = { start: performance.now() };  // ms since navigation
+    timings.device = performance.now();
     const data = await decodeData(window.A4WGPU_DATA);
     timings.data = performance.now();
     const bytes = ([offset, length]) => data.subarray(offset, offset + length);
@@ -263,10 +303,7 @@
     const uniformLayout = device.createBindGroupLayout({
       entries: [{ binding: 0, visibility: S.VERTEX | S.FRAGMENT, buffer: { type: "uniform" } }],
     });
-    const sampler = device.createSampler({
-      magFilter: "linear", minFilter: "linear", mipmapFilter: "nearest",
-      addressModeU: "clamp-to-edge", addressModeV: "clamp-to-edge", addressModeW: "clamp-to-edge",
-    });
+    const sampler = device.createSampler(scene.sampler);
 
     // Modules (one per WGSL variant, two per GLSL one): a compile error or warning is shown,
     // not swallowed.
@@ -280,7 +317,8 @@
       return module;
     }));
     timings.modules = performance.now();
-    const pipelines = await Promise.all(scene.pipelines.map(async (p) => {
+    const pipelineStates = api.pipelineStates = [];  // what each pipeline was built with
+    const pipelinesMade = Promise.all(scene.pipelines.map(async (p) => {
       const materialLayout = device.createBindGroupLayout({
         entries: p.material.map((e) => {
           const entry = { binding: e.binding, visibility: S.VERTEX | S.FRAGMENT };
@@ -290,46 +328,39 @@
           return entry;
         }),
       });
+      // The fixed state and vertex buffers as shipped (frame.pipeline_state, camelCase).
+      const { buffers, primitive, depthStencil, multisample, targets } = p.state;
+      pipelineStates.push({ buffers, primitive, depthStencil, multisample, targets });
       const pipeline = await device.createRenderPipelineAsync({
         label: p.key,
         layout: device.createPipelineLayout({ bindGroupLayouts: [uniformLayout, uniformLayout, materialLayout] }),
-        vertex: {
-          module: modules[p.vertex[0]], entryPoint: p.vertex[1],
-          buffers: p.attributes.map((a, i) => ({
-            arrayStride: a.stride, stepMode: "vertex",
-            attributes: [{ format: a.format, offset: 0, shaderLocation: i }],
-          })),
-        },
-        primitive: { topology: "triangle-list", frontFace: p.frontFace, cullMode: "back" },
-        depthStencil: { format: "depth32float", depthWriteEnabled: true, depthCompare: "less-equal" },
-        multisample: { count: 1 },
-        fragment: { module: modules[p.fragment[0]], entryPoint: p.fragment[1], targets: [{ format: "rgba8unorm" }] },
+        vertex: { module: modules[p.vertex[0]], entryPoint: p.vertex[1], buffers },
+        primitive, depthStencil, multisample,
+        fragment: { module: modules[p.fragment[0]], entryPoint: p.fragment[1], targets },
       });
       return { pipeline, materialLayout };
     }));
 
-    // Textures travel as PNG/JPEG files, decoded by the browser as stored: no colour-space
-    // conversion and no premultiplication (the texels are linear data, as in the renderer),
-    // 2D images flipped at upload (row 0 = v 0, the file's bottom row).  An opaque image goes
-    // through a 2-D canvas (exact: premultiplying alpha 255 changes nothing) and writeTexture;
-    // one with alpha through copyExternalImageToTexture, exact too but, on a software
-    // adapter, about ten times slower.
-    timings.pipelines = performance.now();
+    pipelinesMade.then(() => { timings.pipelines = performance.now(); }, () => {});
+
+    // Textures travel as PNG/JPEG files (decoded above), each uploaded as soon as it is
+    // decoded; 2D images flipped at upload (row 0 = v 0, the file's bottom row).  An opaque
+    // image goes through a 2-D canvas (exact: premultiplying alpha 255 changes nothing) and
+    // writeTexture; one with alpha through copyExternalImageToTexture, exact too but, on a
+    // software adapter, about ten times slower.
     const scratch = new OffscreenCanvas(1, 1).getContext("2d", { willReadFrequently: true });
-    const textures = await Promise.all(scene.textures.map(async (t) => {
+    const texturesMade = Promise.all(scene.textures.map(async (t, index) => {
       const texture = device.createTexture({
         label: t.name, size: [t.width, t.height, t.layers], format: "rgba8unorm",
         usage: T.TEXTURE_BINDING | T.COPY_DST | T.RENDER_ATTACHMENT,
       });
-      const bitmaps = await Promise.all(t.images.map(([offset, length, type]) =>
-        createImageBitmap(new Blob([bytes([offset, length])], { type }),
-          { colorSpaceConversion: "none", premultiplyAlpha: "none" })));
-      bitmaps.forEach((bitmap, layer) => {
+      await Promise.all(bitmaps[index].map(async (decoded, layer) => {
+        const bitmap = await decoded;
         if (bitmap.width !== t.width || bitmap.height !== t.height) {
           throw new Error(`texture ${t.name}: the browser decoded ${bitmap.width}×${bitmap.height}, not ${t.width}×${t.height}`);
         }
         const origin = [0, 0, layer], size = [t.width, t.height];
-        if (!t.images[layer][3]) {
+        if (!t.images[layer][2]) {
           device.queue.copyExternalImageToTexture({ source: bitmap, flipY: t.flipY },
             { texture, origin, premultipliedAlpha: false }, size);
         } else {
@@ -350,11 +381,12 @@
           device.queue.writeTexture({ texture, origin }, rgba, { bytesPerRow: t.width * 4 }, size);
         }
         bitmap.close();
-      });
+      }));
       return texture.createView({ dimension: t.cube ? "cube" : "2d" });
     }));
+    texturesMade.then(() => { timings.textures = performance.now(); }, () => {});
+    const [pipelines, textures] = await Promise.all([pipelinesMade, texturesMade]);
 
-    timings.textures = performance.now();
     const vertexBuffers = new Map();  // shared ranges (a mesh drawn twice) upload once
     const vertexBuffer = (range, usage) => {
       const key = range.join(":");
@@ -368,6 +400,8 @@
       if (d.textures.length) material.push({ binding: 1, resource: sampler });
       for (const [binding, index] of d.textures) material.push({ binding, resource: textures[index] });
       return {
+        name: d.name,
+        sphere: d.sphere,
         pipeline,
         vertex: d.vertex.map((r) => vertexBuffer(r, U.VERTEX)),
         index: vertexBuffer(d.index, U.INDEX),
@@ -380,14 +414,23 @@
     const homeFrame = new Float32Array(bytes(scene.frame.data).slice().buffer);
     const frameBuffer = buffer(scene.frame.data, U.UNIFORM);
     const frameGroup = device.createBindGroup({ layout: uniformLayout, entries: [{ binding: 0, resource: { buffer: frameBuffer } }] });
-    const target = device.createTexture({ size: [width, height], format: "rgba8unorm", usage: T.RENDER_ATTACHMENT | T.COPY_SRC });
-    const depth = device.createTexture({ size: [width, height], format: "depth32float", usage: T.RENDER_ATTACHMENT });
+    const target = device.createTexture({ size: [width, height], format: scene.targetFormat, usage: T.RENDER_ATTACHMENT | T.COPY_SRC });
+    const depth = device.createTexture({ size: [width, height], format: scene.depthFormat, usage: T.RENDER_ATTACHMENT });
     const canvas = document.getElementById("view");
     canvas.width = width;
     canvas.height = height;
     const context = canvas.getContext("webgpu");
-    context.configure({ device, format: "rgba8unorm", usage: T.RENDER_ATTACHMENT | T.COPY_DST | T.COPY_SRC, alphaMode: "opaque" });
+    context.configure({ device, format: scene.targetFormat, usage: T.RENDER_ATTACHMENT | T.COPY_DST | T.COPY_SRC, alphaMode: "opaque" });
     const controller = new Controller(scene.frame.world, scene.frame.exposure, scene.controls);
+
+    // The controller's camera: eye (camera-to-world), view and projection·view, with
+    // positions relative to the exported render origin (interface.FrameValues).
+    function cameraMatrices() {
+      const eye = controller.world.slice();
+      for (let r = 0; r < 3; r++) eye[r * 4 + 3] -= scene.frame.origin[r];
+      const view = mat.inverse(eye);
+      return { eye, view, vp: mat.mul(scene.frame.proj, view) };
+    }
 
     // The frame block for the controller's camera: the exported bytes at the scene's own
     // camera, else those bytes with view, projection·view, eye and exposure recomputed.
@@ -395,11 +438,7 @@
       const f = homeFrame.slice();
       if (controller.atHome) return f;
       const at = scene.frame.floats;
-      // Positions are relative to the exported render origin (interface.FrameValues).
-      const eye = controller.world.slice();
-      for (let r = 0; r < 3; r++) eye[r * 4 + 3] -= scene.frame.origin[r];
-      const view = mat.inverse(eye);
-      const vp = mat.mul(scene.frame.proj, view);
+      const { eye, view, vp } = cameraMatrices();
       for (let c = 0; c < 4; c++) {
         for (let r = 0; r < 4; r++) {  // WGSL matrices are column-major
           f[at.mView + c * 4 + r] = view[r * 4 + c];
@@ -411,17 +450,33 @@
       return f;
     }
 
-    const [br, bg, bb] = scene.background;
+    // Frustum culling as resources/culling.py: an object whose bounding sphere (d.sphere, from
+    // the bundle) lies entirely outside one of the six clip planes of projection·view
+    // (Gribb–Hartmann, WebGPU's depth range 0..1, unit normals) covers no sample; left out.
+    function inView() {
+      const m = cameraMatrices().vp, row = (r) => m.slice(r * 4, r * 4 + 4);
+      const [r0, r1, r2, r3] = [0, 1, 2, 3].map(row);
+      const planes = [r3.map((v, i) => v + r0[i]), r3.map((v, i) => v - r0[i]),
+        r3.map((v, i) => v + r1[i]), r3.map((v, i) => v - r1[i]), r2, r3.map((v, i) => v - r2[i])]
+        .map((p) => { const n = Math.hypot(p[0], p[1], p[2]) || 1; return p.map((v) => v / n); });
+      return (s) => !api.culling || !planes.some((p) => p[0] * s[0] + p[1] * s[1] + p[2] * s[2] + p[3] < -s[3]);
+    }
+    api.culling = true;  // tools may turn it off to see that culled objects draw nothing
+
     // `also(encoder, canvasTexture)`: more commands in the frame's submission (readCanvas).
     function draw(also) {
       device.queue.writeBuffer(frameBuffer, 0, frameFloats());
       const encoder = device.createCommandEncoder();
       const pass = encoder.beginRenderPass({
-        colorAttachments: [{ view: target.createView(), clearValue: [br, bg, bb, 1], loadOp: "clear", storeOp: "store" }],
+        colorAttachments: [{ view: target.createView(), clearValue: scene.clear, loadOp: "clear", storeOp: "store" }],
         depthStencilAttachment: { view: depth.createView(), depthClearValue: 1, depthLoadOp: "clear", depthStoreOp: "store" },
       });
       pass.setBindGroup(0, frameGroup);
+      const shows = inView();
+      api.drawnObjects = [];
       for (const d of draws) {
+        if (!shows(d.sphere)) continue;
+        api.drawnObjects.push(d.name);
         pass.setPipeline(d.pipeline);
         pass.setBindGroup(1, d.object);
         pass.setBindGroup(2, d.material);
