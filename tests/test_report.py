@@ -11,13 +11,13 @@ import pytest
 from PIL import Image
 
 from a4wgpu.cli import main
+from a4wgpu.diagnostics.front import mark_pareto
 from a4wgpu.diagnostics.report_files import TABLE_COLUMNS
 from a4wgpu.diagnostics.sweep import (
     CSV_COLUMNS,
     PointResult,
     Settings,
     SweepConfig,
-    mark_pareto,
     resample,
     sweep_points,
     with_knobs,
@@ -141,7 +141,8 @@ def test_the_front_is_the_same_for_every_draw_of_the_noise():
 
 
 def test_per_object_fronts_say_which_settings_are_best_for_each_object():
-    from a4wgpu.diagnostics.sweep import Reference, mark_object_fronts
+    from a4wgpu.diagnostics.front import mark_object_fronts
+    from a4wgpu.diagnostics.sweep import Reference
 
     def point(knob, times, earth, box):
         p = PointResult("s", knob, "v", Settings(), objects={"Earth": earth, "Box": box})

@@ -51,7 +51,7 @@ the machine falls on all alike), given as the median, the interquartile range an
 a point is on the *Pareto front* unless another is both better in RMSE beyond the reference's
 uncertainty and faster beyond both interquartile ranges; front points within that uncertainty
 of each other are *tied* (lettered groups): the reference cannot rank them
-(``sweep.mark_pareto`` says why both conditions, and why quartiles).  *First frame* = a fresh
+(``front.mark_pareto`` says why both conditions, and why quartiles).  *First frame* = a fresh
 renderer on the point's device (fresh pipelines, meshes and textures generated and uploaded)
 to the first image read back, after a warm-up render on each adapter has paid the process's
 one-time costs; *cold* = ``a4wgpu render`` of
@@ -70,7 +70,7 @@ Outputs: ``report.md`` (a table per scene and one of the interior RMSE per objec
 Pareto front circled).
 
 This module runs the sweep and writes the files; ``sweep.py`` moves the knobs and measures each
-point, ``report_files.py`` writes the tables and draws the plots.
+point, ``front.py`` marks the fronts, ``report_files.py`` writes the tables and draws the plots.
 """
 
 from __future__ import annotations
@@ -82,6 +82,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..scene.model import Scene
+from .front import mark_object_fronts, mark_pareto
 from .report_files import csv_text, markdown, plot_png
 from .sweep import (
     PointResult,
@@ -89,8 +90,6 @@ from .sweep import (
     SweepConfig,
     cold_first_frame,
     make_reference,
-    mark_object_fronts,
-    mark_pareto,
     prepare_point,
     sweep_points,
     time_interleaved,
