@@ -93,7 +93,7 @@ CASES: dict[str, tuple[str, str, str]] = {
                        ":3: object 'A' names parent 'Nobody', but no object has that name"),
     "unknown element": ("scene", "scenes/unknown_element.xml",
                         ":3: unknown element <light> in <scene>; expected one of <texture>, "
-                        "<cubemap>, <mesh>, <material>, <object>, <background>"),
+                        "<cubemap>, <mesh>, <material>, <object>, <background>, <renderOrigin>"),
     "unknown shader": ("scene", "scenes/unknown_shader.xml",
                        ":2: unknown shader type 'Glass'; built-in shaders: Ambient, Phong, "
                        "CookTorrance, ReflectionMap, Environment, NormalMapped, DispMapped; or "

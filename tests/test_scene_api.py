@@ -171,7 +171,7 @@ def _phong_with(tmp_path: Path, old: str, new: str) -> Path:
          "<material>, <matrix>, <mesh>, <parent>, <rotation>, <scale>, <translation>"),
         ("<material>\n", "<materail>\n",
          "unknown element <materail> in <scene> (did you mean <material>?); expected one of "
-         "<texture>, <cubemap>, <mesh>, <material>, <object>, <background>"),
+         "<texture>, <cubemap>, <mesh>, <material>, <object>, <background>, <renderOrigin>"),
         ("<texture>EarthTexture</texture>", "<texture>EarthTexure</texture>",
          "material 'EarthMaterial' uses texture 'EarthTexure' as its diffuse input, but no "
          "texture of that name is declared (did you mean 'EarthTexture'?)"),

@@ -42,7 +42,7 @@ def test_wrong_root(tmp_path):
 def test_unknown_element(tmp_path):
     assert message(tmp_path, scene("<light/>")) == (
         "FILE:2: unknown element <light> in <scene>; expected one of <texture>, <cubemap>, "
-        "<mesh>, <material>, <object>, <background>"
+        "<mesh>, <material>, <object>, <background>, <renderOrigin>"
     )
 
 

@@ -209,6 +209,10 @@ class Scene:
     background: tuple[float, float, float] = (0.0, 0.0, 0.0)
     warnings: tuple[str, ...] = field(default=())
     dropped_lights: tuple[Light, ...] = ()  # of zero intensity, or beyond 16 (scene/lights.py)
+    # What positions reach the shaders relative to (<renderOrigin>): "eye" (the camera's eye,
+    # worldCam = 0: float32 keeps the detail of a scene far from the origin) or "world" (world
+    # coordinates, as the course's framework passes them: what grading scenes need).
+    render_origin: str = "eye"
 
     def __post_init__(self) -> None:
         for name in ("textures", "cubemaps", "meshes", "materials"):

@@ -31,6 +31,9 @@ MAX_PROJECTION_SCALE = 1e7
 # from every position (the render origin) with an error of |eye|·1.1e-16, which must stay a
 # ten-thousandth of near; beyond, the scene must be moved nearer the origin.
 MAX_EYE_OVER_NEAR = 1e12
+# The same bound for <renderOrigin>world: float32 then holds world positions, whose rounding
+# (|eye|·6e-8 near the eye) must stay a ten-thousandth of near: 1e-4 / 6e-8 ≈ 1.7e3.
+MAX_WORLD_EYE_OVER_NEAR = 1e3
 
 
 class ObjectReader(ElementReader):
@@ -260,6 +263,21 @@ class ObjectReader(ElementReader):
                 f"times its near distance ({camera.near:g}); the supported ratio is at most "
                 f"{MAX_EYE_OVER_NEAR:g}, beyond which float64 cannot place positions relative to "
                 "the eye to a ten-thousandth of near; move the whole scene nearer the origin",
+                el,
+            )
+
+    def check_world_origin(self, camera: Camera, el: ET.Element) -> None:
+        """``<renderOrigin>world``: float32 world positions must still resolve a
+        ten-thousandth of near around the eye (``MAX_WORLD_EYE_OVER_NEAR``)."""
+        distance = float(abs(camera.position).max())
+        if distance > MAX_WORLD_EYE_OVER_NEAR * camera.near:
+            raise self.error(
+                f"<renderOrigin>world: the camera is {distance:g} from the world origin, "
+                f"{distance / camera.near:g} times its near distance ({camera.near:g}); in "
+                f"world coordinates the supported ratio is at most {MAX_WORLD_EYE_OVER_NEAR:g}, "
+                "beyond which float32 cannot place positions near the eye to a "
+                "ten-thousandth of near; use <renderOrigin>eye (the default) or move the scene "
+                "nearer the origin",
                 el,
             )
 

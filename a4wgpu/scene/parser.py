@@ -107,6 +107,7 @@ class _SceneBuilder(ResourceReader, ObjectReader):
         self.materials: dict[str, MaterialDecl] = {}
         self.raw_objects: list[tuple[ET.Element, dict[str, Any]]] = []
         self.background = (0.0, 0.0, 0.0)
+        self.render_origin: tuple[str, ET.Element | None] = ("eye", None)
         self.warnings: list[str] = []
         self.missing_textures: dict[str, MissingFile] = {}
 
@@ -118,6 +119,7 @@ class _SceneBuilder(ResourceReader, ObjectReader):
             "material": self.material,
             "object": self.object,
             "background": self.background_color,
+            "renderOrigin": self.render_origin_choice,
         }
         for child in root:
             handler = handlers.get(child.tag)
@@ -133,6 +135,9 @@ class _SceneBuilder(ResourceReader, ObjectReader):
         for material in self.materials.values():
             self.check_material_refs(material)
         objects, camera, lights, ambient = self.resolve_objects()
+        origin, origin_el = self.render_origin
+        if origin == "world" and origin_el is not None:
+            self.check_world_origin(camera, origin_el)
         self.check_missing_textures(objects)
         return Scene(
             path=self.path,
@@ -146,6 +151,7 @@ class _SceneBuilder(ResourceReader, ObjectReader):
             dropped_lights=tuple(self.dropped_lights),
             ambient=ambient,
             background=self.background,
+            render_origin=origin,
             warnings=tuple(self.warnings),
         )
 
@@ -158,6 +164,19 @@ class _SceneBuilder(ResourceReader, ObjectReader):
                 name, TextureDecl(name, BUILTIN_ORIGIN, generator=GeneratorRef(gen))
             )
         self.materials.setdefault("Generic", MaterialDecl("Generic", BUILTIN_ORIGIN))
+
+    def render_origin_choice(self, el: ET.Element) -> None:
+        """``<renderOrigin>eye|world</renderOrigin>``: what positions reach the shaders
+        relative to (``interface.render_origin``)."""
+        text = text_of(el)
+        if text not in ("eye", "world"):
+            raise self.error(
+                f"<renderOrigin> must be eye (positions relative to the camera's eye, the "
+                f"default) or world (world coordinates, as the course's framework passes "
+                f"them), got {text!r}",
+                el,
+            )
+        self.render_origin = (text, el)
 
     def background_color(self, el: ET.Element) -> None:
         values = self.floats(el, 3)

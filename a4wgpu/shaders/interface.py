@@ -282,7 +282,11 @@ class FrameValues:
 
 
 def render_origin(scene: Scene) -> np.ndarray:
-    """The point positions are made relative to: the eye of the scene's own camera."""
+    """The point positions are made relative to: the eye of the scene's own camera, or the
+    world origin for a scene with ``<renderOrigin>world`` (world coordinates, as the course's
+    framework passes them; ``worldCam`` is then the eye's world position)."""
+    if scene.render_origin == "world":
+        return np.zeros(3)
     return scene.camera.position
 
 
