@@ -75,6 +75,21 @@ def equivalent(m: Mutant) -> str | None:
         r"clamp\((dot\(\w+, \w+\)|cos_angle|n_dot_h|1\.0 - v_dot_h), [\w.]+, 1\.75\)", line
     ):
         return "the upper bound of a cosine of unit vectors (or 1 − V·H), which never exceeds 1"
+    if line.startswith("float v_dot_h = clamp(0.5 * length(light.L + V), 0.0, ") and \
+            m.after == "1.75":  # fmt: skip
+        return "the upper bound of half the length of a sum of two unit vectors, never above 1"
+    if line.startswith("return LightSample(lit ? d * inversesqrt(r2) : vec3(") and m.after == "0.5":
+        return (
+            "the direction of a light the r² guard turned off: only ever multiplied by that "
+            "light's irradiance, which is 0 there (every other factor finite)"
+        )
+    if m.shader == "CookTorrance" and line.startswith("lit ? lightIntensity[i] / r2 : vec3(") \
+            and m.after == "0.5":  # fmt: skip
+        return (
+            "the irradiance of a light the r² guard turned off: its direction is 0 there, "
+            "so N·L = 0 and the Cook-Torrance loop skips it (Blinn-Phong does not: there "
+            "H = V and it adds 0.5·ks·(N·V)^s)"
+        )
     if line.startswith("return n_dot_h > 0.0 ?") and line.endswith(": 0.5;"):
         return "D for N·H ≤ 0, which never occurs where N·L > 0 and N·V > 0 (H lies between)"
     if "vec3(1.0 / 3.0)" in line and m.before in ("rgb", "xyz"):

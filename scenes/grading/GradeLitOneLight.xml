@@ -3,6 +3,7 @@
      from above at a slant, so per-light and once-only terms separate (README: Grading a
      class). -->
 <scene>
+  <renderOrigin>world</renderOrigin>
   <background>0.2 0.1 0.1</background>
   <texture>
     <name>Planet</name>

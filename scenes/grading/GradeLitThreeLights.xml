@@ -2,8 +2,10 @@
 <!-- Grading scene: every term of the lit course shaders changes the picture (README: Grading a
      class). Three coloured lights of different intensities, a coloured ambient, exposure 1.6,
      non-uniformly scaled and rotated spheres with constant and textured inputs, and floors
-     seen at a grazing angle. -->
+     seen at a grazing angle, lit by low lights behind them (L nearly opposite V: H near N with
+     N·V, N·L and V·H all small) and in front of them (H far from N). -->
 <scene>
+  <renderOrigin>world</renderOrigin>
   <background>0.1 0.12 0.15</background>
   <texture>
     <name>Planet</name>
@@ -244,6 +246,20 @@
     <data type="SceneLight">
       <translation>0 -0.95 0</translation>
       <intensity>0.03 0.02 0.04</intensity>
+    </data>
+  </object>
+  <object>
+    <name>LowBehind</name>
+    <data type="SceneLight">
+      <translation>-0.4 -1.15 -9</translation>
+      <intensity>16 14 12</intensity>
+    </data>
+  </object>
+  <object>
+    <name>LowFront</name>
+    <data type="SceneLight">
+      <translation>-0.8 -1.05 2.2</translation>
+      <intensity>1.2 1.5 1.8</intensity>
     </data>
   </object>
   <object>

@@ -1,7 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Grading scene: mirror objects in a sky box, exposure 1.7, the camera
-     away from the box's centre and looking down, non-uniform scale (README: Grading a class). -->
+     away from the box's centre and looking down, non-uniform scale (README: Grading a class). The sky box is
+     ±10, so what the sky shows depends on where the eye is inside it. -->
 <scene>
+  <renderOrigin>world</renderOrigin>
   <cubemap>
     <name>Sky</name>
     <data><generator type="CubeGenSky"><size>64</size></generator></data>
@@ -60,7 +62,7 @@
     <data>
       <mesh>SkyBox</mesh>
       <material>SkyLight</material>
-      <scale>1 1 1</scale>
+      <scale>0.1 0.1 0.1</scale>
       <translation>0 0 0</translation>
     </data>
   </object>

@@ -1,7 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Grading scene: the same objects seen level and from the side
-     (grazing reflections), exposure 0.6 (README: Grading a class). -->
+     (grazing reflections), exposure 0.6 (README: Grading a class). The sky box is
+     ±10, so what the sky shows depends on where the eye is inside it. -->
 <scene>
+  <renderOrigin>world</renderOrigin>
   <cubemap>
     <name>Sky</name>
     <data><generator type="CubeGenSky"><size>64</size></generator></data>
@@ -60,7 +62,7 @@
     <data>
       <mesh>SkyBox</mesh>
       <material>SkyLight</material>
-      <scale>1 1 1</scale>
+      <scale>0.1 0.1 0.1</scale>
       <translation>0 0 0</translation>
     </data>
   </object>
