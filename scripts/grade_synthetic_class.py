@@ -1,7 +1,8 @@
 """The whole synthetic class graded as a teacher would, every verdict checked: the suite's class
 (tests/grading_class.py: correct object- and tangent-space submissions, endless loops, type
 errors, hostile files, a crash, a timeout) plus one submission per catalogued mistake
-(a4wgpu/grading/mistakes.toml), each of which must be named.
+(a4wgpu/grading/mistakes.toml), each of which must be named, and submissions no slip matches
+(two slips at once, an uncatalogued one), for which the report must say which terms differ.
 
     .venv/bin/python scripts/grade_synthetic_class.py [--size 160x120] [--workers 2] [--keep DIR]
 
@@ -30,6 +31,36 @@ from a4wgpu.commands import parse_size  # noqa: E402
 from a4wgpu.grading import grade  # noqa: E402
 from a4wgpu.grading.mistakes import mistakes  # noqa: E402
 
+# Submissions no catalogued slip matches: the report says which terms differ (the end of its
+# summary after "differs on N of M scenes; ").
+TERM_CASES = {
+    "uma_two_slips": (
+        "Phong",
+        [
+            (
+                "return sum + ambientLightIntensity * kd;",
+                "return sum + ambientLightIntensity * ks;",
+            ),
+            ("vec3 diffuse = kd * max(", "vec3 diffuse = 0.5 * kd * max("),
+        ],
+        "…the ambient and diffuse terms differ",
+    ),
+    "vic_sharper_highlight": (
+        "Phong",
+        [
+            ("specular_power(dot(N, H), shininess)", "specular_power(dot(N, H), 2.0 * shininess)"),
+        ],
+        "…the specular term differs",
+    ),
+    "wes_fresnel_of_n_dot_l": (
+        "CookTorrance",
+        [
+            ("float F = fresnel_schlick(v_dot_h);", "float F = fresnel_schlick(n_dot_l);"),
+        ],
+        "…the specular term differs",
+    ),
+}
+
 
 def main() -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -48,6 +79,16 @@ def main() -> int:
             (klass / name / f"{m.shader}.vert").write_text(m.vert)
             (klass / name / f"{m.shader}.frag").write_text(m.frag)
             expected[name, m.shader] = ("differs", f"differs: {m.name} — matches exactly")
+        for name, (shader, edits, says) in TERM_CASES.items():
+            vert, frag = (ROOT / f"glsl_ref/{shader}.vert").read_text(), \
+                (ROOT / f"glsl_ref/{shader}.frag").read_text()  # fmt: skip
+            for search, replace in edits:
+                assert frag.count(search) == 1, search
+                frag = frag.replace(search, replace)
+            (klass / name).mkdir()
+            (klass / name / f"{shader}.vert").write_text(vert)
+            (klass / name / f"{shader}.frag").write_text(frag)
+            expected[name, shader] = ("differs", says)
         scenes = ["grading", "TestSceneCookTorrance", "TestSceneNormalMapped"]
         summary = grade(klass, base / "report", scenes=scenes, size=args.size,
                         workers=args.workers, time_limit=20)  # fmt: skip
@@ -56,7 +97,10 @@ def main() -> int:
     wrong = 0
     for key, (verdict, text) in expected.items():
         v = got.get(key, {"verdict": "(none)", "summary": ""})
-        if v["verdict"] != verdict or (text is not None and v["summary"] != text):
+        said = v["summary"]
+        if text is not None and text.startswith("…"):  # the end of the summary
+            said = "…" + said.split("; ", 1)[-1]
+        if v["verdict"] != verdict or (text is not None and said != text):
             wrong += 1
             print(f"WRONG {key[0]} {key[1]}: {v['summary']!r}, expected {text or verdict!r}")
     w, h = args.size

@@ -23,15 +23,15 @@ from typing import Any
 from ..errors import A4Error
 from ..io.files import write_atomic, write_text
 from .submissions import COURSE_SHADERS
-from .tasks import DIFFERS, HEAT_STOPS, METRICS, OK, VERDICTS
+from .tasks import DIFFERS, HEAT_STOPS, LIT_SHADERS, METRICS, OK, TERMS, VERDICTS
 
 JOURNAL = "results.jsonl"
 #: results.csv: one row per submission × shader (a spreadsheet sorts it by student)
 FIELDS = ("submission", "shader", "verdict", "summary", "scenes", "max_abs", "rmse",
           "share_over_4", "flip_mean", "error")  # fmt: skip
 #: scenes.csv: one row per render
-SCENE_FIELDS = ("submission", "shader", "scene", "verdict", *METRICS, "mistakes", "detail",
-                "objects", "warnings", "error")  # fmt: skip
+SCENE_FIELDS = ("submission", "shader", "scene", "verdict", *METRICS, "mistakes", "terms",
+                "detail", "objects", "warnings", "error")  # fmt: skip
 REFRESH_SECONDS = 2.0
 
 
@@ -190,6 +190,7 @@ def shader_verdicts(entries: list[dict[str, Any]]) -> list[dict[str, Any]]:
                 summary = f"differs: {mistake} — matches exactly"
             else:
                 summary = f"differs on {len(differing)} of {len(scenes)} scenes"
+                summary += terms_text(differing)
         elif verdict != OK:
             details = [
                 e.get("detail") for e in scenes if e["verdict"] == verdict and e.get("detail")
@@ -309,6 +310,28 @@ def _verdict_html(v: dict[str, Any]) -> str:
     return "".join(parts)
 
 
+def terms_text(differing: list[dict[str, Any]]) -> str:
+    """What the report says about which lighting terms differ, from the differing scenes'
+    ``terms`` (``tasks.differing_terms``: absent where not tried, [] where no isolated term
+    differs); it names a term only where a scene showed it alone."""
+    tried = [e for e in differing if "terms" in e]
+    if not tried:
+        # a mirror or a sky has no terms to isolate; a lit shader was not tried (name_mistakes off)
+        unlit = bool(differing) and differing[0]["shader"] not in LIT_SHADERS
+        return "; could not attribute it to a term" if unlit else ""
+    found = [t for t in TERMS if any(t in e["terms"] for e in tried)]
+    unknown = sum(1 for e in tried if not e["terms"]) + len(differing) - len(tried)
+    parts = []
+    if found:
+        names = found[0] if len(found) == 1 else ", ".join(found[:-1]) + " and " + found[-1]
+        parts.append(f"the {names} term{'s' if len(found) > 1 else ''} "
+                     f"differ{'' if len(found) > 1 else 's'}")  # fmt: skip
+    if unknown:
+        parts.append("could not attribute it to a term"
+                     + (f" on {unknown} of {len(differing)} scenes" if found else ""))  # fmt: skip
+    return "; " + "; ".join(parts)
+
+
 def _scene_html(e: dict[str, Any]) -> str:
     parts = [f"<div class=s>{_badge(e['verdict'])} {html.escape(e['scene'])}"]
     if e.get("objects"):
@@ -320,6 +343,9 @@ def _scene_html(e: dict[str, Any]) -> str:
         )
     if e.get("mistakes"):
         parts.append(f"<div class=n>matches: {html.escape('; '.join(e['mistakes']))}</div>")
+    elif "terms" in e and e["verdict"] == DIFFERS:
+        shown = ", ".join(e["terms"]) or "none alone (could not attribute)"
+        parts.append(f"<div class=n>terms that differ on their own: {html.escape(shown)}</div>")
     if e.get("detail"):
         parts.append(f"<div class=n>{html.escape(e['detail'])}</div>")
     imgs = e.get("images") or {}

@@ -115,16 +115,25 @@ def in_space(scene: Any, space: str) -> Any:
     return replace(scene, materials=materials)
 
 
-@lru_cache(maxsize=32)
+@lru_cache(maxsize=64)
 def _reference(
-    scene_ref: str, size: tuple[int, int], asset_path: tuple[str, ...], space: str = "object"
+    scene_ref: str,
+    size: tuple[int, int],
+    asset_path: tuple[str, ...],
+    space: str = "object",
+    term: tuple[str, str] | None = None,
 ) -> np.ndarray:
     """The package's own shaders (WGSL, the product) on the scene, NormalMapped in ``space``
-    (``object``: as the scene declares it); once per process."""
+    (``object``: as the scene declares it), or on its variant with one term of one shader
+    isolated (``term`` = (shader, term), ``term_scene``); once per process."""
     from ..api import render
 
     scene = _load(scene_ref, asset_path)
-    return render(in_space(scene, space) if space != "object" else scene, size, backend="wgsl")
+    if space != "object":
+        scene = in_space(scene, space)
+    if term is not None:
+        scene = term_scene(scene, *term)
+    return render(scene, size, backend="wgsl")
 
 
 @lru_cache(maxsize=256)
@@ -143,6 +152,52 @@ def _mistake_image(
         return None
 
 
+#: The course shaders that sum separable lighting terms, and those terms: each is isolated by a
+#: variant of the scene (``term_scene``) on which the submission is compared again when it
+#: differs and no catalogued mistake matches.
+LIT_SHADERS = ("CookTorrance", "Phong", "NormalMapped", "DispMapped")
+TERMS = ("ambient", "diffuse", "specular")
+
+
+def term_scene(scene: Any, shader: str, term: str) -> Any:
+    """``scene`` with one term of ``shader``'s lighting left: ``ambient`` (every point light at
+    intensity 0, their number kept), ``diffuse`` (no ambient light, the shader's materials'
+    specular colour black) or ``specular`` (no ambient light, their diffuse colour black)."""
+    from dataclasses import replace
+
+    if term == "ambient":
+        dark = tuple(replace(light, intensity=(0.0, 0.0, 0.0)) for light in scene.lights)
+        return replace(scene, lights=dark)
+    out = replace(scene, ambient=(0.0, 0.0, 0.0))
+    black = "specular" if term == "diffuse" else "diffuse"
+    for name, material in scene.materials.items():
+        if material.shader == shader:
+            out = out.with_material(name, **{black: (0, 0, 0)})
+    return out
+
+
+def differing_terms(task: dict[str, Any], assets: tuple[str, ...], space: str) -> list[str]:
+    """The lighting terms (``TERMS``) on whose isolated scene the submission still differs
+    from the package's shader by more than the tolerance; [] when none does (the difference
+    lies in how the terms combine, or cannot be isolated).  ``space``: the normal-map
+    convention the submission is compared in."""
+    from ..errors import A4Error
+
+    size = tuple(task["size"])
+    limit = task["tolerance"] * 255 + 1e-9
+    out = []
+    for term in TERMS:
+        ref = _reference(task["scene_ref"], size, assets, space, (task["shader"], term))
+        try:
+            image = _render_pair(task["shader"], task["vert"], task["frag"], task["scene_ref"],
+                                 size, assets, term)[0]  # fmt: skip
+        except A4Error:  # a variant that does not render tells nothing
+            continue
+        if image_metrics(ref, image, flip=False)["max_abs"] > limit:
+            out.append(term)
+    return out
+
+
 def _render_pair(
     shader: str,
     vert: str,
@@ -150,8 +205,10 @@ def _render_pair(
     scene_ref: str,
     size: tuple[int, int],
     asset_path: tuple[str, ...],
+    term: str | None = None,
 ) -> tuple[np.ndarray, Any, list[str]]:
-    """(image, scene, translator warnings) of a shader pair in place of the built-in one."""
+    """(image, scene, translator warnings) of a shader pair in place of the built-in one, on
+    the scene or on its variant with one ``term`` isolated (``term_scene``)."""
     from ..api import render
 
     with tempfile.TemporaryDirectory(prefix="a4grade-") as tmp:
@@ -159,6 +216,8 @@ def _render_pair(
         (folder / f"{shader}.vert").write_text(vert, encoding="utf-8")
         (folder / f"{shader}.frag").write_text(frag, encoding="utf-8")
         scene = _load(scene_ref, asset_path, shader_dir=folder)
+        if term is not None:
+            scene = term_scene(scene, shader, term)
         image = render(scene, size, backend="glsl")
         return image, scene, _translator_warnings(scene, shader, folder)
 
@@ -224,6 +283,8 @@ def execute(
     elif result["verdict"] == DIFFERS and task.get("name_mistakes", True):
         own_work()
         result["mistakes"] = matching_mistakes(task, image, assets)
+        if not result["mistakes"] and shader in LIT_SHADERS:
+            result["terms"] = differing_terms(task, assets, result.get("space", "object"))
     against = other if result.get("space") == "tangent" else ref
     result["images"] = {
         "reference": png_bytes(opaque(against)),
