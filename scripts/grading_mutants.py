@@ -8,10 +8,12 @@ false alarms on the reference and on correct variants (object- and tangent-space
 Runs ``a4wgpu grade`` itself (sandboxes, time limits, the same verdicts a class gets) on a
 class of one submission per mutant.  A mutant is detected when its verdict is not ok; one no
 picture can show (``equivalent``: the alpha written, a varying the fragment stage never
-reads, ...) is listed with the reason and left out of the share.  Prints, per shader, the share
-detected and every mutant that survives; then the verdicts of the correct submissions, which
-must all be ok (0 false alarms).  ``--verdicts`` prints again from a saved ``--json`` run.
-The README's figure (Grading a class) comes from this script.
+reads, ...) is listed with the reason and left out of the share; so is one that acts only
+where the reference's r² guard turns a light off (``guard only``: a correct shader without
+the guard differs there too, so no grading scene may show it), listed with its verdict.
+Prints, per shader, the share detected and every mutant that survives; then the verdicts of
+the correct submissions, which must all be ok (0 false alarms).  ``--verdicts`` prints again
+from a saved ``--json`` run.  The README's figure (Grading a class) comes from this script.
 """
 
 from __future__ import annotations
@@ -49,7 +51,16 @@ def correct_variants() -> dict[str, dict[str, tuple[str, str]]]:
     nm = ref / "NormalMapped"
     tangent = tuple(resolve_flags(Path(f"{nm}.{e}").read_text(), frozenset({"TANGENTS"}))
                     for e in ("vert", "frag"))  # fmt: skip
-    return {"reference": plain, "builtins": builtins, "tangent_space": {"NormalMapped": tangent}}
+    # a student's own Cook-Torrance (tests/students/, none of the package's guards or floors)
+    # with its slip, the ambient term inside the light loop, put right
+    student = ROOT / "tests/students/ambient_per_light/CookTorrance"
+    frag = Path(f"{student}.frag").read_text()
+    fixed = frag.replace("        total += ambientLightIntensity * kd;\n    }\n",
+                         "    }\n    total += ambientLightIntensity * kd;\n")  # fmt: skip
+    assert fixed != frag
+    own = {"CookTorrance": (Path(f"{student}.vert").read_text(), fixed)}
+    return {"reference": plain, "builtins": builtins, "tangent_space": {"NormalMapped": tangent},
+            "student_style": own}  # fmt: skip
 
 
 def equivalent(m: Mutant) -> str | None:
@@ -96,6 +107,29 @@ def equivalent(m: Mutant) -> str | None:
         return "the mean of the three channels does not depend on their order"
     if m.shader == "DispMapped" and line.startswith("return dot(getNormalColor(vUV)"):
         return "height_at's parameter uv is vUV at its only call"
+    return None
+
+
+#: Why a mutant that acts only where the reference's r² guard turns a light off is left out of
+#: the share: there a correct course shader without the guard (the handout's formula) differs
+#: from the reference too, so a scene that showed the mutant would mark correct work wrong.
+GUARD_ONLY = (
+    "acts only where a light is within ~1e-5 of the scene's distances from the origin of a "
+    "lit point, where the reference's r² guard turns the light off and a correct shader "
+    "without the guard does not"
+)
+
+
+def guard_only(m: Mutant) -> str | None:
+    """Why mutant ``m`` changes the picture only where the r² guard acts (for scenes whose
+    points and lights lie 1 or more from the origin), or None.  Shown on
+    tests/guard_scenes/LampOnPlate.xml by tests/test_grade_checks.py."""
+    text = m.vert if m.stage == "vert" else m.frag
+    line = text.splitlines()[m.line - 1].strip()
+    if line.startswith("bool lit = r2 > MIN_R2_REL") and m.before in ("*", "+", "worldPos"):
+        return f"moves the guard's threshold 1e-10·(|P|² + |light|²): it {GUARD_ONLY}"
+    if line.startswith("lit ? lightIntensity[i] / r2 : vec3(") and m.after == "0.5":
+        return f"the irradiance of a light the guard turned off: it {GUARD_ONLY}"
     return None
 
 
@@ -150,44 +184,54 @@ def _run(args: argparse.Namespace, everything: dict[str, list[Mutant]]) -> tuple
 
 
 def _print(args, everything, verdicts, correct, summary) -> int:
-    rows, survivors, equivalents = [], [], []
+    rows, survivors, equivalents, guarded = [], [], [], []
     out: dict[str, list[dict[str, str]]] = {}
     for shader in args.shaders:
         ms = everything[shader]
         got = [verdicts[(f"{shader}-{k:03d}", shader)] for k in range(len(ms))]
         why = [equivalent(m) for m in ms]
+        guard = [None if w else guard_only(m) for m, w in zip(ms, why)]
         counts = Counter(got)
-        detected = sum(v != "ok" for v in got)
+        detected = sum(v != "ok" and not g for v, g in zip(got, guard))
         n_equivalent = sum(1 for v, w in zip(got, why) if v == "ok" and w)
-        rows.append((shader, len(ms), n_equivalent, detected, counts))
-        survivors += [m.label for m, v, w in zip(ms, got, why) if v == "ok" and not w]
+        n_guard = sum(1 for g in guard if g)
+        rows.append((shader, len(ms), n_equivalent, n_guard, detected, counts))
+        survivors += [m.label for m, v, w, g in zip(ms, got, why, guard)
+                      if v == "ok" and not w and not g]  # fmt: skip
         equivalents += [f"{m.label} — {w}" for m, v, w in zip(ms, got, why) if v == "ok" and w]
-        out[shader] = [{"mutant": m.label, "verdict": v, "equivalent": w or ""}
-                       for m, v, w in zip(ms, got, why)]  # fmt: skip
+        guarded += [f"{m.label} ({v}) — {g}" for m, v, g in zip(ms, got, guard) if g]
+        out[shader] = [{"mutant": m.label, "verdict": v, "equivalent": w or "",
+                        "guard_only": g or ""}
+                       for m, v, w, g in zip(ms, got, why, guard)]  # fmt: skip
     w, h = args.size
     print(f"single-token mutants of glsl_ref/ graded on {' '.join(args.scenes)} at {w}x{h} "
           f"({summary['ran']} renders in {summary['seconds']:.0f} s)")  # fmt: skip
-    print("| shader | mutants | equivalent | detected | share of the others |")
-    print("| --- | ---: | ---: | ---: | ---: |")
-    totals = [0, 0, 0]
-    for shader, n, eq, detected, _ in rows:
-        totals = [totals[0] + n, totals[1] + eq, totals[2] + detected]
-        print(f"| {shader} | {n} | {eq} | {detected} | {detected / (n - eq):.1%} |")
-    n, eq, detected = totals
-    print(f"| all | {n} | {eq} | {detected} | {detected / (n - eq):.1%} |")
+    print("| shader | mutants | equivalent | guard only | detected | share of the others |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: |")
+    totals = [0, 0, 0, 0]
+    for shader, n, eq, g, detected, _ in rows:
+        totals = [totals[0] + n, totals[1] + eq, totals[2] + g, totals[3] + detected]
+        print(f"| {shader} | {n} | {eq} | {g} | {detected} | {detected / (n - eq - g):.1%} |")
+    n, eq, g, detected = totals
+    print(f"| all | {n} | {eq} | {g} | {detected} | {detected / (n - eq - g):.1%} |")
+    print(f"\ncounting the guard-only mutants as undetected: {detected / (n - eq):.1%}")
     print("\nverdicts: " + "; ".join(
         f"{shader} " + ", ".join(f"{c} {v}" for v, c in counts.most_common())
-        for shader, _, _, _, counts in rows))  # fmt: skip
+        for shader, _, _, _, _, counts in rows))  # fmt: skip
     print("\nequivalent (no picture can show them):")
     for label in equivalents:
+        print(f"  {label}")
+    print("\nguard only (left out of the share; their verdict on these scenes in brackets):")
+    for label in guarded or ["(none)"]:
         print(f"  {label}")
     print("\nundetected (every grading scene within tolerance):")
     for label in survivors or ["(none)"]:
         print(f"  {label}")
     alarms = {k: v for k, v in correct.items() if v not in ("ok", "missing")}
     graded = sum(v != "missing" for v in correct.values())
-    print(f"\ncorrect submissions (reference, built-ins, tangent space; --normal-space either): "
-          f"{graded} graded, {len(alarms)} false alarms {alarms or ''}")  # fmt: skip
+    print(f"\ncorrect submissions (reference, built-ins, tangent space, a student's own "
+          f"Cook-Torrance; --normal-space either): {graded} graded, "
+          f"{len(alarms)} false alarms {alarms or ''}")  # fmt: skip
     if args.json:
         saved = {"mutants": out, "correct": correct, "summary": summary}
         args.json.write_text(json.dumps(saved, indent=1) + "\n")

@@ -4,6 +4,7 @@ command line's refusals (which come before any render)."""
 
 from __future__ import annotations
 
+import importlib.util
 import warnings
 from pathlib import Path
 
@@ -33,8 +34,8 @@ def _task(shader: str, vert: str, frag: str, scene: str, space: str = "object") 
     from a4wgpu.grading.submissions import ShaderPair
 
     pair = ShaderPair(shader, f"s/{shader}.vert", f"s/{shader}.frag", vert, frag)
-    return tasks.make_task("s", pair, Path(scene).stem, f"{tasks.BUNDLED}{scene}", SIZE,
-                           4 / 255, space)  # fmt: skip
+    ref = scene if Path(scene).is_absolute() else f"{tasks.BUNDLED}{scene}"
+    return tasks.make_task("s", pair, Path(scene).stem, ref, SIZE, 4 / 255, space)
 
 
 # --- the loop watchdog ---------------------------------------------------------------------------
@@ -162,6 +163,9 @@ def test_every_catalogue_entry_edits_the_reference_once_and_translates():
     [
         ("Environment", "exposure not applied", "GradeSkyLevel"),
         ("Environment", "sky sampled towards the camera (direction reversed)", "GradeSkyAbove"),
+        # seen only because the grading scenes pass world coordinates (<renderOrigin>world)
+        ("Environment", "sky sampled at the fragment position instead of along the view "
+         "direction", "GradeSkyAbove"),
     ],
 )  # fmt: skip
 def test_a_slip_is_named(gpu, shader, name, scene):
@@ -194,6 +198,88 @@ def test_the_grading_scenes_see_what_the_course_scenes_cannot(gpu):
     assert course["verdict"] == "ok" and grading["verdict"] == "differs"
 
 
+def _ct_mutant(line_start: str, before: str):
+    """The mutant of the first ``before`` on the reference line that starts so."""
+    ref = resolve_flags(_ref("CookTorrance", "frag")).splitlines()
+    found = [m for m in mutants("CookTorrance") if m.stage == "frag" and m.before == before
+             and ref[m.line - 1].strip().startswith(line_start)]  # fmt: skip
+    assert found, line_start
+    return min(found, key=lambda m: m.column)
+
+
+@pytest.mark.parametrize(
+    ("line_start", "before", "scene"),
+    [
+        ("return n_dot_h > 0.0 ?", "0.0", "GradeRubberBall"),  # D cut at N·H = 0.5
+        ("const float MIN_LEN2", "1e-12", "GradeLitThreeLights"),  # L nearly opposite V
+    ],
+)
+def test_the_grading_scenes_see_the_guards_acting_at_extremes(gpu, line_start, before, scene):
+    m = _ct_mutant(line_start, before)
+    task = _task("CookTorrance", m.vert, m.frag, f"grading/{scene}.xml")
+    assert tasks.execute({**task, "name_mistakes": False})["verdict"] == "differs", m.label
+
+
+# --- which terms differ ---------------------------------------------------------------------------
+
+
+def _phong_with(*edits: tuple[str, str]) -> tuple[str, str]:
+    frag = _ref("Phong", "frag")
+    for search, replace in edits:
+        assert frag.count(search) == 1, search
+        frag = frag.replace(search, replace)
+    return _ref("Phong", "vert"), frag
+
+
+AMBIENT_FROM_KS = ("return sum + ambientLightIntensity * kd;",
+                   "return sum + ambientLightIntensity * ks;")  # fmt: skip
+HALF_DIFFUSE = ("vec3 diffuse = kd * max(", "vec3 diffuse = 0.5 * kd * max(")
+SHARPER = ("specular_power(dot(N, H), shininess)", "specular_power(dot(N, H), 2.0 * shininess)")
+
+
+@pytest.mark.parametrize(
+    ("edits", "terms"),
+    [
+        ((AMBIENT_FROM_KS, HALF_DIFFUSE), ["ambient", "diffuse"]),  # two slips at once
+        ((SHARPER,), ["specular"]),  # a slip the catalogue does not have
+    ],
+)
+def test_which_terms_differ_when_no_slip_matches(gpu, edits, terms):
+    task = _task("Phong", *_phong_with(*edits), "grading/GradeLitOneLight.xml")
+    assert tasks.differing_terms(task, (), "object") == terms
+
+
+def test_a_differing_submission_without_a_named_slip_gets_its_terms(gpu, monkeypatch):
+    # (the catalogue's own pictures are stood in for: they take seconds and are tested above)
+    task = _task("Phong", *_phong_with(SHARPER), "grading/GradeLitOneLight.xml")
+    monkeypatch.setattr(tasks, "matching_mistakes", lambda *a: [])
+    result = tasks.execute(task)
+    assert result["verdict"] == "differs" and result["terms"] == ["specular"]
+    monkeypatch.setattr(tasks, "matching_mistakes", lambda *a: ["a named slip"])
+    assert "terms" not in tasks.execute(task)  # a named slip says enough
+
+
+def test_the_report_names_the_terms_or_says_it_cannot():
+    from a4wgpu.grading.report import shader_verdicts
+
+    def summary(shader: str, *terms: list[str] | None) -> str:
+        entries = [{"submission": "s", "shader": shader, "scene": f"S{k}",
+                    "verdict": "differs", **({} if t is None else {"terms": t})}
+                   for k, t in enumerate(terms)]  # fmt: skip
+        return shader_verdicts(entries)[0]["summary"]
+
+    assert summary("Phong", ["ambient", "diffuse"], ["diffuse"]) == (
+        "differs on 2 of 2 scenes; the ambient and diffuse terms differ"
+    )
+    assert summary("CookTorrance", ["specular"], []) == (
+        "differs on 2 of 2 scenes; the specular term differs; could not attribute it to a term "
+        "on 1 of 2 scenes")  # fmt: skip
+    assert summary("Phong", []) == "differs on 1 of 1 scenes; could not attribute it to a term"
+    assert summary("Environment", None) == (
+        "differs on 1 of 1 scenes; could not attribute it to a term"
+    )  # nothing to isolate
+
+
 # --- mutants --------------------------------------------------------------------------------------
 
 
@@ -209,6 +295,43 @@ def test_mutants_change_one_token_of_graded_code():
     assert "#ifdef" not in resolve_flags(_ref("NormalMapped", "frag"))
     labels = {m.label.split(": ", 1)[1] for m in ms}
     assert {"exposure → roughness", "* → /", "rgb → bgr", "+ → -", "< → >"} <= labels
+
+
+_spec = importlib.util.spec_from_file_location("grading_mutants",
+                                               ROOT / "scripts/grading_mutants.py")  # fmt: skip
+grading_mutants = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(grading_mutants)
+
+
+#: Not a grading scene: each lamp leaves a dark disc where the r² guard turns it off.
+LAMP = str(ROOT / "tests/guard_scenes/LampOnPlate.xml")
+
+
+def _verdict(m, scene: str = LAMP) -> dict:
+    return tasks.execute({**_task(m.shader, m.vert, m.frag, scene), "name_mistakes": False})
+
+
+def test_the_r2_guard_rules_hold_where_the_guard_turns_a_light_off(gpu):
+    """On LampOnPlate the mutants the script calls equivalent for the guard run their changed
+    code and still draw the reference's picture to the level; the guard-only mutants (and
+    Blinn-Phong's counterpart of the Cook-Torrance irradiance rule among them) differ there,
+    as does a correct shader without the guard: why no grading scene may show them."""
+    ruled = [m for s in ("CookTorrance", "Phong") for m in mutants(s)
+             if "r² guard" in (grading_mutants.equivalent(m) or "")]  # fmt: skip
+    assert len(ruled) == 3, [m.label for m in ruled]  # two directions, one irradiance
+    for m in ruled:
+        assert _verdict(m)["max_abs"] <= 1, m.label
+    guarded = [m for m in mutants("Phong") if grading_mutants.guard_only(m)]
+    assert len(guarded) == 5 and all(grading_mutants.equivalent(m) is None for m in guarded)
+    for m in guarded:
+        assert _verdict(m)["verdict"] == "differs", m.label
+    vert, frag = _ref("Phong", "vert"), _ref("Phong", "frag")
+    unguarded = frag.replace("bool lit = r2 > MIN_R2_REL * (dot(worldPos, worldPos) + dot(p, p));",
+                             "bool lit = r2 > 0.0;")  # fmt: skip
+    assert unguarded != frag
+    pair = type(guarded[0])("Phong", "frag", 0, 0, "", "", vert, unguarded)
+    assert _verdict(pair)["verdict"] == "differs"
+    assert _verdict(pair, "grading/GradeLitThreeLights.xml")["verdict"] == "ok"
 
 
 # --- the command line refuses what cannot work, before rendering ----------------------------------

@@ -45,14 +45,14 @@
     <name>BackSide</name>
     <data type="SceneLight">
       <translation>3.2 0.6 -1.6</translation>
-      <intensity>160 150 140</intensity>
+      <intensity>50 47 44</intensity>
     </data>
   </object>
   <object>
     <name>OtherSide</name>
     <data type="SceneLight">
       <translation>-4 -0.8 -1.2</translation>
-      <intensity>120 130 150</intensity>
+      <intensity>38 41 47</intensity>
     </data>
   </object>
   <object>

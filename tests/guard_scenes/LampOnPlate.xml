@@ -1,10 +1,11 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Grading scene: a lamp just above each plate, seen from a camera 40,000 away (an
-     orthographic view from above; positions relative to the eye, the default). A light nearer a
-     point than 1e-5 of their distances from the eye lights nothing there (the shaders' r² guard,
+<!-- A lamp just above each plate, seen from a camera 40,000 away (an orthographic view from
+     above; positions relative to the eye, the default). A light nearer a point than 1e-5 of
+     their distances from the eye lights nothing there (the shaders' r² guard,
      docs/stability.md), so at this distance each lamp leaves a dark disc of radius ≈ 0.45 in
-     its bright ring: the one place where the guard's constant, its operators and its operands
-     change the picture (README: Grading a class). -->
+     its bright ring. Not a grading scene: a correct course shader without the guard lights the
+     disc, so grading on it would mark correct work wrong; tests/test_grade_checks.py shows on
+     it what the mutants of the guard do (scripts/grading_mutants.py: "guard only"). -->
 <scene>
   <background>0.05 0.05 0.08</background>
   <texture>
