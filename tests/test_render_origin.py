@@ -91,3 +91,15 @@ def test_a_bad_render_origin_is_refused_at_its_line(tmp_path):
     path.write_text(f"<scene>\n<object><name>C</name><data type=\"SceneCamera\">{far}</data>"
                     "</object>\n</scene>\n")  # fmt: skip
     assert load_scene(path).render_origin == "eye"  # the same camera, eye-relative: fine
+
+
+def test_the_page_and_the_viewer_get_the_scene_s_origin(tmp_path):
+    """The exported page packs objects relative to the frame's origin and keeps it as its
+    camera moves (a4wgpu.js), as the viewer keeps its PreparedFrame's: both come from
+    frame_values, so both follow <renderOrigin>."""
+    from a4wgpu.web.bundle import build_bundle
+
+    for origin, expected in (("eye", [0.5, 3.5, 6.0]), ("world", [0.0, 0.0, 0.0])):
+        scene = load_scene(_with_origin(tmp_path, SKY, origin))
+        frame = build_bundle(scene, 16, 12).description["frame"]
+        assert frame["origin"] == expected, origin
