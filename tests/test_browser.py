@@ -45,6 +45,7 @@ import base64
 import dataclasses
 import functools
 import http.server
+import io
 import itertools
 import json
 import os
@@ -257,6 +258,36 @@ def course_assets(tmp_path_factory):
     return course_assets.make_course_assets(tmp_path_factory.mktemp("course-assets"))
 
 
+IMAGE_SCRIPT = re.compile(r'window\.A4WGPU_IMAGE\((\d+), "([A-Za-z0-9+/=]*)"\);')
+
+
+def image_scripts(folder: Path) -> dict[str, bytes]:
+    """The image bytes each ``images/*.js`` of an exported folder hands the page, by name."""
+    out = {}
+    for path in sorted((folder / "images").glob("*.js")):
+        index, data = IMAGE_SCRIPT.search(path.read_text()).groups()
+        assert path.name.startswith(f"{index}-")
+        out[path.name] = base64.b64decode(data)
+    return out
+
+
+def assert_page_files(folder: Path, scene) -> None:
+    """The folder holds the page, its two scripts and one script per texture image (each cube
+    face, each 2D texture a shader reads): a file's own bytes where it came from a JPEG, a PNG
+    the browser decodes otherwise."""
+    images = image_scripts(folder)
+    assert sorted(p.name for p in folder.iterdir()) == sorted(
+        ["a4wgpu.js", "index.html", "scene.js", *(["images"] if images else [])]
+    )
+    files = {t.file.read_bytes() for t in scene.textures.values() if t.file}
+    if scene.environment is not None and scene.environment.directory:
+        files |= {f.read_bytes() for f in scene.environment.directory.iterdir()}
+    for name, data in images.items():
+        assert data in files or data.startswith(b"\x89PNG\r\n\x1a\n"), name
+        if name.endswith((".jpg.js", ".jpeg.js")):
+            assert data in files, f"{name} is not the file's own bytes"
+
+
 @pytest.mark.parametrize("case", CASES, ids=[f"{w}x{h}-{t}" for w, h, t in CASES])
 @pytest.mark.parametrize("path", SCENES, ids=[p.stem for p in SCENES])
 def test_exported_page_matches_the_offscreen_render(
@@ -266,7 +297,7 @@ def test_exported_page_matches_the_offscreen_render(
     assets = [request.getfixturevalue("course_assets")] if textures == "files" else []
     scene = load_scene(path, asset_path=assets)
     html = export_page(scene, tmp_path / "page", (width, height))
-    assert sorted(p.name for p in html.parent.iterdir()) == ["a4wgpu.js", "index.html", "scene.js"]
+    assert_page_files(html.parent, scene)
     page, web = page_pixels(browser, html)
     try:
         info = page.evaluate("window.a4wgpu.info")
@@ -373,7 +404,10 @@ def test_page_from_a_static_server_and_as_one_file(browser, tmp_path):
     finally:
         server.shutdown()
         server.server_close()
-    assert sorted(requested) == ["/", "/a4wgpu.js", "/scene.js"]  # no favicon request
+    # No favicon request; the six generated faces as PNG scripts, loaded by the page.
+    faces = [f"/images/{i}-EnvMap-{i}.js" for i in range(6)]
+    assert sorted(requested) == sorted(["/", "/a4wgpu.js", "/scene.js", *faces])
+    assert all(data.startswith(b"\x89PNG") for data in image_scripts(folder.parent).values())
     canvas = np.frombuffer(base64.b64decode(shown), np.uint8).reshape(pixels.shape)
     assert np.array_equal(canvas, pixels)
     one, same = page_pixels(browser, single)
@@ -538,7 +572,9 @@ def test_the_glsl_reference_as_a_page(browser, tmp_path, monkeypatch):
             "'A valid external Instance reference no longer exists.'); };",
             "A valid external Instance reference no longer exists. (Chromium on Linux presents "
             "a WebGPU canvas through ANGLE on Vulkan: start it with --enable-unsafe-webgpu "
-            "--use-angle=vulkan --enable-features=Vulkan,VulkanFromANGLE.)",
+            "--use-angle=vulkan --enable-features=Vulkan,VulkanFromANGLE; headless without a "
+            "GPU, with --enable-unsafe-webgpu --use-angle=swiftshader --enable-features=Vulkan "
+            "--use-vulkan=swiftshader.)",
         ),
     ],
     ids=["no-navigator-gpu", "no-adapter", "insecure-origin", "linux-lost-canvas"],
@@ -861,3 +897,209 @@ def test_glsl_page_without_naga_wasm_says_how_to_get_it(tmp_path, capsys, monkey
         "A4WGPU_NAGA_WASM at its folder)\n"
     )
     assert not (tmp_path / "web").exists()
+
+
+def test_page_names_a_missing_image_script(browser, tmp_path):
+    """A folder copied without its images/ says which file is missing and what to keep."""
+    scene = load_scene(ROOT / "scenes" / "TestSceneReflection.xml")
+    html = export_page(scene, tmp_path / "page", (32, 24))
+    (tmp_path / "page" / "images" / "3-EnvMap-3.js").unlink()
+    page = browser.new_page()
+    page.goto(html.as_uri())
+    with pytest.raises(chromium.BrowserError) as info:
+        page.evaluate("window.a4wgpu.ready")
+    shown = page.evaluate("document.getElementById('message').textContent")
+    page.close()
+    expected = (
+        "images/3-EnvMap-3.js did not load: keep the images folder next to index.html, "
+        "a4wgpu.js and scene.js"
+    )
+    assert shown == expected and expected in str(info.value)
+
+
+def test_export_into_the_same_folder_keeps_only_its_images(tmp_path):
+    """A second export into a folder removes the first one's image scripts (a copy of the
+    folder would carry them, unread) and keeps the ones its scene.js names."""
+    folder = tmp_path / "page"
+    export_page(load_scene(ROOT / "scenes" / "TestSceneReflection.xml"), folder, (16, 12))
+    assert len(image_scripts(folder)) == 6
+    (folder / "images" / "notes.txt").write_text("mine")
+    export_page(load_scene(ROOT / "scenes" / "TestScenePhong.xml"), folder, (16, 12))
+    named = json.loads(
+        re.search(r"window\.A4WGPU_IMAGE_FILES = (.*);", (folder / "scene.js").read_text())[1]
+    )
+    assert named and sorted(f"images/{n}" for n in image_scripts(folder)) == sorted(named)
+    assert (folder / "images" / "notes.txt").read_text() == "mine"
+
+
+BEHIND = """<scene>
+  <material><name>White</name><data><type>Ambient</type>
+    <diffuse><color>255 255 255 255</color></diffuse></data></material>
+  <object><name>Ahead</name><data><mesh>Sphere</mesh><material>White</material></data></object>
+  <object><name>Behind</name><data><mesh>Sphere</mesh><material>White</material>
+    <translation>0.5 0 12</translation></data></object>
+  <object><name>Camera</name><data type="SceneCamera"><translation>0 0 6</translation>
+    <perspective>0.01 0.01</perspective><zPlanes>0.02 100</zPlanes></data></object>
+</scene>"""
+
+
+def test_page_leaves_out_objects_outside_the_view(browser, tmp_path):
+    """A sphere behind the camera is not drawn (the rule of resources/culling.py, from the
+    bundle's bounding spheres), and the frame is the same as with every object drawn; turned
+    round, the camera sees and draws it, and leaves out the one now behind it."""
+    from a4wgpu.resources.culling import visible
+    from a4wgpu.resources.loader import ResourceCache
+
+    (tmp_path / "behind.xml").write_text(BEHIND)
+    scene = load_scene(tmp_path / "behind.xml")
+    html = export_page(scene, tmp_path / "page", (64, 48))
+    page, home = page_pixels(browser, html)
+    try:
+        viewer = CameraController(scene.camera)
+        for turn in (None, [0.0, 180.0, 0.0]):
+            if turn is not None:
+                viewer.rotate(np.array(turn))
+                page.evaluate(f"window.a4wgpu.controller.rotate({turn})")
+                page.evaluate("window.a4wgpu.draw()")
+            moved = dataclasses.replace(scene, camera=viewer.camera())
+            shown = visible(moved, 64, 48, ResourceCache())
+            expected = [o.name for o, v in zip(scene.drawables(), shown) if v]
+            assert expected == (["Ahead"] if turn is None else ["Behind"])
+            assert page.evaluate("window.a4wgpu.drawnObjects") == expected
+            culled = read_pixels(page)
+            assert (culled[24, 32, :3] == 255).all()  # the sphere in view, at the centre
+            page.evaluate("window.a4wgpu.culling = false; window.a4wgpu.draw()")
+            assert page.evaluate("window.a4wgpu.drawnObjects") == ["Ahead", "Behind"]
+            assert np.array_equal(read_pixels(page), culled)
+            page.evaluate("window.a4wgpu.culling = true")
+        assert np.array_equal(home, render(scene, (64, 48)))
+    finally:
+        page.close()
+
+
+SLIPPED_WGSL = "    let a4_not_an_int: i32 = 1.5;"
+
+
+def test_tint_error_in_a_glsl_page_names_the_glsl_file_and_function(
+    browser, tmp_path, capsys, monkeypatch
+):
+    """Tint refusing naga's WGSL of a student's GLSL (a statement slipped into the WGSL of
+    the fragment shader's main, as a naga translation Tint refuses would be): export says
+    that the line is one of naga's WGSL of that GLSL file, shows it, and points at the GLSL
+    function that holds it; exit 2, nothing written."""
+    from a4wgpu.web import bundle
+
+    real = bundle.glsl_to_wgsl
+
+    def slipped(stages, naga=None):
+        out = real(stages, naga)
+        return [
+            code.replace("fn main_1() {\n", "fn main_1() {\n" + SLIPPED_WGSL + "\n", 1)
+            if stage == "fragment" and isinstance(code, str)
+            else code
+            for code, (_, stage) in zip(out, stages)
+        ]
+
+    monkeypatch.setattr(bundle, "glsl_to_wgsl", slipped)
+    monkeypatch.setattr(chromium, "Browser", lambda: browser)
+    monkeypatch.setattr(browser, "close", lambda: None)
+    shaders = _student_pair(tmp_path / "student", slip=False)
+    frag = shaders / "CookTorrance.frag"
+    main_line = 1 + frag.read_text().splitlines().index("void main() {")
+    scene = ROOT / "scenes" / "TestSceneCookTorrance.xml"
+    argv = ["export", str(scene), "--shader-dir", str(shaders), "-o", str(tmp_path / "web")]
+    assert main([*argv, "--size", "32x24"]) == 2
+    err = capsys.readouterr().err
+    found = re.match(
+        rf"a4wgpu: error: {re.escape(str(frag))}:{main_line}: error: (.+?) — Tint's error at "
+        rf"line (\d+):(\d+) of naga's WGSL translation of {re.escape(str(frag))}, not at a line "
+        rf"of the GLSL; that WGSL line is `{re.escape(SLIPPED_WGSL.strip())}`, in function main "
+        rf"\(line {main_line} of {re.escape(str(frag))} is where it starts\); change what naga "
+        r"translated so in main; a browser would refuse this page's module CookTorrance.frag "
+        r"as naga's WGSL \(CookTorrance/glsl \(CookTorrance.vert\) .*\); nothing was written\n$",
+        err,
+    )
+    assert found, err
+    assert "i32" in found[1] and int(found[3]) >= 5
+    assert not (tmp_path / "web").exists()
+
+
+def test_tint_error_message_outside_the_students_functions():
+    """The same message for a WGSL line in a function a4wgpu generates (a provider) and for
+    one between functions: no GLSL line is claimed."""
+    from a4wgpu.web.bundle import NagaSource
+    from a4wgpu.web.export import naga_tint_error
+    from a4wgpu.web.tint import Message
+
+    code = (
+        "struct S {\n    x: f32,\n}\n\nfn getDiffuseColor(uv: vec2<f32>) -> vec4<f32> {\n"
+        "    return vec4(bad);\n}\n\nconst k = bad2;\n\nfn main_1() {\n    return;\n}\n"
+    )
+    source = NagaSource("s/Phong.frag", (("main", 12), ("a4_wd_main", 12)))
+    module = WgslModule("Phong.frag as naga's WGSL (Phong/glsl)", code)
+    provider = naga_tint_error(source, module, Message("error", "m", 6, 17, "unresolved 'bad'"))
+    assert str(provider) == (
+        "s/Phong.frag: error: unresolved 'bad' — Tint's error at line 6:17 of naga's WGSL "
+        "translation of s/Phong.frag, not at a line of the GLSL; that WGSL line is "
+        "`return vec4(bad);`, in getDiffuseColor, which a4wgpu adds around your shader (a bug "
+        "to report); a browser would refuse this page's module Phong.frag as naga's WGSL "
+        "(Phong/glsl); nothing was written"
+    )
+    between = naga_tint_error(source, module, Message("error", "m", 9, 11, "no 'bad2'"), " (+1)")
+    assert str(between).startswith(
+        "s/Phong.frag: error: no 'bad2' (+1) — Tint's error at line 9:11 of naga's WGSL "
+        "translation of s/Phong.frag, not at a line of the GLSL; that WGSL line is "
+        "`const k = bad2;`; a browser would refuse"
+    )
+    inside = naga_tint_error(source, module, Message("error", "m", 12, 5, "x"))
+    assert inside.line == 12 and "in function main (line 12 of s/Phong.frag" in str(inside)
+
+
+def test_the_page_builds_its_pipelines_from_the_frame_description(browser, tmp_path, monkeypatch):
+    """The page states no draw state of its own: with the frame description's cull mode turned
+    to ``none`` (one change, in ``frame.draw_state``), the page, the GPU renderer and the numpy
+    reference all draw the plane that faces away, and every pipeline the page built has exactly
+    the shipped state — ``frame.pipeline_state`` of the description, in WebGPU's names."""
+    from a4wgpu.backends import frame
+    from a4wgpu.web.bundle import build_bundle, camel_case
+
+    (tmp_path / "back.xml").write_text(BACK_FACES)
+    scene = load_scene(tmp_path / "back.xml")
+    culled_both = render(scene, (64, 48))
+    state = frame.draw_state
+    monkeypatch.setattr(
+        frame, "draw_state", lambda *a: dataclasses.replace(state(*a), cull_mode="none")
+    )
+    html = export_page(scene, tmp_path / "page", (64, 48))
+    page, web = page_pixels(browser, html)
+    built = page.evaluate("window.a4wgpu.pipelineStates")
+    page.close()
+    described = frame.describe_frame(scene, 64, 48, cull=False)
+    want = [camel_case(frame.pipeline_state(d.state, d.layout)) for d in described.draws]
+    assert built and all(b in want for b in built), (built, want)
+    assert build_bundle(scene, 64, 48).description["pipelines"][0]["state"] == built[0]
+    for img in (web, render(scene, (64, 48)), render(scene, (64, 48), backend="numpy")):
+        white = (img[..., :3] == 255).all(-1)
+        assert white[:, :32].sum() > 50 and white[:, 32:].sum() > 50  # both planes now
+    assert not (culled_both[:, 32:, :3] == 255).all(-1).any()  # before: the facing one only
+
+
+def test_the_canvas_shows_what_read_pixels_reads(browser, tmp_path):
+    """What the compositor shows of the canvas (a DevTools screenshot of its rectangle, one
+    device pixel per CSS pixel) is, pixel for pixel, the frame readPixels() reads: the first
+    frame and one drawn after the camera turned."""
+    scene = load_scene(ROOT / "scenes" / "TestScenePhong.xml")
+    html = export_page(scene, tmp_path / "page", (64, 48))
+    page, first = page_pixels(browser, html)
+    try:
+        assert page.evaluate("window.devicePixelRatio") == 1
+        shown = [page.screenshot("#view")]
+        page.evaluate("window.a4wgpu.controller.rotate([0, 20, 0]); window.a4wgpu.draw()")
+        turned = read_pixels(page)
+        shown.append(page.screenshot("#view"))
+    finally:
+        page.close()
+    assert not np.array_equal(first, turned)
+    for png, frame in zip(shown, (first, turned)):
+        canvas = np.asarray(Image.open(io.BytesIO(png)).convert("RGBA"))
+        assert canvas.shape == frame.shape and np.array_equal(canvas, frame)

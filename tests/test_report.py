@@ -11,13 +11,13 @@ import pytest
 from PIL import Image
 
 from a4wgpu.cli import main
+from a4wgpu.diagnostics.front import mark_pareto
 from a4wgpu.diagnostics.report_files import TABLE_COLUMNS
 from a4wgpu.diagnostics.sweep import (
     CSV_COLUMNS,
     PointResult,
     Settings,
     SweepConfig,
-    mark_pareto,
     resample,
     sweep_points,
     with_knobs,
@@ -66,7 +66,8 @@ def test_pareto_front_and_resampling():
     mark_pareto(pts)
     assert [p.pareto for p in pts] == [True, True, False, True, True]
 
-    # With spreads: a point is beaten only beyond them.
+    # With spreads: a point is beaten only by one better beyond the tolerance AND faster
+    # beyond both interquartile ranges.
     def spread(knob, times, e):
         p = PointResult("s", knob, "v", Settings(), rmse=e)
         p.set_times(times)
@@ -77,12 +78,16 @@ def test_pareto_front_and_resampling():
     fast = spread("divisions", [1.0, 1.1, 1.2, 1.3], 3.9)  # faster beyond both spreads
     assert (base.steady_q1_s, base.steady_q3_s) == pytest.approx((5.15, 7.3))
     mark_pareto([base, f32, fast], tolerance=0.285)
-    assert not base.pareto and not f32.pareto  # both beaten by the fast one within 0.285
-    assert fast.pareto and f32.indistinguishable and fast.indistinguishable
-    mark_pareto([base, f32])  # no tolerance: 0.001 better, and not slower beyond the spread
-    assert f32.pareto and not base.pareto
-    mark_pareto([base, f32], tolerance=0.285)  # within the reference's uncertainty: a tie
-    assert base.pareto and f32.pareto
+    # The reference cannot rank them (0.06 apart, uncertainty 0.285): all three tie.
+    assert base.pareto and f32.pareto and fast.pareto
+    assert base.tie == f32.tie == fast.tie == "A"
+    assert f32.indistinguishable and fast.indistinguishable and not base.indistinguishable
+    mark_pareto([base, f32])  # no tolerance: 0.001 better, but not faster beyond the spreads
+    assert f32.pareto and base.pareto and base.tie == f32.tie == ""  # and ranked: no tie
+    good = spread("msaa", [1.4, 1.5, 1.6, 1.7], 1.0)  # better beyond 0.285 and faster: beats
+    mark_pareto([base, f32, fast, good], tolerance=0.285)
+    assert [p.pareto for p in (base, f32, fast, good)] == [False, False, True, True]
+    assert fast.tie == good.tie == ""  # alone in their groups
     image = np.arange(16, dtype=float).reshape(4, 4, 1)
     assert resample(image, (2, 2))[..., 0].tolist() == [[2.5, 4.5], [10.5, 12.5]]
     assert resample(image, (4, 4)) is image
@@ -90,10 +95,83 @@ def test_pareto_front_and_resampling():
     assert up.shape == (3, 5, 3) and np.allclose(up, 1.0)
 
 
+#: TestScenePhong's --quick points as measured on a loaded machine: (knob, value, median ms,
+#: RMSE in levels); the reference's uncertainty there was 1.464 levels.
+PHONG_QUICK = (
+    ("baseline", "as declared", 6.0, 3.901), ("divisions", "8", 1.8, 4.216),
+    ("size", "80x60", 5.0, 4.479), ("texture", "×0.5", 6.0, 3.884),
+    ("filtering", "numpy exact", 33.0, 3.900), ("filtering", "numpy unorm8", 35.0, 3.901),
+    ("format", "rgba16float", 6.0, 3.901), ("format", "rgba32float", 6.3, 3.901),
+    ("msaa", "4x", 14.0, 2.244), ("backend", "glsl", 6.6, 3.901), ("lod", "auto", 3.4, 3.901),
+    ("msaa×lod", "4x auto", 6.4, 2.379),
+)  # fmt: skip
+
+
+def _noisy_draw(seed):
+    """One report's steady frames of PHONG_QUICK under load, as time_interleaved takes them:
+    15 rounds (numpy 3), each round slowed by a load shared by its frames (1 + an exponential
+    of mean 0.5), each frame by its own noise (up to ~2×) and one frame in six by a slow spell
+    of 1.5–4× more.  Load only slows a frame down: none is faster than its median here."""
+    rng = np.random.default_rng(seed)
+    load = 1.0 + rng.exponential(0.5, 15)
+    points = []
+    for knob, value, ms, levels in PHONG_QUICK:
+        n = 3 if "numpy" in value else 15
+        frame = np.exp(np.abs(rng.normal(0.0, 0.3, n))) * np.where(
+            rng.random(n) < 1 / 6, rng.uniform(1.5, 4.0, n), 1.0
+        )
+        p = PointResult("s", knob, value, Settings(), rmse=levels / 255)
+        p.set_times(list(ms / 1e3 * load[:n] * frame))
+        points.append(p)
+    mark_pareto(points, tolerance=1.464 / 255)
+    return {(p.knob, p.value): (p.pareto, p.tie) for p in points}
+
+
+def test_the_front_is_the_same_for_every_draw_of_the_noise():
+    """The same measurements with the noise drawn again give the same front and ties.  (The
+    rule before, beaten when faster beyond the min–max spreads or better without being
+    slower beyond them, put msaa 4x and divisions 8 on or off the front from draw to draw:
+    whether two min–max ranges overlap depends on a few slow frames.)"""
+    draws = [_noisy_draw(seed) for seed in range(20)]
+    expected = {(k, v): (True, "A" if "4x" in v else "B") for k, v, _, _ in PHONG_QUICK}
+    # numpy is beaten: MSAA is better beyond the uncertainty and faster beyond the spreads.
+    expected["filtering", "numpy exact"] = expected["filtering", "numpy unorm8"] = (False, "")
+    assert all(draw == draws[0] for draw in draws)
+    assert draws[0] == expected
+
+
+def test_per_object_fronts_say_which_settings_are_best_for_each_object():
+    from a4wgpu.diagnostics.front import mark_object_fronts
+    from a4wgpu.diagnostics.sweep import Reference
+
+    def point(knob, times, earth, box):
+        p = PointResult("s", knob, "v", Settings(), objects={"Earth": earth, "Box": box})
+        p.set_times(times)
+        return p
+
+    fast = point("divisions", [1.0, 1.1, 1.2], 5.0 / 255, 0.30 / 255)
+    good = point("msaa", [2.0, 2.1, 2.2], 2.0 / 255, 0.31 / 255)
+    slow = point("size", [4.0, 4.1, 4.2], 5.1 / 255, 0.30 / 255)  # beaten by msaa on Earth
+    near = point("texture", [4.0, 4.1, 4.2], 2.2 / 255, 0.30 / 255)  # within 0.5 of the best
+    ids = np.zeros((2, 2), int)
+    ref = Reference(np.zeros((2, 2, 3)), ids, ["Earth", "Box"], np.ones((2, 2), bool),
+                    object_uncertainty={"Earth": 0.5 / 255, "Box": 0.05 / 255})  # fmt: skip
+    lines = mark_object_fronts([fast, good, slow, near], ref)
+    assert [p.object_fronts for p in (fast, good, slow, near)] == [["Earth"], ["Earth"], [],
+                                                                   ["Earth"]]  # fmt: skip
+    assert lines["Earth"] == (
+        "best 2.000/255: msaa v (and 1 more within the uncertainty 0.500/255 of it)"
+    )
+    # The box's errors lie within its uncertainty: no front, no P marks.
+    assert lines["Box"] == "no point moves it beyond the reference's uncertainty (0.050/255)"
+    assert good.row()["objects_pareto"] == "Earth" and slow.row()["objects_pareto"] == ""
+
+
 def test_quick_report_end_to_end(gpu, scenes_dir, tmp_path, capsys):
     out = tmp_path / "rep"
+    # The adapter knob on a second device of lavapipe's adapter (here its only one), by name.
     code = main(["report", str(scenes_dir / "TestSceneCookTorrance.xml"), "-o", str(out),
-                 "--quick"])  # fmt: skip
+                 "--quick", "--adapters", "lavapipe,llvmpipe"])  # fmt: skip
     assert code == 0
     printed = capsys.readouterr()
     assert str(out / "report.csv") in printed.out and str(out / "report.md") in printed.out
@@ -136,6 +214,14 @@ def test_quick_report_end_to_end(gpu, scenes_dir, tmp_path, capsys):
     gpu_rows = [r for r in measured if r["backend"] != "numpy"]
     assert gpu_rows and all(int(r["steady_frames"]) >= 15 for r in gpu_rows)
     assert all(0 <= float(r["flip"]) < 1 for r in measured)
+    # The adapter knob: the baseline again, on the other device; the same adapter renders
+    # the same pixels, timed like every point.
+    on = by["adapter", "llvmpipe"]
+    assert (on["adapter"], on["backend"], base["adapter"]) == ("llvmpipe", "wgsl", "lavapipe")
+    assert (on["rmse"], on["max_abs"], on["interior_rmse"]) == (
+        base["rmse"], base["max_abs"], base["interior_rmse"])  # fmt: skip
+    assert int(on["steady_frames"]) >= 15 and float(on["steady_median_s"]) > 0
+    assert {r["adapter"] for r in rows if r["backend"] == "numpy"} == {""}
     # lod=auto: within a level of the declared tessellation's error against the reference
     lod_row = next(r for r in rows if r["knob"] == "lod")
     base_row = next(r for r in rows if r["knob"] == "baseline")
@@ -148,8 +234,41 @@ def test_quick_report_end_to_end(gpu, scenes_dir, tmp_path, capsys):
     assert "Reference: numpy float64" in md and "TestSceneCookTorrance" in md
     assert "| " + " | ".join(TABLE_COLUMNS) + " |" in md
     assert "Reference uncertainty: RMSE " in md and "Interior RMSE per object" in md
+    assert "GPU points on the adapter lavapipe = llvmpipe (LLVM" in md
+    assert "the adapter knob: llvmpipe = llvmpipe (LLVM" in md
     with Image.open(out / "plots" / "TestSceneCookTorrance.png") as plot:  # matplotlib: test extra
         assert plot.format == "PNG" and min(plot.size) >= 300
+
+
+def test_each_adapter_point_renders_on_its_own_device(gpu, scenes_dir):
+    """The adapter knob's point runs on a device of its adapter (here a second one of
+    lavapipe's, chosen by name); the other points on the process's device."""
+    from a4wgpu.backends.device import device_for
+    from a4wgpu.diagnostics.sweep import _prepare_gpu
+
+    scene = load_scene(scenes_dir / "TwoSpheresPhong.xml")
+    render, image, _ = _prepare_gpu(scene, Settings(size=(16, 12), adapter="llvmpipe"))
+    assert render.__self__.device is device_for("llvmpipe")
+    assert device_for("llvmpipe") is not gpu.device
+    base_render, base_image, _ = _prepare_gpu(scene, Settings(size=(16, 12)))
+    assert base_render.__self__.device is gpu.device
+    assert np.array_equal(image, base_image)  # one adapter: the same pixels
+
+
+def test_a_missing_adapter_is_named_before_anything_is_measured(gpu, scenes_dir, tmp_path,
+                                                                capsys):  # fmt: skip
+    out = tmp_path / "rep"
+    scene = str(scenes_dir / "TwoSpheresPhong.xml")
+    assert main(["report", scene, "-o", str(out), "--adapters", "lavapipe,NoSuchCard"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(
+        "a4wgpu: error: --adapters NoSuchCard: no Vulkan adapter's name contains 'NoSuchCard' "
+        "(adapters: llvmpipe"
+    )
+    assert err.rstrip().endswith("use lavapipe, gpu or part of one of these names")
+    assert main(["report", scene, "-o", str(out), "--adapters", "lavapipe,,gpu"]) == 2
+    assert "--adapters 'lavapipe,,gpu': an empty name in the list" in capsys.readouterr().err
+    assert not out.exists()  # nothing written
 
 
 def _clustered_points():
@@ -205,3 +324,9 @@ def test_the_docs_report_is_the_tools_output():
     assert len(tables) >= 5 and all(line == header for line in tables)
     assert text.count("Reference uncertainty: RMSE ") == len(tables)
     assert (root / "docs" / "report_phong.png").stat().st_size > 10_000
+    # The adapters section (scripts/report_docs.py --adapters gpu,lavapipe) ends the page as
+    # written, its tables in the same columns, both adapters measured.
+    section = (root / "docs" / "report_adapters.md").read_text(encoding="utf-8")
+    assert text.endswith("\n\n" + section) and text.count(section) == 1
+    assert "## On other adapters" in section and "| adapter | lavapipe | wgsl |" in section
+    assert "GPU points on the adapter gpu = NVIDIA" in section

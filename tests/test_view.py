@@ -1,8 +1,9 @@
 """``a4wgpu view``: the camera controller (pure), and the window under a private Xvfb.
 
 The window tests start their own Xvfb on a free display (``-displayfd`` lets the server pick
-one), drive the viewer with ``Viewer.step(dt)`` so time is deterministic, send input through
-rendercanvas's ``canvas.submit_event`` and read back the presented surface texture.
+one), drive the viewer with ``Viewer.step(dt)`` so time is deterministic, hand it input events with
+``Viewer.handle_event`` (the running loop's tests submit them to the canvas, as glfw does) and
+read back the presented surface texture.
 """
 
 from __future__ import annotations
@@ -286,14 +287,22 @@ def open_viewer(display, gpu, tmp_path):
         viewer.close()
 
 
+def key_event(name, down=True):
+    return {"event_type": "key_down" if down else "key_up", "key": name, "modifiers": ()}
+
+
 def key(viewer, name, down=True):
-    viewer.canvas.submit_event(
-        {"event_type": "key_down" if down else "key_up", "key": name, "modifiers": ()}
-    )
+    """A key, handled now (as rendercanvas's loop hands a glfw key to the viewer)."""
+    viewer.handle_event(key_event(name, down))
+
+
+def queue_key(viewer, name, down=True):
+    """A key submitted to the canvas, as glfw's callback does: the running loop delivers it."""
+    viewer.canvas.submit_event(key_event(name, down))
 
 
 def pointer(viewer, kind, x, y, button=0, buttons=()):
-    viewer.canvas.submit_event(
+    viewer.handle_event(
         {
             "event_type": kind,
             "x": x,
@@ -369,7 +378,7 @@ def test_events_move_the_camera_exactly(open_viewer):
     viewer.controller.reset()
     pointer(viewer, "pointer_down", 50, 50, button=1, buttons=(1,))
     pointer(viewer, "pointer_move", 70, 50, buttons=(1,))
-    pointer(viewer, "pointer_move", 90, 50, buttons=(1,))  # merged by rendercanvas: fine
+    pointer(viewer, "pointer_move", 90, 50, buttons=(1,))
     pointer(viewer, "pointer_up", 90, 50, button=1)
     viewer.step(0.0)
     angle = math.radians(40 * DRAG_DEGREES_PER_PIXEL)
@@ -377,7 +386,7 @@ def test_events_move_the_camera_exactly(open_viewer):
         forward(viewer.controller.world), [math.sin(angle), 0, -math.cos(angle)], atol=1e-9
     )
     viewer.controller.reset()
-    viewer.canvas.submit_event(
+    viewer.handle_event(
         {"event_type": "wheel", "dx": 0.0, "dy": -100.0, "x": 0, "y": 0, "buttons": (),
          "modifiers": ()}
     )  # fmt: skip
@@ -431,12 +440,22 @@ def test_a_broken_backend_is_an_error_not_a_fallback(open_viewer, monkeypatch):
     assert viewer.backend == "wgsl"
 
 
+def _until(condition, timeout=30.0) -> bool:
+    """Poll ``condition`` until it holds (True) or ``timeout`` seconds pass (False)."""
+    end = time.perf_counter() + timeout
+    while not condition():
+        if time.perf_counter() > end:
+            return False
+        time.sleep(0.005)
+    return True
+
+
 def test_real_event_loop_draws_and_closes(open_viewer):
     viewer = open_viewer(max_fps=200)
     # Escape once two frames are drawn (not after a fixed 0.4 s: a loaded machine may not
     # have drawn them yet); delivered by the loop, it closes the window.
     drawn = threading.Thread(target=lambda: (_until(lambda: viewer.frames >= 2),
-                                             key(viewer, "Escape")), daemon=True)  # fmt: skip
+                                             queue_key(viewer, "Escape")), daemon=True)  # fmt: skip
     drawn.start()
     start = time.perf_counter()
     viewer.run()
@@ -557,70 +576,39 @@ def _when_drawn(viewer, then, timeout=10.0):
     return thread
 
 
-def _until(condition, timeout=30.0) -> bool:
-    """Poll ``condition`` until it holds (True) or ``timeout`` seconds pass (False)."""
-    end = time.perf_counter() + timeout
-    while not condition():
-        if time.perf_counter() > end:
-            return False
-        time.sleep(0.005)
-    return True
+def test_idle_window_draws_nothing_and_uses_no_cpu(open_viewer):
+    """Idle for 2 s: no frame and (nearly) no CPU; a held key animates, its release stops."""
+    from a4wgpu.viewer.loop import IDLE_FPS
 
-
-def test_idle_window_draws_nothing_and_uses_no_cpu(open_viewer, monkeypatch):
-    """Idle for 2 s: no frame and (nearly) no CPU; a held key animates, its release stops.
-    Frames are counted as the loop starts and ends them, never by how many fit in a stretch of
-    wall-clock time (a loaded machine draws slower, not less)."""
     viewer = open_viewer(watch_interval=0.25)
-    draws = {"started": 0, "finished": 0}
-    real_draw = viewer.canvas.force_draw
-
-    def counted_draw():
-        draws["started"] += 1
-        try:
-            real_draw()
-        finally:
-            draws["finished"] += 1
-
-    monkeypatch.setattr(viewer.canvas, "force_draw", counted_draw)
-
-    def quiet() -> bool:
-        """Nothing to draw and no frame in flight, seen twice with no frame started between
-        (the loop clears its flag just before it starts a frame)."""
-        for i in range(2):
-            n = draws["started"]
-            if viewer._dirty or viewer.controller.moving or draws["finished"] != n:
-                return False
-            if i == 0:
-                time.sleep(0.02)
-        return draws["started"] == n
-
     seen = {}
 
     def measure():
-        seen["quiet_at_start"] = _until(quiet)
-        time.sleep(0.3)  # the first frame's GPU work is over
-        frames, cpu = draws["started"], time.process_time()
+        time.sleep(0.3)  # the first frame's work is over
+        frames, cpu = viewer.frames, time.process_time()
         time.sleep(2.0)
-        seen["idle_frames"] = draws["started"] - frames
+        seen["idle_frames"] = viewer.frames - frames
         seen["idle_cpu"] = time.process_time() - cpu
-        held = draws["started"]
-        key(viewer, "w")  # held: the camera moves, so the window draws continuously
-        seen["held_animates"] = _until(lambda: draws["started"] - held >= 5)
-        key(viewer, "w", down=False)
-        seen["quiet_after_release"] = _until(quiet)  # the release's own frame is drawn
-        after = draws["started"]
+        seen["polling_slowly"] = viewer.loop.idle  # input polled at IDLE_FPS, not max_fps
+        queue_key(viewer, "w")  # held: the camera moves, so the window draws continuously
         time.sleep(0.5)
-        seen["after_release"] = draws["started"] - after
+        seen["held_frames"] = viewer.frames - frames - seen["idle_frames"]
+        queue_key(viewer, "w", down=False)
+        time.sleep(0.2)
+        after = viewer.frames
+        time.sleep(0.5)
+        seen["after_release"] = viewer.frames - after
         viewer.stop()
 
     thread = _when_drawn(viewer, measure)
     viewer.run()
     thread.join()
-    assert seen["quiet_at_start"] and seen["idle_frames"] == 0, seen
+    assert seen["idle_frames"] == 0, seen
     assert seen["idle_cpu"] < 0.1, seen  # was a whole core: 200 frames in 4 s
-    assert seen["held_animates"], seen  # 5 frames with no event after the key press
-    assert seen["quiet_after_release"] and seen["after_release"] == 0, seen
+    assert seen["polling_slowly"], seen  # at 60 Hz the polls alone took 4 % of a core
+    # The key woke the loop: frames at max_fps (60 Hz, ~30 in 0.5 s), twice what IDLE_FPS allows.
+    assert seen["held_frames"] >= 2 * 0.5 * IDLE_FPS, seen
+    assert seen["after_release"] == 0, seen
     assert viewer.closed
 
 
@@ -633,7 +621,7 @@ def test_ctrl_c_always_exits_cleanly(open_viewer):
     rng = random.Random(4620)
     for _ in range(30):
         viewer = open_viewer(max_fps=1000)
-        key(viewer, "d")  # keeps it drawing, so the signal lands in or between frames
+        queue_key(viewer, "d")  # keeps it drawing, so the signal lands in or between frames
         delay = rng.uniform(0.0, 0.03)
 
         def interrupt(delay=delay):

@@ -14,6 +14,7 @@ import numpy as np
 
 from ..backends import BACKENDS, GPU_BACKENDS
 from ..backends.numpy.sampling import FILTERS
+from ..bundled import scene_paths
 from ..diagnostics.compare import (
     MIN_COMPARED_SHARE,
     ONE_LEVEL,
@@ -29,7 +30,7 @@ from ..errors import A4Error
 from ..io.files import check_writable, folder_option, refuse_shared, write_png
 from ..io.progress import progress, write
 from ..scene.parser import load_scene
-from . import add_gpu_options, add_scene_options, load, parse_size, scene_paths
+from . import add_gpu_options, add_scene_options, load, parse_size
 
 EXIT_FAILED = 1  # a pair over its bound, or too few pixels compared
 
@@ -218,11 +219,7 @@ def render_function(filtering: str, lod: str) -> Callable[..., np.ndarray]:
             return render(scene, size, backend=backend, target_format=target_format, lod=lod)
         from ..backends.numpy import render_numpy
 
-        if lod == "auto":
-            from ..resources.lod import lod_scene
-
-            scene = lod_scene(scene, *size)
-        return render_numpy(scene, *size, target_format=target_format, filtering=filtering)
+        return render_numpy(scene, *size, target_format=target_format, filtering=filtering, lod=lod)
 
     return render_fn
 

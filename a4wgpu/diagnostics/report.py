@@ -17,11 +17,13 @@ rendered through ``wgsl`` into rgba8unorm at the report size without MSAA):
 * ``lod`` — ``auto``: generated meshes tessellated for their size on screen
   (a4wgpu/resources/lod.py), against the declared tessellation of the baseline;
 * ``msaa×lod`` — the two knobs that interact (MSAA smooths the silhouettes LOD moves), as a
-  grid: 1 and 4 samples × declared and auto.
+  grid: 1 and 4 samples × declared and auto;
+* ``adapter`` — with ``--adapters A,B,…``: every GPU point runs on the first (default:
+  lavapipe), and the baseline again on each of the others (one wgpu device per adapter in
+  the process, each warmed up alike).
 
-The adapter is chosen for the whole run (``--adapter``, as for ``render``).  Knobs change
-**copies** of the scene's declarations (``dataclasses.replace``); the parsed scene is never
-mutated.
+Knobs change **copies** of the scene's declarations (``dataclasses.replace``); the parsed
+scene is never mutated.
 
 **The reference** each point is measured against: the numpy float64 backend, with every sphere
 and plane at 4× the declared divLatitude (the top of the divisions sweep), every teapot at 4×
@@ -30,8 +32,8 @@ size with 4×4 jittered samples per pixel, each sample clamped to [0, 1] and the
 box-filtered, anti-aliased image of the display values.  OBJ meshes and boxes are exact as
 declared (the report names them).  Its own *uncertainty* is the RMSE between it and a reference
 refined once more (6×6 samples, 8× divisions); points whose RMSE is within it of the
-baseline's are marked indistinguishable, and the Pareto front does not separate points closer
-than it.  ``--quick``: 2× divisions, textures as declared, 2×2 samples (refined: 3×3, 3×), at
+baseline's are marked indistinguishable, and no point beats another in error by less than
+it.  ``--quick``: 2× divisions, textures as declared, 2×2 samples (refined: 3×3, 3×), at
 160×120.
 
 **Errors**, in display units ([0, 1], 1/255 = one rgba8 level), of every render as an 8-bit
@@ -46,22 +48,29 @@ target formats).
 **Run time**: *steady* = repeated frames of a prepared scene (draw + read back), the repeats
 interleaved across the scene's points (one frame of each point per round, so a slow spell of
 the machine falls on all alike), given as the median, the interquartile range and the min–max;
-a point is on the *Pareto front* unless another is faster beyond both min–max spreads without
-being worse beyond the reference's uncertainty, or better beyond that uncertainty without
-being slower beyond the spreads.  *First frame* = a fresh renderer on the process's device
-(fresh pipelines, meshes and textures generated and uploaded) to the first image read back,
-after a warm-up render has paid the process's one-time costs; *cold* = ``a4wgpu render`` of
+a point is on the *Pareto front* unless another is both better in RMSE beyond the reference's
+uncertainty and faster beyond both interquartile ranges; front points within that uncertainty
+of each other are *tied* (lettered groups): the reference cannot rank them
+(``front.mark_pareto`` says why both conditions, and why quartiles).  *First frame* = a fresh
+renderer on the point's device (fresh pipelines, meshes and textures generated and uploaded)
+to the first image read back, after a warm-up render on each adapter has paid the process's
+one-time costs; *cold* = ``a4wgpu render`` of
 the scene as declared in a fresh process with Mesa's shader cache empty.  The numpy backend has
 no separate preparation: its first frame includes generating meshes and textures, its steady
 frames reuse them.
 
+**Per object**: the same front on each object's interior RMSE (tolerance: the reference's
+interior uncertainty on that object), marked P in the per-object table where it leaves some
+point out, and a line per object: its best point and how many more are within that
+uncertainty of it, or that no point moves its error beyond it.
+
 Outputs: ``report.md`` (a table per scene and one of the interior RMSE per object),
 ``report.csv`` (one row per point, the columns in ``CSV_COLUMNS``) and ``plots/SCENE.png``
-(RMSE against steady time, log–log, one colour per knob, the min–max as bars, the Pareto front
-joined).
+(RMSE against steady time, log–log, one colour per knob, the interquartile range as bars, the
+Pareto front circled).
 
 This module runs the sweep and writes the files; ``sweep.py`` moves the knobs and measures each
-point, ``report_files.py`` writes the tables and draws the plots.
+point, ``front.py`` marks the fronts, ``report_files.py`` writes the tables and draws the plots.
 """
 
 from __future__ import annotations
@@ -73,6 +82,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..scene.model import Scene
+from .front import mark_object_fronts, mark_pareto
 from .report_files import csv_text, markdown, plot_png
 from .sweep import (
     PointResult,
@@ -80,7 +90,6 @@ from .sweep import (
     SweepConfig,
     cold_first_frame,
     make_reference,
-    mark_pareto,
     prepare_point,
     sweep_points,
     time_interleaved,
@@ -117,6 +126,8 @@ class Report:
     config: SweepConfig
     files: list[Path] = field(default_factory=list)
     references: dict[str, Reference] = field(default_factory=dict)  # by scene name
+    adapters: dict[str, str] = field(default_factory=dict)  # --adapters choice: its device
+    objects: dict[str, dict[str, str]] = field(default_factory=dict)  # scene: object: best
 
 
 def run_report(
@@ -125,18 +136,28 @@ def run_report(
     *,
     quick: bool = False,
     progress: Callable[[int], Progress] | None = None,
+    adapters: Sequence[str] = ("lavapipe",),
 ) -> Report:
-    """Sweep every scene, write report.md, report.csv and plots/SCENE.png into ``out_dir``."""
+    """Sweep every scene, write report.md, report.csv and plots/SCENE.png into ``out_dir``.
+    ``adapters``: the GPU points' adapter first, then those the ``adapter`` knob moves the
+    baseline to (as ``--adapter`` takes them); a missing one raises ``DeviceError`` before
+    anything is measured."""
+    from ..backends.device import adapter_description, device_for
     from ..io.files import write_atomic, write_text
 
+    adapters = tuple(dict.fromkeys(adapters)) or ("lavapipe",)
+    # Every device first: a missing adapter fails now, not after minutes of sweeping.
+    described = {a: adapter_description(device_for(a, "--adapters")) for a in adapters}
     config = SweepConfig.quick() if quick else SweepConfig.full()
-    plans = [(scene, sweep_points(scene, config)) for scene in scenes]
+    plans = [(scene, sweep_points(scene, config, adapters)) for scene in scenes]
     bar = (progress or Progress)(sum(len(points) + 1 for _, points in plans))
     start = time.perf_counter()
     if plans:
-        warm_up(plans[0][0])
+        for adapter in adapters:
+            warm_up(plans[0][0], adapter)
     results: list[PointResult] = []
     references = {}
+    object_lines: dict[str, dict[str, str]] = {}
     try:
         for scene, points in plans:
             reference = make_reference(scene, config)
@@ -150,12 +171,14 @@ def run_report(
             scene_results = [result for result, _ in prepared]
             del prepared  # the frames' GPU objects
             if config.cold and scene_results and scene_results[0].ok:
-                scene_results[0].cold_s = cold_first_frame(scene, config.size)
+                scene_results[0].cold_s = cold_first_frame(scene, config.size, adapters[0])
             mark_pareto(scene_results, reference.uncertainty)
+            object_lines[scene.name] = mark_object_fronts(scene_results, reference)
             results += scene_results
     finally:
         bar.close()
-    report = Report(results, time.perf_counter() - start, config, references=references)
+    report = Report(results, time.perf_counter() - start, config, references=references,
+                    adapters=described, objects=object_lines)  # fmt: skip
     out = Path(out_dir)
     report.files.append(write_text(out / "report.md", markdown(report)))
     report.files.append(write_text(out / "report.csv", csv_text(results)))

@@ -37,7 +37,8 @@ CSV_COLUMNS = (
     "interior_max_abs", "interior_rmse", "edge_rmse", "objects_interior_rmse",
     "reference_uncertainty", "indistinguishable_from_baseline", "first_frame_s",
     "cold_first_frame_s", "steady_median_s", "steady_q1_s", "steady_q3_s", "steady_min_s",
-    "steady_max_s", "steady_frames", "pareto", "note", "flip",
+    "steady_max_s", "steady_frames", "pareto", "note", "flip", "tie_group", "adapter",
+    "objects_pareto",
 )  # fmt: skip
 
 
@@ -53,6 +54,7 @@ class Settings:
     samples: int = 1
     lod: str = "declared"
     filtering: str = "exact"  # 2D texture filtering of the numpy backend (the GPU's is 8-bit)
+    adapter: str = "lavapipe"  # the Vulkan adapter of the GPU backends, as --adapter takes it
 
 
 @dataclass(frozen=True)
@@ -107,12 +109,14 @@ class PointResult:
     first_s: float = float("nan")
     cold_s: float = float("nan")  # a fresh process with an empty shader cache (baseline)
     steady_s: float = float("nan")  # median
-    steady_q1_s: float = float("nan")  # the interquartile range: the spread of the repeats
+    steady_q1_s: float = float("nan")  # the interquartile range: the spread the front must beat
     steady_q3_s: float = float("nan")
-    steady_min_s: float = float("nan")  # min–max: the spread the Pareto front must beat
+    steady_min_s: float = float("nan")  # min–max: the outliers, shown, not ranked on
     steady_max_s: float = float("nan")
     frames: int = 0
     pareto: bool = False
+    tie: str = ""  # the letter of its tie group on the front ("": none)
+    object_fronts: list[str] = field(default_factory=list)  # objects whose front it is on
     note: str = ""
     times: list[float] = field(default_factory=list, repr=False)
 
@@ -139,6 +143,8 @@ class PointResult:
             "steady_q3_s": _num(self.steady_q3_s), "steady_min_s": _num(self.steady_min_s),
             "steady_max_s": _num(self.steady_max_s), "steady_frames": self.frames,
             "pareto": int(self.pareto), "note": self.note, "flip": _num(self.flip),
+            "tie_group": self.tie, "objects_pareto": ";".join(self.object_fronts),
+            "adapter": "" if s.backend == "numpy" else s.adapter,
         }  # fmt: skip
 
     def set_times(self, times: Sequence[float]) -> None:
@@ -259,9 +265,13 @@ def exact_meshes(scene: Scene) -> list[str]:
 # The sweep
 
 
-def sweep_points(scene: Scene, config: SweepConfig) -> list[tuple[str, str, Settings]]:
-    """(knob, value label, settings) of every point, the baseline first, duplicates removed."""
-    base = Settings(size=config.size)
+def sweep_points(
+    scene: Scene, config: SweepConfig, adapters: Sequence[str] = ("lavapipe",)
+) -> list[tuple[str, str, Settings]]:
+    """(knob, value label, settings) of every point, the baseline first, duplicates removed.
+    Every GPU point runs on ``adapters[0]``; the ``adapter`` knob moves the baseline onto each
+    of the others."""
+    base = Settings(size=config.size, adapter=adapters[0])
     points: list[tuple[str, str, Settings]] = [("baseline", "as declared", base)]
     declared = declared_divisions(scene)
     if declared is not None:
@@ -288,6 +298,8 @@ def sweep_points(scene: Scene, config: SweepConfig) -> list[tuple[str, str, Sett
         points.append(("msaa", f"{n}x", dataclasses.replace(base, samples=n)))
     for b in BACKENDS:
         points.append(("backend", b, dataclasses.replace(base, backend=b)))
+    for a in adapters[1:]:
+        points.append(("adapter", a, dataclasses.replace(base, adapter=a)))
     points.append(("lod", "auto", dataclasses.replace(base, lod="auto")))
     # Knobs that interact, as a grid: MSAA smooths the silhouettes LOD moves.
     for n in (1, 4):
@@ -325,6 +337,7 @@ class Reference:
     interior: np.ndarray  # (H, W) bool: more than two pixels from any edge between objects
     uncertainty: float = float("nan")  # RMSE between this and a once more refined reference
     interior_uncertainty: float = float("nan")  # the same over the interior pixels
+    object_uncertainty: dict[str, float] = field(default_factory=dict)  # interior, per object
     exact: list[str] = field(default_factory=list)  # meshes not refined (exact as declared)
 
 
@@ -380,6 +393,10 @@ def make_reference(scene: Scene, config: SweepConfig) -> Reference:
     ref.uncertainty = float(np.sqrt(np.mean(sq)))
     if ref.interior.any():
         ref.interior_uncertainty = float(np.sqrt(np.mean(sq[ref.interior])))
+    for index, name in enumerate(names):
+        where = ref.interior & (ids == index)
+        if where.any():
+            ref.object_uncertainty[name] = float(np.sqrt(np.mean(sq[where])))
     return ref
 
 
@@ -456,11 +473,12 @@ Frame = Callable[[], np.ndarray]
 
 
 def _prepare_gpu(scene: Scene, s: Settings) -> tuple[Frame, np.ndarray, float]:
-    from ..backends.gpu import GpuRenderer, renderer
+    from ..backends.device import device_for
+    from ..backends.gpu import GpuRenderer
 
-    shared = renderer()
+    device = device_for(s.adapter, "--adapters")
     start = time.perf_counter()
-    fresh = GpuRenderer(device=shared.device)  # new pipelines, meshes, textures
+    fresh = GpuRenderer(device=device)  # new pipelines, meshes, textures
     frame = fresh.prepare(
         scene, *s.size, backend=s.backend, target_format=s.target_format, sample_count=s.samples,
         lod=s.lod,
@@ -529,57 +547,29 @@ def time_interleaved(
             result.set_times(out)
 
 
-def cold_first_frame(scene: Scene, size: tuple[int, int]) -> float:
-    """Seconds of ``a4wgpu render SCENE`` in a fresh process with Mesa's shader cache empty
-    (every pipeline compiled by LLVM again): what a user's first render costs."""
+def cold_first_frame(scene: Scene, size: tuple[int, int], adapter: str = "lavapipe") -> float:
+    """Seconds of ``a4wgpu render SCENE --adapter ADAPTER`` in a fresh process with Mesa's
+    shader cache empty (every pipeline compiled by LLVM again): what a user's first render
+    costs."""
     with tempfile.TemporaryDirectory() as tmp:
         env = {**os.environ, "MESA_SHADER_CACHE_DIR": tmp, "MESA_SHADER_CACHE_DISABLE": "true"}
         argv = [sys.executable, "-m", "a4wgpu", "render", str(scene.path),
-                "--size", f"{size[0]}x{size[1]}", "-o", os.path.join(tmp, "cold.png")]  # fmt: skip
+                "--size", f"{size[0]}x{size[1]}", "--adapter", adapter,
+                "-o", os.path.join(tmp, "cold.png")]  # fmt: skip
         start = time.perf_counter()
         done = subprocess.run(argv, env=env, capture_output=True, text=True, check=False)
         seconds = time.perf_counter() - start
     return seconds if done.returncode == 0 else float("nan")
 
 
-def warm_up(scene: Scene) -> None:
-    """Pay the one-time costs of the process (device, wgpu's C type parsing, the first LLVM
-    JIT) before anything is timed, so "first frame" means a fresh renderer, not a fresh
-    process (that one is ``cold_first_frame``)."""
-    from ..backends.gpu import GpuRenderer, renderer
+def warm_up(scene: Scene, adapter: str = "lavapipe") -> None:
+    """Pay the one-time costs of the process on ``adapter`` (device, wgpu's C type parsing,
+    the first LLVM JIT) before anything is timed, so "first frame" means a fresh renderer, not
+    a fresh process (that one is ``cold_first_frame``)."""
+    from ..backends.device import device_for
+    from ..backends.gpu import GpuRenderer
 
-    fresh = GpuRenderer(device=renderer().device)
+    fresh = GpuRenderer(device=device_for(adapter, "--adapters"))
     for fmt, samples in (("rgba8unorm", 1), ("rgba16float", 1), ("rgba32float", 1),
                          ("rgba8unorm", 4)):  # fmt: skip
         fresh.prepare(scene, 8, 8, target_format=fmt, sample_count=samples).render()
-
-
-def mark_pareto(results: Sequence[PointResult], tolerance: float = 0.0) -> None:
-    """Mark the points no other point beats beyond the spread: a point is beaten by one whose
-    frame times (min–max of the interleaved repeats) lie wholly below its own and whose RMSE is
-    not higher by more than ``tolerance`` (the reference's uncertainty), or by one whose RMSE is
-    lower by more than ``tolerance`` and whose times are not wholly above its own.  Points
-    closer than both spreads are indistinguishable: neither beats the other.  (The min–max, not
-    the interquartile range: on a loaded machine the quartiles of two runs still cross.)"""
-    pts = [r for r in results if r.ok and np.isfinite(r.steady_s) and np.isfinite(r.rmse)]
-
-    def low(r: PointResult) -> float:
-        return r.steady_min_s if np.isfinite(r.steady_min_s) else r.steady_s
-
-    def high(r: PointResult) -> float:
-        return r.steady_max_s if np.isfinite(r.steady_max_s) else r.steady_s
-
-    def beats(o: PointResult, r: PointResult) -> bool:
-        faster = high(o) < low(r)  # without a spread: the medians
-        not_slower = low(o) <= high(r)
-        better = o.rmse < r.rmse - tolerance
-        not_worse = o.rmse <= r.rmse + tolerance
-        return (faster and not_worse) or (better and not_slower)
-
-    for r in pts:
-        r.pareto = not any(beats(o, r) for o in pts if o is not r)
-    base = next((r for r in pts if r.knob == "baseline"), None)
-    for r in pts:
-        r.indistinguishable = (
-            base is not None and r is not base and abs(r.rmse - base.rmse) <= tolerance
-        )

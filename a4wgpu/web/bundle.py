@@ -1,11 +1,12 @@
 """What the exported page draws: the offscreen renderer's modules, buffers and textures as data.
 
-``build_bundle`` walks a scene exactly as ``GpuRenderer.prepare`` does — the drawables in scene
-order, each material's ``Variant`` (so the same assembled WGSL, ``assemble_wgsl``), its vertex
-attributes in shader-location order, the uniform bytes of ``shaders/interface.py``, the
-decoded textures and cube maps — and returns a JSON-able description plus one binary blob that
-holds every array.  The page (``page/a4wgpu.js``) uploads them and builds the same bind group
-layouts, pipelines and draw state; it needs no GPU or browser on the machine that exports.
+``build_bundle`` ships the frame description the GPU renderer draws (``backends/frame.py``:
+every drawable — the page culls nothing, its camera moves freely —, each one's ``Variant`` (so
+the same assembled WGSL, ``assemble_wgsl``), vertex layout, bindings, draw and sampler state and
+uniform bytes) plus the decoded textures and cube maps, as a JSON-able description and one
+binary blob that holds every array.  The page (``page/a4wgpu.js``) uploads them and builds its
+pipelines from the shipped state (``frame.pipeline_state`` in WebGPU's names), restating none;
+it needs no GPU or browser on the machine that exports.
 
 The page recomputes only the per-frame block when the camera moves; the offsets of the values
 it rewrites (``FRAME_FLOATS``) and the controller's constants come from here, so the layout and
@@ -15,6 +16,8 @@ the keymap have one source.
 from __future__ import annotations
 
 import base64
+import dataclasses
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -23,17 +26,16 @@ import numpy as np
 from PIL import Image
 
 from .. import limits
-from ..backends import shader_backend
-from ..backends.gpu import ATTRIBUTE_FORMATS, material_bindings, vertex_arrays
+from ..backends import frame as frames
+from ..backends.layout import DEPTH_FORMAT, vertex_arrays
 from ..errors import A4Error, ShaderError
 from ..io.files import png_bytes
 from ..resources.cubemaps import face_files
+from ..resources.culling import object_sphere
 from ..resources.loader import ResourceCache, decl_key, located
-from ..scene import transforms
-from ..scene.model import Scene
+from ..scene.model import MaterialDecl, Scene
 from ..shaders import interface
-from ..shaders.providers import TEXTURE_BINDINGS
-from ..shaders.variants import Variant, derive_variant
+from ..shaders.variants import Variant
 from ..shaders.wgsl import assemble_wgsl_mapped
 from ..viewer import camera_control as cc
 from .naga_wasm import glsl_to_wgsl
@@ -50,9 +52,12 @@ FRAME_FLOATS = {
     for slot in interface.block_layout(interface.FRAME)[0]
     if slot.field.name in ("mView", "mProj", "mViewProjection", "worldCam", "exposure")
 }
-FORMAT_VERSION = 2
+FORMAT_VERSION = 4  # 3: pipelines carry their state, the frame its clear, sampler, formats;
+# 4: texture images by index into Bundle.images (a script each), draws their bounding sphere
 _EXIF_ORIENTATION = 0x0112
 GLSL_DIAGNOSTIC = "diagnostic(off, derivative_uniformity);\n"
+_WGSL_FN = re.compile(r"fn\s+([A-Za-z_]\w*)\s*\(")
+WATCHDOG_PREFIX = "a4_wd_"  # the translation's watchdog renames the user's main a4_wd_main
 
 
 @dataclass
@@ -75,6 +80,35 @@ class _Blob:
         return b"".join(self.parts)
 
 
+@dataclass(frozen=True)
+class NagaSource:
+    """Where a module naga made of a GLSL stage came from, for Tint's messages (which name
+    lines of naga's WGSL): the GLSL file as shown and the line of each function defined in it."""
+
+    file: str
+    functions: tuple[tuple[str, int], ...]  # (GLSL function name, its line in ``file``)
+
+    def function_at(self, code: str, line: int) -> tuple[str, int | None] | None:
+        """The function of naga's WGSL ``code`` that holds its line ``line``, as (name, GLSL
+        line where the function is defined; None where a4wgpu generates it), or None outside
+        every function.  naga keeps GLSL function names, adding ``_N`` to a name it must
+        rename (GLSL ``main`` becomes ``main_1`` beside the entry point ``main``)."""
+        lines = code.splitlines()
+        for i in range(min(line, len(lines)) - 1, -1, -1):
+            found = _WGSL_FN.match(lines[i])
+            if found:
+                break
+            if lines[i].startswith("}") and i != line - 1:
+                return None  # the end of an earlier function: the line is between functions
+        else:
+            return None
+        name, known = found.group(1), dict(self.functions)
+        for glsl in (name, re.sub(r"_\d+$", "", name)):
+            if glsl in known:
+                return glsl.removeprefix(WATCHDOG_PREFIX) or glsl, known[glsl]
+        return name, None
+
+
 @dataclass
 class Bundle:
     """The page's data: ``description`` (JSON-able) and ``data`` (the blob it points into)."""
@@ -82,10 +116,29 @@ class Bundle:
     description: dict[str, Any]
     data: bytes
     modules: list[WgslModule] = field(default_factory=list)  # for the Tint gate
+    # The image files (PNG/JPEG bytes) that the textures' "images" entries index, each with a
+    # label naming its texture and source file (no folder): not in ``data``, so the page can
+    # load and decode them in parallel, each in its own file.
+    images: list[tuple[bytes, str]] = field(default_factory=list)
+    naga_sources: dict[str, NagaSource] = field(default_factory=dict)  # by module name
 
     @property
     def data_base64(self) -> str:
         return base64.b64encode(self.data).decode("ascii")
+
+
+def camel_case(value: Any) -> Any:
+    """``value`` with every dict key in WebGPU's camelCase (``front_face`` → ``frontFace``)."""
+    if isinstance(value, dict):
+        return {_camel(k): camel_case(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [camel_case(v) for v in value]
+    return value
+
+
+def _camel(name: str) -> str:
+    head, *rest = name.split("_")
+    return head + "".join(word.capitalize() for word in rest)
 
 
 def controls() -> dict[str, Any]:
@@ -123,14 +176,14 @@ def _file_image(path: Path) -> tuple[bytes, str] | None:
 
 
 def _images(files: list[Path | None], layers: np.ndarray) -> list[list[Any]]:
-    """Per layer (file order, row 0 = top): [offset, length] in the blob to come, the MIME
-    type and whether every texel is opaque — the file's own bytes where a browser decodes
-    them alike, else a PNG of the decoded pixels."""
+    """Per layer (file order, row 0 = top): the image bytes, the MIME type, whether every
+    texel is opaque and the file's name (None if generated) — the file's own bytes where a
+    browser decodes them alike, else a PNG of the decoded pixels."""
     out = []
     for file, pixels in zip(files, layers):
         own = _file_image(file) if file is not None else None
         data, mime = own or (png_bytes(pixels), "image/png")
-        out.append([data, mime, bool((pixels[..., 3] == 255).all())])
+        out.append([data, mime, bool((pixels[..., 3] == 255).all()), file and file.name])
     return out
 
 
@@ -159,8 +212,11 @@ def _wgsl_modules(variant: Variant) -> list[WgslModule]:
     return [WgslModule(page_key(variant), code, shown, attributes=variant.attributes)]
 
 
-def _glsl_modules(variants: list[Variant]) -> dict[Variant, list[WgslModule]]:
-    """Per variant, naga's WGSL of its two translated stages (one naga-wasm run for all)."""
+def _glsl_modules(
+    variants: list[Variant], sources: dict[str, NagaSource]
+) -> dict[Variant, list[WgslModule]]:
+    """Per variant, naga's WGSL of its two translated stages (one naga-wasm run for all);
+    ``sources`` receives where each module came from."""
     from ..backends.glsl import translate_variant
 
     stages = {v: translate_variant(v) for v in variants}
@@ -186,6 +242,12 @@ def _glsl_modules(variants: list[Variant]) -> dict[Variant, list[WgslModule]]:
             code = GLSL_DIAGNOSTIC + code
             lines = code.count("\n") + 1
             modules.append(WgslModule(name, code, tuple((name, i) for i in range(1, lines + 1))))
+            own = [
+                (fn, token.src.text.count("\n", 0, token.pos) + 1)
+                for fn, token in tr.functions.items()
+                if token.src.name == tr.source.name
+            ]
+            sources[name] = NagaSource(_shown(file), tuple(own))
         out[variant] = modules
     return out
 
@@ -207,6 +269,11 @@ def build_bundle(
     blob = _Blob()
     textures: dict[tuple[Any, ...], int] = {}
     texture_list: list[dict[str, Any]] = []
+    image_list: list[tuple[bytes, str]] = []
+
+    def image(data: bytes, label: str) -> int:
+        image_list.append((data, label))
+        return len(image_list) - 1
 
     def texture(slot: str, material: Any) -> int:
         if slot == "environment":
@@ -218,15 +285,11 @@ def build_bundle(
         if key not in textures:
             with located(decl):
                 if slot == "environment":
-                    pixels = resources.cubemap(decl)
-                    what = f"a face of cube map {decl.name!r}"
-                    limits.check_texture(pixels.shape[1:], what, WEBGPU_MAX_TEXTURE_2D, cube=True)
+                    pixels = resources.cubemap(decl)  # checked against the limits by describe_frame
                     files = face_files(decl.directory) if decl.directory else [None] * 6
                     images = _images(files, pixels)
                 else:
                     pixels = resources.texture(decl)[None]
-                    what = f"texture {decl.name!r}"
-                    limits.check_texture(pixels.shape[1:], what, WEBGPU_MAX_TEXTURE_2D)
                     images = _images([decl.file], pixels[:, ::-1])  # back to file order
             layers, h, w, _ = pixels.shape
             textures[key] = len(texture_list)
@@ -239,24 +302,30 @@ def build_bundle(
                     "cube": slot == "environment",
                     # 2D textures have row 0 = v 0 (the file's bottom row): flipped at upload.
                     "flipY": slot != "environment",
-                    "images": [[*blob.add(data), mime, opaque] for data, mime, opaque in images],
+                    # [index into Bundle.images, MIME type, opaque]
+                    "images": [
+                        [
+                            image(data, f"{decl.name} {layer}" + (f" ({file})" if file else "")),
+                            mime,
+                            opaque,
+                        ]
+                        for layer, (data, mime, opaque, file) in enumerate(images)
+                    ],
                 }
             )
         return textures[key]
 
-    def variant_of(material: Any) -> Variant:
+    def language_of(material: MaterialDecl) -> str:
         user_glsl = material.shader_file is not None and material.shader_file.suffix != ".wgsl"
-        language = "glsl" if user_glsl else backend
-        return derive_variant(scene, material, language, shader_backend(language).scan_source)
+        return "glsl" if user_glsl else backend
 
-    # Per object: its variant and whether its world matrix mirrors (clockwise front faces,
-    # as the GPU renderer draws it).
-    objects = [
-        (obj, variant_of(scene.material_of(obj)), transforms.mirrors(obj.world))
-        for obj in scene.drawables()
-    ]
-    variants = list(dict.fromkeys(v for _, v, _ in objects))
-    glsl = _glsl_modules([v for v in variants if v.backend == "glsl"])
+    frame = frames.describe_frame(
+        scene, width, height, backend=backend, resources=resources, cull=False,
+        limits=frames.Limits(WEBGPU_MAX_TEXTURE_2D, WEBGPU_MAX_BUFFER), language_of=language_of,
+    )  # fmt: skip
+    variants = list(dict.fromkeys(d.variant for d in frame.draws))
+    naga_sources: dict[str, NagaSource] = {}
+    glsl = _glsl_modules([v for v in variants if v.backend == "glsl"], naga_sources)
     modules: list[WgslModule] = []
     stages: dict[Variant, list[list[Any]]] = {}
     for variant in variants:
@@ -271,79 +340,71 @@ def build_bundle(
             if module not in modules:
                 modules.append(module)
             stages[variant].append([modules.index(module), entry])
-    pipelines: dict[tuple[Variant, bool], int] = {}
+    pipelines: dict[tuple[Variant, frames.DrawState], int] = {}
     pipeline_list: list[dict[str, Any]] = []
-    for _, variant, mirrored in objects:
-        if (variant, mirrored) in pipelines:
+    for d in frame.draws:
+        if (d.variant, d.state) in pipelines:
             continue
-        pipelines[variant, mirrored] = len(pipeline_list)
+        pipelines[d.variant, d.state] = len(pipeline_list)
         pipeline_list.append(
             {
-                "key": page_key(variant),
-                "frontFace": "cw" if mirrored else "ccw",
-                "vertex": stages[variant][0],
-                "fragment": stages[variant][1],
-                "attributes": [
-                    {
-                        "name": a,
-                        "format": ATTRIBUTE_FORMATS[a][0],
-                        "stride": ATTRIBUTE_FORMATS[a][1],
-                    }
-                    for a in variant.attributes
+                "key": page_key(d.variant),
+                "vertex": stages[d.variant][0],
+                "fragment": stages[d.variant][1],
+                "material": [
+                    {"binding": b.binding, "type": b.kind} for b in d.bindings if b.group == 2
                 ],
-                "material": material_bindings(variant),
+                "state": camel_case(frames.pipeline_state(d.state, d.layout)),
             }
         )
 
-    values = interface.frame_values(scene, width, height)
-    origin = values.origin  # objects are packed relative to it, as GpuRenderer.prepare does
     meshes: dict[tuple[Any, ...], dict[str, Any]] = {}
     draws = []
-    for obj, variant, mirrored in objects:
-        material = scene.material_of(obj)
-        assert obj.mesh is not None
-        decl = scene.meshes[obj.mesh]
-        mesh_key = (*decl_key(decl), variant.attributes)
+    for d in frame.draws:
+        attributes = d.variant.attributes
+        mesh_key = (*decl_key(d.mesh), attributes)
         if mesh_key not in meshes:
-            with located(decl):
-                mesh = resources.mesh(decl, tangents="vTangent" in variant.attributes)
-                what = f"mesh {decl.name!r}"
-                limits.check_mesh_buffers(
-                    mesh.vertex_count, mesh.triangle_count, what, WEBGPU_MAX_BUFFER
-                )
+            mesh = resources.mesh(d.mesh, tangents="vTangent" in attributes)  # built, checked
             indices = np.ascontiguousarray(mesh.indices, dtype=np.uint32).ravel()
             meshes[mesh_key] = {
-                "vertex": [blob.add(a.tobytes()) for a in vertex_arrays(mesh, variant.attributes)],
+                "vertex": [blob.add(a.tobytes()) for a in vertex_arrays(mesh, attributes)],
                 "index": blob.add(indices.tobytes()),
                 "count": int(indices.size),
             }
+        # The bounding sphere that resources/culling.py tests against the view frustum
+        # (displacement included), relative to the render origin as the frame block's
+        # positions are: the page leaves the object out of frames where it lies outside.
+        centre, radius = object_sphere(scene, d.obj, d.declared, resources)
         draws.append(
             {
-                "name": obj.name,
-                "pipeline": pipelines[variant, mirrored],
+                "name": d.name,
+                "sphere": [*(float(c) for c in centre - frame.values.origin), float(radius)],
+                "pipeline": pipelines[d.variant, d.state],
                 **meshes[mesh_key],
-                "object": blob.add(interface.pack_object(obj, origin)),
-                "material": (
-                    blob.add(interface.pack_material(material))
-                    if variant.material_uniform
-                    else None
-                ),
+                "object": blob.add(d.object_bytes),
+                "material": blob.add(d.material_bytes) if d.material_bytes is not None else None,
                 "textures": [
-                    [TEXTURE_BINDINGS[slot], texture(slot, material)]
-                    for slot in variant.texture_slots
+                    [b.binding, texture(b.slot, d.material)]
+                    for b in d.bindings
+                    if b.kind in ("2d", "cube")
                 ],
             }
         )
 
+    values = frame.values
+    origin = values.origin
     camera = scene.camera
     description = {
         "format": FORMAT_VERSION,
         "scene": scene.name,
         "width": width,
         "height": height,
-        "background": [float(c) for c in scene.background],
+        "clear": list(frame.clear),
+        "targetFormat": frame.target_format,
+        "depthFormat": DEPTH_FORMAT,
+        "sampler": camel_case(dataclasses.asdict(frame.sampler)),
         "frame": {
-            "data": blob.add(interface.pack_frame(values)),
+            "data": blob.add(frame.frame_bytes),
             "floats": FRAME_FLOATS,
             "proj": values.proj.ravel().tolist(),  # row-major float64
             "world": camera.world.astype(np.float64).ravel().tolist(),
@@ -356,4 +417,4 @@ def build_bundle(
         "textures": texture_list,
         "draws": draws,
     }
-    return Bundle(description, blob.bytes(), modules)
+    return Bundle(description, blob.bytes(), modules, image_list, naga_sources)
