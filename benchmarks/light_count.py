@@ -17,6 +17,7 @@ import statistics
 import sys
 import time
 from pathlib import Path
+from unittest import mock
 
 import numpy as np
 
@@ -26,11 +27,13 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from floor import RawClear  # noqa: E402
 
+from a4wgpu.backends import frame  # noqa: E402
 from a4wgpu.backends.gpu import GpuRenderer, renderer  # noqa: E402
 from a4wgpu.backends.wgsl import WgslBackend  # noqa: E402
 from a4wgpu.bundled import resolve_scene  # noqa: E402
 from a4wgpu.commands import parse_size  # noqa: E402
 from a4wgpu.scene.parser import load_scene  # noqa: E402
+from a4wgpu.shaders.variants import derive_variant  # noqa: E402
 
 SCENES = ("TestScenePhong", "TestSceneCookTorrance", "TestSceneNormalMapped",
           "TestSceneDispMapped", "TestSceneReflection")  # fmt: skip
@@ -46,13 +49,20 @@ class UniformCount(WgslBackend):
         return super().create_modules(device, dataclasses.replace(variant, lights=None))
 
 
-class Before(GpuRenderer):
-    """Variants as before: the uniform light count, every attribute streamed, Material bound."""
+def before_variant(*args, **kwargs):
+    """A variant as before: the uniform light count, every attribute streamed, Material bound."""
+    v = derive_variant(*args, **kwargs)
+    flags = v.flags - {"NO_NORMAL", "NO_UV"}
+    return dataclasses.replace(v, flags=flags, material_uniform=True, lights=None)
 
-    def variant(self, *args, **kwargs):
-        v = super().variant(*args, **kwargs)
-        flags = v.flags - {"NO_NORMAL", "NO_UV"}
-        return dataclasses.replace(v, flags=flags, material_uniform=True, lights=None)
+
+class Before(GpuRenderer):
+    """Frames of the variants as before.  The frame description derives every variant
+    (``frame.describe_frame``), so that is where the old variants are put in."""
+
+    def describe(self, *args, **kwargs):
+        with mock.patch.object(frame, "derive_variant", before_variant):
+            return super().describe(*args, **kwargs)
 
 
 def main() -> None:
