@@ -3,8 +3,9 @@
 ``build_bundle`` ships the frame description the GPU renderer draws (``backends/frame.py``:
 every drawable — none culled at export: the page culls for its own moving camera, against
 each draw's shipped bounding sphere —, each one's ``Variant`` (so the same assembled WGSL,
-``assemble_wgsl``), vertex layout, bindings, draw and sampler state and uniform bytes) plus the decoded textures and cube maps, as a JSON-able description and one
-binary blob that holds every array.  The page (``page/a4wgpu.js``) uploads them and builds its
+``assemble_wgsl``), vertex layout, bindings, draw and sampler state and uniform bytes) plus
+the decoded textures and cube maps, as a JSON-able description and one binary blob that holds
+every array.  The page (``page/a4wgpu.js``) uploads them and builds its
 pipelines from the shipped state (``frame.pipeline_state`` in WebGPU's names), restating none;
 it needs no GPU or browser on the machine that exports.
 
