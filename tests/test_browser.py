@@ -52,6 +52,7 @@ import os
 import re
 import threading
 import time
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -930,6 +931,55 @@ def test_export_into_the_same_folder_keeps_only_its_images(tmp_path):
     )
     assert named and sorted(f"images/{n}" for n in image_scripts(folder)) == sorted(named)
     assert (folder / "images" / "notes.txt").read_text() == "mine"
+
+
+def png_rgb16(rgb: np.ndarray) -> bytes:
+    """A 16-bit RGB PNG file of ``rgb`` (uint16 (H, W, 3)); Pillow writes none."""
+
+    def chunk(kind: bytes, body: bytes) -> bytes:
+        crc = zlib.crc32(kind + body).to_bytes(4, "big")
+        return len(body).to_bytes(4, "big") + kind + body + crc
+
+    h, w, _ = rgb.shape
+    rows = b"".join(b"\0" + row.astype(">u2").tobytes() for row in rgb)
+    header = w.to_bytes(4, "big") + h.to_bytes(4, "big") + bytes([16, 2, 0, 0, 0])
+    return (
+        b"\x89PNG\r\n\x1a\n"
+        + chunk(b"IHDR", header)
+        + chunk(b"IDAT", zlib.compress(rows))
+        + chunk(b"IEND", b"")
+    )
+
+
+def test_a_texture_file_travels_as_itself_only_where_a_browser_decodes_it_alike(tmp_path):
+    """8-bit PNG and plain JPEG files go into the page as their own bytes; a 16-bit PNG, a
+    CMYK JPEG and an EXIF-turned JPEG (a browser would scale, convert or turn them otherwise
+    than ``read_rgba``) go as a PNG of the pixels the renderer decoded."""
+    from a4wgpu.resources.images import read_rgba
+    from a4wgpu.web.bundle import _images
+
+    deep = np.arange(6 * 8 * 3, dtype=np.uint16).reshape(6, 8, 3) * 450
+    rgb = Image.fromarray((deep // 257).astype(np.uint8))
+    turned = Image.Exif()
+    turned[0x0112] = 6  # rotate 90° on display
+    files = {"rgb.png": True, "rgb.jpg": True, "deep.png": False, "grey16.png": False,
+             "cmyk.jpg": False, "turned.jpg": False}  # fmt: skip
+    rgb.save(tmp_path / "rgb.png")
+    rgb.save(tmp_path / "rgb.jpg")
+    (tmp_path / "deep.png").write_bytes(png_rgb16(deep))  # Pillow opens it as 8-bit "RGB"
+    Image.fromarray(deep[..., 0]).save(tmp_path / "grey16.png")  # mode I;16
+    rgb.convert("CMYK").save(tmp_path / "cmyk.jpg")
+    rgb.save(tmp_path / "turned.jpg", exif=turned)
+    paths = [tmp_path / name for name in files]
+    layers = np.stack([read_rgba(p) for p in paths])
+    shipped = _images(paths, layers)
+    for path, own, layer, (data, mime, _, name) in zip(paths, files.values(), layers, shipped):
+        assert name == path.name
+        assert (data == path.read_bytes()) == own, path.name
+        if not own:
+            assert mime == "image/png"
+            decoded = np.asarray(Image.open(io.BytesIO(data)).convert("RGBA"))
+            assert np.array_equal(decoded, layer), path.name
 
 
 BEHIND = """<scene>

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import base64
 import dataclasses
+import io
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -163,16 +164,19 @@ def _file_image(path: Path) -> tuple[bytes, str] | None:
     gives: 8-bit PNG (grey, palette, RGB, with alpha) or JPEG (grey or RGB, no EXIF turn: a
     browser applies the EXIF orientation, the renderer does not).  Else None."""
     try:
-        with Image.open(path) as img:
+        data = path.read_bytes()
+        with Image.open(io.BytesIO(data)) as img:
             kind, mode = img.format, img.mode
             turned = kind == "JPEG" and img.getexif().get(_EXIF_ORIENTATION, 1) != 1
-            deep = kind == "PNG" and img.info.get("bits", 8) not in (None, 8)
     except (OSError, SyntaxError, ValueError):
         return None
+    # Pillow opens a 16-bit RGB(A) PNG as 8-bit "RGB"/"RGBA" and says nothing of the depth in
+    # img.info: IHDR's bit depth (byte 24 of every PNG file) tells.
+    deep = kind == "PNG" and data[24:25] == b"\x10"
     if kind == "PNG" and mode in ("L", "LA", "P", "PA", "RGB", "RGBA") and not deep:
-        return path.read_bytes(), "image/png"
+        return data, "image/png"
     if kind == "JPEG" and mode in ("L", "RGB") and not turned:
-        return path.read_bytes(), "image/jpeg"
+        return data, "image/jpeg"
     return None
 
 
