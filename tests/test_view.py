@@ -529,11 +529,12 @@ def test_resized_window_renders_at_the_new_size(open_viewer):
     viewer = open_viewer()
     viewer.step(0.0)
     viewer.canvas.set_logical_size(200, 100)
-    for _ in range(20):  # the X server reports the new size asynchronously
+    # The X server reports the new size asynchronously: frames until one has it (a bound
+    # for a lost resize only, not a count of frames that fits in some time).
+    shown, deadline = viewer.step(0.0, capture=True), time.perf_counter() + 10.0
+    while shown.shape[:2] != (100, 200) and time.perf_counter() < deadline:
+        time.sleep(0.005)
         shown = viewer.step(0.0, capture=True)
-        if shown.shape[:2] == (100, 200):
-            break
-        time.sleep(0.02)
     assert shown.shape[:2] == (100, 200)
     scene = dataclasses.replace(viewer.scene, camera=viewer.controller.camera())
     assert_close(shown, render(scene, (200, 100), lod="auto"))
@@ -577,38 +578,48 @@ def _when_drawn(viewer, then, timeout=10.0):
 
 
 def test_idle_window_draws_nothing_and_uses_no_cpu(open_viewer):
-    """Idle for 2 s: no frame and (nearly) no CPU; a held key animates, its release stops."""
-    from a4wgpu.viewer.loop import IDLE_FPS
-
+    """Idle for 8 watch intervals: no frame and (nearly) no CPU; a held key draws frame after
+    frame; its release makes the window idle again.  Every span is measured by the loop's own
+    idle checks and frame count, never by a fixed sleep, so a busy machine only slows it."""
     viewer = open_viewer(watch_interval=0.25)
-    seen = {}
+    loop, seen = viewer.loop, {}
+    wait = 20.0  # seconds, a bound for a stuck loop only: each wait ends on the loop's news
 
     def measure():
-        time.sleep(0.3)  # the first frame's work is over
+        # Idle: a watch interval with no input and no frame; then 8 more (2 s) watched, the
+        # test's thread blocked (not polling) so the process's CPU time is the loop's own.
+        seen["went_idle"] = loop.wait_idle(wait)
         frames, cpu = viewer.frames, time.process_time()
-        time.sleep(2.0)
+        seen["idle_checks"] = loop.wait_checks(8, wait)
         seen["idle_frames"] = viewer.frames - frames
         seen["idle_cpu"] = time.process_time() - cpu
-        seen["polling_slowly"] = viewer.loop.idle  # input polled at IDLE_FPS, not max_fps
-        queue_key(viewer, "w")  # held: the camera moves, so the window draws continuously
-        time.sleep(0.5)
-        seen["held_frames"] = viewer.frames - frames - seen["idle_frames"]
+        seen["polling_slowly"] = loop.idle  # input polled at IDLE_FPS, not max_fps
+        # Held: the camera moves, so each frame asks for the next; 30 frames (one key event
+        # asks for one) drawn while the key is still down.
+        frames = viewer.frames
+        queue_key(viewer, "w")
+        seen["held_drew"] = _until(lambda: viewer.frames >= frames + 30, wait)
+        seen["held_frames"] = viewer.frames - frames
+        seen["awake_while_held"] = not loop.idle
         queue_key(viewer, "w", down=False)
-        time.sleep(0.2)
-        after = viewer.frames
-        time.sleep(0.5)
-        seen["after_release"] = viewer.frames - after
+        # Released: the loop goes idle again and stays so, no frame over 4 more checks.
+        seen["idle_again"] = loop.wait_idle(wait)
+        frames = viewer.frames
+        seen["quiet_checks"] = loop.wait_checks(4, wait)
+        seen["after_release"] = viewer.frames - frames
+        seen["still_idle"] = loop.idle
         viewer.stop()
 
     thread = _when_drawn(viewer, measure)
     viewer.run()
     thread.join()
+    assert seen["went_idle"] and seen["idle_checks"], seen
     assert seen["idle_frames"] == 0, seen
     assert seen["idle_cpu"] < 0.1, seen  # was a whole core: 200 frames in 4 s
     assert seen["polling_slowly"], seen  # at 60 Hz the polls alone took 4 % of a core
-    # The key woke the loop: frames at max_fps (60 Hz, ~30 in 0.5 s), twice what IDLE_FPS allows.
-    assert seen["held_frames"] >= 2 * 0.5 * IDLE_FPS, seen
-    assert seen["after_release"] == 0, seen
+    assert seen["held_drew"] and seen["awake_while_held"], seen
+    assert seen["idle_again"] and seen["quiet_checks"], seen
+    assert seen["after_release"] == 0 and seen["still_idle"], seen
     assert viewer.closed
 
 

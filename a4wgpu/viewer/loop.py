@@ -44,7 +44,9 @@ class WindowLoop:
         self._close = close
         self.interrupted = False  # Ctrl-C ended the loop
         self.idle = False  # polling at IDLE_FPS
+        self.checks = 0  # idle checks run so far (one per watch interval)
         self._woken = True  # input or a frame since the last idle check
+        self._checked = threading.Condition()  # notified after each idle check
 
     def wake(self) -> None:
         """Input came or a frame was drawn: poll at ``max_fps`` again."""
@@ -58,6 +60,24 @@ class WindowLoop:
             self.idle = True
             self.canvas.set_update_mode("ondemand", max_fps=min(IDLE_FPS, self.max_fps))
         self._woken = False
+        with self._checked:
+            self.checks += 1
+            self._checked.notify_all()
+
+    def wait_checks(self, count: int, timeout: float) -> bool:
+        """Block (from another thread) until the loop has run ``count`` more idle checks:
+        True, or False when ``timeout`` seconds pass first.  The loop's own clock then
+        measures a span — e.g. "``count`` watch intervals idle" — where a fixed sleep would
+        depend on how busy the machine is."""
+        with self._checked:
+            target = self.checks + count
+            return self._checked.wait_for(lambda: self.checks >= target, timeout)
+
+    def wait_idle(self, timeout: float) -> bool:
+        """Block (from another thread) until an idle check finds the loop idle (a watch
+        interval with no input and no frame): True, or False after ``timeout`` seconds."""
+        with self._checked:
+            return self._checked.wait_for(lambda: self.idle, timeout)
 
     def run(
         self,
