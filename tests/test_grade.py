@@ -244,7 +244,9 @@ def test_ctrl_c_keeps_the_results_and_resume_finishes(tmp_path):
     report = tmp_path / "report"
     cmd = [sys.executable, "-m", "a4wgpu", "grade", str(klass), "-o", str(report),
            "--workers", "1", *ARGS, "--time-limit", "600"]  # fmt: skip
-    env = {**os.environ, "A4WGPU_TEST_BLOCK": BLOCK}
+    # PYTHONFAULTHANDLER: a grade that hangs after the signal is sent SIGABRT, and the failure
+    # shows where each of its threads was
+    env = {**os.environ, "A4WGPU_TEST_BLOCK": BLOCK, "PYTHONFAULTHANDLER": "1"}
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
                             start_new_session=True)  # fmt: skip
     try:
@@ -279,7 +281,11 @@ def _interrupt_and_resume(proc, cmd: list[str], report: Path) -> None:
     others = [int(t) for t in os.listdir(f"/proc/{proc.pid}/task") if int(t) != proc.pid]
     tgkill = ctypes.CDLL(None, use_errno=True).tgkill
     assert asleep == 20 and others and tgkill(proc.pid, others[0], signal.SIGINT) == 0
-    _, err = proc.communicate(timeout=60)
+    try:
+        _, err = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        proc.send_signal(signal.SIGABRT)
+        raise AssertionError(f"grade did not end after SIGINT:\n{proc.communicate()[1]}") from None
     assert proc.returncode == 130 and "run the same command with --resume to go on" in err
     assert journal.read_text().count('"verdict": "ok"') == 1  # s0, and nothing after it
     done = subprocess.run([*cmd, "--resume"], capture_output=True, text=True, timeout=120)

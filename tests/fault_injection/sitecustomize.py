@@ -6,7 +6,10 @@
   this real signal;
 * with A4WGPU_TEST_BLOCK set, a shader whose text names that identifier blocks its process
   while naga compiles it, until the process is killed: an interruption test then knows which
-  renders are done when it sends its signal (no race with the clock)."""
+  renders are done when it sends its signal (no race with the clock); Ctrl-C then acts as
+  it does from a terminal even in a test run started in the background (a non-interactive
+  shell's ``&`` hands its children SIGINT ignored, and Python installs no KeyboardInterrupt
+  handler then: the interruption test's signal would do nothing)."""
 
 import os
 
@@ -16,6 +19,9 @@ BLOCK = os.environ.get("A4WGPU_TEST_BLOCK")
 if MARKER or BLOCK:
     import signal
     import threading
+
+    if BLOCK and signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
 
     from a4wgpu.backends import glsl
 
