@@ -29,13 +29,14 @@ sys.path.insert(0, str(ROOT))
 from a4wgpu.bundled import bundled_scene  # noqa: E402
 from a4wgpu.commands.compare import render_function  # noqa: E402
 from a4wgpu.diagnostics.compare import flip_mean, off_silhouette, render_backend  # noqa: E402
+from a4wgpu.resources.lod import LOD_MODES  # noqa: E402
 from a4wgpu.scene.parser import load_scene  # noqa: E402
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("folders", nargs="+", type=Path)
-    parser.add_argument("--lod", default="declared", choices=("declared", "auto"))
+    parser.add_argument("--lod", default="declared", choices=LOD_MODES)
     parser.add_argument("--against", default="lavapipe", choices=("lavapipe", "exact", "unorm8"))
     args = parser.parse_args()
     backend = "wgsl" if args.against == "lavapipe" else "numpy"

@@ -33,6 +33,7 @@ from a4wgpu.backends.device import get_device, set_adapter  # noqa: E402
 from a4wgpu.backends.gpu import renderer  # noqa: E402
 from a4wgpu.bundled import scene_paths  # noqa: E402
 from a4wgpu.commands import parse_size  # noqa: E402
+from a4wgpu.resources.lod import LOD_MODES  # noqa: E402
 from a4wgpu.scene.parser import load_scene  # noqa: E402
 
 EMPTY_SCENE = """<scene><object><name>Camera</name><data type="SceneCamera">
@@ -63,7 +64,7 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--backend", default="wgsl")
     parser.add_argument("--adapter", default="lavapipe")
-    parser.add_argument("--lod", default="declared", choices=("declared", "auto"))
+    parser.add_argument("--lod", default="declared", choices=LOD_MODES)
     args = parser.parse_args()
     paths = scene_paths(args.scenes)  # file names, bare bundled names, or all bundled
     set_adapter(args.adapter)

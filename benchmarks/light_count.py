@@ -32,6 +32,7 @@ from a4wgpu.backends.gpu import GpuRenderer, renderer  # noqa: E402
 from a4wgpu.backends.wgsl import WgslBackend  # noqa: E402
 from a4wgpu.bundled import resolve_scene  # noqa: E402
 from a4wgpu.commands import parse_size  # noqa: E402
+from a4wgpu.resources.lod import LOD_MODES  # noqa: E402
 from a4wgpu.scene.parser import load_scene  # noqa: E402
 from a4wgpu.shaders.variants import derive_variant  # noqa: E402
 
@@ -70,7 +71,7 @@ def main() -> None:
     parser.add_argument("scenes", nargs="*", default=list(SCENES))
     parser.add_argument("--size", type=parse_size, default=(800, 600))
     parser.add_argument("--frames", type=int, default=30)
-    parser.add_argument("--lod", choices=("declared", "auto"), default="auto")
+    parser.add_argument("--lod", choices=LOD_MODES, default="auto")
     args = parser.parse_args()
     const = renderer()
     uniform = GpuRenderer(const.device, const.resources, shader_backends={"wgsl": UniformCount()})
